@@ -249,7 +249,7 @@ void Foam::functionObjects::dqmomSegregation::checkFinite
 
     // Restore and write the last good state under the previous time
     const Time& runTime = mesh_.time();
-    const word lastGood(runTime.timeName(runTime.value() - runTime.deltaTValue()));
+    const word lastGood(runTime.timeName(stepStartTime_));
 
     for (label a = 0; a < n_; ++a)
     {
@@ -333,7 +333,12 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
     maxSegregationCo_(0.5),
     alphaMin_(1e-3),
     alphaRegularisation_(1e-10),
-    collapseTolerance_(seg::defaultCollapseTolerance)
+    collapseTolerance_(seg::defaultCollapseTolerance),
+    transportInterval_(1),
+    intervalSteps_(0),
+    intervalTime_(0),
+    stepDeltaT_(0),
+    stepStartTime_(0)
 {
     read(dict);
 }
@@ -485,6 +490,13 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
             << ": expected 0 <= alphaRegularisation < 1e-3"
             << exit(FatalIOError);
     }
+    transportInterval_ = dict.getOrDefault<label>("transportInterval", 1);
+    if (transportInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'transportInterval' " << transportInterval_
+            << ": expected a number of time steps >= 1" << exit(FatalIOError);
+    }
     if (!(collapseTolerance_ > 0 && collapseTolerance_ < 1))
     {
         FatalIOErrorInFunction(dict)
@@ -505,7 +517,8 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
         << ", maxSegregationCo " << maxSegregationCo_
         << ", alphaMin " << alphaMin_ << ", alphaRegularisation "
         << alphaRegularisation_ << ", collapseTolerance "
-        << collapseTolerance_ << nl
+        << collapseTolerance_ << ", transportInterval "
+        << transportInterval_ << " time step(s)" << nl
         << "    schemes: div(" << alphaPhiName_ << ",dqmom),"
         << " div(segregation,dqmom),"
         << " laplacian(Dalpha,dqmom); solvers for weight*, sigma*" << endl;
@@ -560,6 +573,9 @@ bool Foam::functionObjects::dqmomSegregation::write()
     {
         return true;
     }
+
+    // The layers of the current time
+    advancePending();
 
     const volScalarField& alpha =
         mesh_.lookupObject<volScalarField>(alphaName_);

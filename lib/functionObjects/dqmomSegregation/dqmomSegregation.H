@@ -139,7 +139,20 @@ Usage
         alphaMin     | phase fraction of the granular faces in grad(xi) | no | 1e-3
         alphaRegularisation | inertia added where alpha -> 0  | no  | 1e-10
         collapseTolerance | node collapse in the source solve  | no  | 1e-6
+        transportInterval | flow time steps per population-balance step | no | 1
     \endtable
+
+    transportInterval N > 1 advances the population balance once every N
+    time steps of the solver, by their sum, with the time-averaged phase
+    flux: the phase continuity of the N steps holds exactly (the alpha
+    change telescopes), the implicit bulk transport stays bounded, the
+    explicit segregation is sub-cycled by its own Courant number, and the
+    mean diameter seen by mu(I) lags by at most N - 1 steps. The step is
+    also taken at write times and before layer output, so written fields and
+    layers.dat are those of the current time and a restart reproduces the
+    uninterrupted run. The segregation time scale is hundreds of flow time
+    steps (segregation Co ~ 1e-3 to 1e-2 per step in the paper's chute):
+    README.md gives the cost and the error of N = 1, 5, 10.
 
     The equations read their schemes and solvers like any field:
     divSchemes div(<alphaPhi>,dqmom) (bulk transport, implicit),
@@ -268,6 +281,26 @@ private:
         scalar alphaMin_;
         scalar alphaRegularisation_;
         scalar collapseTolerance_;
+
+        //- Flow time steps per population-balance step
+        label transportInterval_;
+
+        // The pending interval (transportInterval > 1)
+
+            //- Flow steps accumulated, and their total time [s]
+            label intervalSteps_;
+            scalar intervalTime_;
+
+            //- Sum of alphaPhi deltaT over the interval [m^3]
+            std::unique_ptr<surfaceScalarField> alphaPhiSum_;
+
+            //- Phase fraction at the start of the interval
+            std::unique_ptr<volScalarField> alphaStart_;
+
+        //- Time step [s] and start time [s] of the population-balance step
+        //  being taken
+        scalar stepDeltaT_;
+        scalar stepStartTime_;
 
         //- Transported weights phi_a, weighted nodes sigma_a (dqmom) and
         //  nodes xi_a [m]
@@ -460,6 +493,19 @@ private:
             const scalarField& alpha0
         ) const;
 
+        //- One population-balance step of length deltaT from the phase
+        //  fraction alphaOld to the current one, with the phase flux
+        //  alphaPhi (the mean over the step)
+        void advance
+        (
+            const volScalarField& alphaOld,
+            const surfaceScalarField& alphaPhi,
+            const scalar deltaT
+        );
+
+        //- Take the step of the pending interval, if any
+        void advancePending();
+
         //- Stop with FatalError if a field is not finite, after writing the
         //  last good state
         void checkFinite
@@ -505,6 +551,7 @@ public:
         virtual bool read(const dictionary& dict);
 
         //- Advance the population balance by the solver's last time step
+        //  (or accumulate it, transportInterval > 1)
         virtual bool execute();
 
         //- Write the layer statistics

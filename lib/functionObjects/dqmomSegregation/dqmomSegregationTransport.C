@@ -35,6 +35,7 @@ Description
 #include "fvm.H"
 #include "fvScalarMatrix.H"
 #include "coupledFvPatch.H"
+#include "profiling.H"
 
 #include <cmath>
 
@@ -512,7 +513,7 @@ Foam::label Foam::functionObjects::dqmomSegregation::segregate
     const bool withSigma = (method_ == methodType::dqmom);
     const bool limited = (segregationScheme_ != segregationSchemeType::upwind);
     const scalarField& V = mesh_.V();
-    const scalar deltaT = mesh_.time().deltaTValue();
+    const scalar deltaT = stepDeltaT_;
     const label nCells = mesh_.nCells();
 
     List<scalarField> weightRates(n_, scalarField(nCells));
@@ -794,7 +795,7 @@ Foam::functionObjects::dqmomSegregation::transportOperator
     // First-order implicit in time; the explicit part (psi*) is added by
     // solveTransport. The regularisation keeps the rows of the empty (air)
     // cells regular and is satisfied by sum_a phi_a = 1
-    const scalar rDeltaT = 1.0/mesh_.time().deltaTValue();
+    const scalar rDeltaT = 1.0/stepDeltaT_;
     eqn.diag() += rDeltaT*(alpha1 + alphaRegularisation_)*mesh_.V();
 
     return teqn;
@@ -955,33 +956,39 @@ void Foam::functionObjects::dqmomSegregation::solveTransport
 ) const
 {
     const scalarField& V = mesh_.V();
-    const scalar rDeltaT = 1.0/mesh_.time().deltaTValue();
+    const scalar rDeltaT = 1.0/stepDeltaT_;
 
     eqn.source() +=
         rDeltaT*(alpha0 + alphaRegularisation_)*psiStar*V
       + source*V;
 
+    addProfiling(solve, "dqmomSegregation::transport::solve");
     eqn.solve();
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-bool Foam::functionObjects::dqmomSegregation::execute()
+void Foam::functionObjects::dqmomSegregation::advance
+(
+    const volScalarField& alphaOld,
+    const surfaceScalarField& alphaPhi,
+    const scalar deltaT
+)
 {
     const volScalarField& alpha =
         mesh_.lookupObject<volScalarField>(alphaName_);
-    const surfaceScalarField& alphaPhi =
-        mesh_.lookupObject<surfaceScalarField>(alphaPhiName_);
 
-    const volScalarField& alphaOld = alpha.oldTime();
     const volScalarField::Internal& alpha0 = alphaOld();
-    const scalar deltaT = mesh_.time().deltaTValue();
+    stepDeltaT_ = deltaT;
+    stepStartTime_ = mesh_.time().value() - deltaT;
 
     const bool withSigma = (method_ == methodType::dqmom);
     const bool segregating = (n_ > 1);
     const bool diffusing = !diffusivity_->isZero();
     const bool sources = withSigma && segregating && diffusing;
+
+    // Sections of OpenFOAM's profiling (controlDict profiling): where
+    // the function object's time goes
+    addProfiling(prepare, "dqmomSegregation::prepare");
 
     // Start-of-step state, for the non-finite check
     List<scalarField> weights0(n_), sigmas0(withSigma ? n_ : 0);
@@ -1020,7 +1027,10 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         granularGradients(nodes_, talphaFace0(), nodeGradients);
     }
 
+    endProfiling(prepare);
+
     // DQMOM sources from the start-of-step state (Eq. 18)
+    addProfiling(sourcesSection, "dqmomSegregation::sources");
     List<scalarField> cPhi(n_, scalarField(mesh_.nCells(), Zero));
     List<scalarField> cSigma(withSigma ? n_ : 0, scalarField(mesh_.nCells(), Zero));
     if (sources)
@@ -1028,8 +1038,11 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         dqmomSources(alphaOld, DPtr, nodeGradients, cPhi, cSigma);
     }
 
+    endProfiling(sourcesSection);
+
     // Explicit segregation at the old phase fraction, with the face
     // coefficient kappa = alpha_f (gammaDot_f / c) (a_s & S_f)
+    addProfiling(segregation, "dqmomSegregation::segregation");
     label nSub = 0;
     if (segregating)
     {
@@ -1066,7 +1079,10 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         nSub = segregate(alpha0, alphaFace0, kappa, nodeGradients);
     }
 
+    endProfiling(segregation);
+
     // Implicit bulk transport with the solver's phase flux, and diffusion.
+    addProfiling(transportSection, "dqmomSegregation::transport");
     // Phase fractions clipped at zero: MULES undershoots (-1e-10) would
     // make the time derivative's coefficient negative.
     const scalarField alpha0c(max(alpha0.field(), scalar(0)));
@@ -1161,6 +1177,10 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         }
     }
 
+    endProfiling(transportSection);
+
+    addProfiling(finish, "dqmomSegregation::finish");
+
     // Nearly empty cells (alpha < alphaMin) carry the round-off of the
     // phase-weighted equations relative to alpha: renormalise their
     // weights (a change of at most alphaMin |sum - 1| V of class volume)
@@ -1191,7 +1211,10 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         if (withSigma) sigmas_[a].correctBoundaryConditions();
     }
 
-    updateDerivedFields();
+    {
+        addProfiling(derived, "dqmomSegregation::finish::derivedFields");
+        updateDerivedFields();
+    }
     checkFinite(weights0, sigmas0);
 
     // Diagnostics: sum of the weights, their range, the nodes' range
@@ -1232,7 +1255,89 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         << ", renormalised near-empty cells by " << emptyCellCorrection
         << endl;
 
-    if (mesh_.time().writeTime())
+}
+
+
+void Foam::functionObjects::dqmomSegregation::advancePending()
+{
+    if (intervalSteps_ == 0)
+    {
+        return;
+    }
+
+    // The mean phase flux of the interval: with alphaStart, the phase
+    // continuity of the interval holds as that of each of its steps
+    surfaceScalarField& alphaPhiMean = *alphaPhiSum_;
+    alphaPhiMean /= dimensionedScalar("intervalTime", dimTime, intervalTime_);
+
+    Info<< type() << ' ' << name() << ": population-balance step of "
+        << intervalSteps_ << " time step(s), " << intervalTime_ << " s"
+        << endl;
+
+    advance(*alphaStart_, alphaPhiMean, intervalTime_);
+
+    intervalSteps_ = 0;
+    intervalTime_ = 0;
+    alphaPhiSum_.reset();
+    alphaStart_.reset();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::dqmomSegregation::execute()
+{
+    const Time& runTime = mesh_.time();
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_);
+    const surfaceScalarField& alphaPhi =
+        mesh_.lookupObject<surfaceScalarField>(alphaPhiName_);
+    const scalar deltaT = runTime.deltaTValue();
+
+    if (transportInterval_ == 1)
+    {
+        advance(alpha.oldTime(), alphaPhi, deltaT);
+    }
+    else
+    {
+        // Accumulate the step: its phase flux times its length
+        if (intervalSteps_ == 0)
+        {
+            alphaStart_.reset
+            (
+                new volScalarField("dqmomAlphaStart", alpha.oldTime())
+            );
+            alphaPhiSum_.reset
+            (
+                new surfaceScalarField("dqmomAlphaPhiSum", alphaPhi*runTime.deltaT())
+            );
+        }
+        else
+        {
+            surfaceScalarField& sum = *alphaPhiSum_;
+            sum.primitiveFieldRef() += deltaT*alphaPhi.primitiveField();
+            forAll(sum.boundaryField(), patchi)
+            {
+                sum.boundaryFieldRef()[patchi] +=
+                    deltaT*alphaPhi.boundaryField()[patchi];
+            }
+        }
+        ++intervalSteps_;
+        intervalTime_ += deltaT;
+
+        // Written fields and the end state are those of the current time
+        if
+        (
+            intervalSteps_ >= transportInterval_
+         || runTime.writeTime()
+         || runTime.value() >= runTime.endTime().value() - 0.5*deltaT
+        )
+        {
+            advancePending();
+        }
+    }
+
+    if (runTime.writeTime())
     {
         writeFields();
     }

@@ -35,9 +35,11 @@ dqmom_case_test(parallel parallel)    # serial against 2 ranks
 dqmom_case_test(nonFinite nonFinite)  # stops naming cell and time
 dqmom_case_test(channel channel)      # inlet / outlet / free-surface patches
 dqmom_case_test(unshared unshared)    # shared transport matrix = per-field matrices
+dqmom_case_test(interval interval)    # transportInterval: accuracy and restart
 
 foreach(variant missingC negativeC tooManyNodes zeroNodes unknownPhase
         unknownMethod negativeD missingPsdFile nodesAboveClasses
-        nonRealizablePsd badHalfWidth badMaxCo badSegregationScheme)
+        nonRealizablePsd badHalfWidth badMaxCo badSegregationScheme
+        badTransportInterval)
     dqmom_case_test(bad.${variant} bad --variant ${variant})
 endforeach()

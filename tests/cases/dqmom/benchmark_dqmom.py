@@ -6,7 +6,8 @@ The periodic chute of cases/periodicChute (mu(I) bed under air, chute slope
 force, started from the Bagnold state) is copied to WORK and meshed with
 NX x 30 cells (NX = 500: the paper's chute size, 15 000 cells); interFoam
 runs STEPS fixed time steps without the function object and with it (DQMOM
-1, 2, 3 nodes, the 10 sieve classes). The time per step is measured from
+1, 2, 3 nodes, the 10 sieve classes), each with transportInterval N
+for the N of --intervals (default 1 and 10). The time per step is measured from
 the ExecutionTime lines (CPU time), after the first WARMUP steps; "added to
 'none'" compares it with the run without the function object. On a shared
 machine that difference is noisy: the last column is the wall time of the
@@ -14,7 +15,8 @@ function object's execute() per step in % of interFoam's own time-step
 loop, both from OpenFOAM's profiling of the same run.
 
 Usage (with the OpenFOAM environment of scripts/foam-env.sh):
-  benchmark_dqmom.py --top REPO --work DIR [--lib LIB] [--nx 500] [--steps 60]
+  benchmark_dqmom.py --top REPO --work DIR [--lib LIB] [--nx 500] [--steps 200]
+                     [--intervals 1,10]
 """
 
 import argparse
@@ -34,6 +36,7 @@ segregation
     alpha           alpha.solid;
     method          %(method)s;
     nodes           %(nodes)d;
+    transportInterval %(interval)d;
     psdFile         "<constant>/psd.csv";
     c               6e4;
     D               1.2e-5;
@@ -137,26 +140,36 @@ def main():
     parser.add_argument("--work", required=True)
     parser.add_argument("--lib")
     parser.add_argument("--nx", type=int, default=500)
-    parser.add_argument("--steps", type=int, default=60)
+    parser.add_argument("--steps", type=int, default=200)
+    parser.add_argument("--intervals", default="1,10",
+                        help="transportInterval values (flow steps per population-balance step)")
     parser.add_argument("--warmup", type=int, default=10)
     args = parser.parse_args()
+    args.intervals = [int(v) for v in args.intervals.split(",")]
+    if min(args.intervals) < 1:
+        parser.error("--intervals: values >= 1 expected")
     args.top = os.path.abspath(args.top)
     args.work = os.path.abspath(args.work)
     args.lib = args.lib or os.path.join(os.environ["FOAM_USER_LIBBIN"], "libgranularSegregation.so")
     os.makedirs(args.work, exist_ok=True)
 
     base = prepare(args)
-    variants = [("none", None, 0), ("dqmom 1 node", "dqmom", 1), ("dqmom 2 nodes", "dqmom", 2),
-                ("dqmom 3 nodes", "dqmom", 3), ("classes (10)", "classes", 2)]
+    variants = [("none", None, 0, 1)]
+    for interval in args.intervals:
+        variants += [("dqmom 1 node", "dqmom", 1, interval), ("dqmom 2 nodes", "dqmom", 2, interval),
+                     ("dqmom 3 nodes", "dqmom", 3, interval), ("classes (10)", "classes", 2, interval)]
     rows = []
-    for label, method, nodes in variants:
-        case = os.path.join(args.work, label.replace(" ", "_").replace("(", "").replace(")", ""))
+    for label, method, nodes, interval in variants:
+        if method:
+            label += ", N = %d" % interval
+        case = os.path.join(args.work, re.sub(r"[^A-Za-z0-9]+", "_", label).strip("_"))
         if os.path.exists(case):
             shutil.rmtree(case)
         shutil.copytree(base, case)
         if method:
             with open(os.path.join(case, "system", "functions"), "a") as f:
-                f.write(FUNCTION % {"lib": args.lib, "method": method, "nodes": nodes})
+                f.write(FUNCTION % {"lib": args.lib, "method": method, "nodes": nodes,
+                                    "interval": interval})
         run(["interFoam"], case, "log.interFoam")
         log = open(os.path.join(case, "log.interFoam")).read()
         if method and "dqmomSegregation segregation: segregation Co" not in log:
@@ -168,10 +181,11 @@ def main():
     ref = rows[0][1]
     print("interFoam, periodic mu(I) chute, %d cells, %d steps of 2e-4 s (first %d not timed)"
           % (cells, args.steps, args.warmup))
-    print("%-16s %12s %14s %16s %22s" % ("variant", "s per step", "us/cell/step",
+    print("N = transportInterval (flow time steps per population-balance step)")
+    print("%-24s %12s %14s %16s %22s" % ("variant", "s per step", "us/cell/step",
                                           "added to 'none'", "FO/step (profiling)"))
     for label, t, n, share in rows:
-        print("%-16s %12.4g %14.3g %15.1f%% %21.1f%%"
+        print("%-24s %12.4g %14.3g %15.1f%% %21.1f%%"
               % (label, t, 1e6 * t / cells, 100 * (t - ref) / ref, share or 0.0))
     return 0
 

@@ -27,6 +27,9 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              (the Eq. 18 sources; without them the error is 2-6 %).
   channel    an open channel (template channel/): fixedValue inlet, inletOutlet
              outlet and top; patch types, bounds, inflow state, segregation.
+  interval   transportInterval 10 (one population-balance step per 10 flow
+             steps): the checks of 'column'; restart with 7 steps per
+             interval (not a divisor of the write interval) to 1e-10.
   nonFinite  a 1e300 weighted node: FatalError naming field, cell and time,
              last good state written.
   bad        a bad dictionary (--variant) stops at start-up with a
@@ -393,11 +396,14 @@ def compare_fields(case_a, time_a, case_b, time_b, names, tolerance):
     return worst
 
 
-def test_restart(args):
+def test_restart(args, prefix="restart", entry=None):
     names = ["weight1", "weight2", "sigma1", "sigma2"]
-    full = prepare(args, "restartFull", 2.0)
+    full = prepare(args, prefix + "Full", 2.0)
+    part = prepare(args, prefix + "Part", 1.0)
+    if entry:
+        add_function_entry(full, entry)
+        add_function_entry(part, entry)
     interfoam(full)
-    part = prepare(args, "restartPart", 1.0)
     interfoam(part)
     set_entry(os.path.join(part, "system", "controlDict"), "startFrom", "latestTime")
     set_entry(os.path.join(part, "system", "controlDict"), "endTime", "2")
@@ -440,6 +446,32 @@ def test_parallel(args):
                 for x, y in zip(value, rows_p[key]) if not math.isnan(x))
         check(e <= 1e-6, "parallel: layer row %s differs by %.3g" % (key, e))
     print("  parallel: fields agree to %.3g, %d layer rows" % (worst, len(rows_s)))
+
+
+def test_interval(args):
+    # transportInterval 10: the population balance advances once every 10
+    # flow steps (1e-2 s) with the mean phase flux. The same checks and
+    # tolerances as 'column' (conservation 1e-8, bounds, reduced1d at
+    # 0.5 % / 1 % / 0.01): the segregation time scale is seconds, so a
+    # 1e-2 s step must not cost accuracy. Then the restart of 'restart'
+    # with 7 steps per interval, which does not divide the 1000 steps
+    # between outputs: the steps forced at the output times must leave a
+    # restart identical to the uninterrupted run (1e-10).
+    case = prepare(args, "interval", 6.0)
+    add_function_entry(case, "transportInterval 10;")
+    interfoam(case)
+    check_log(case, 600)
+    check_conservation_and_bounds(case, 2, True)
+    compare_layers(read_layers(layers_file(case)), reduced1d_layers(args, "dqmom", "r1d_dqmom"),
+                   with_nodes=True)
+    test_restart(args, "intervalRestart", "transportInterval 7;")
+    log = log_text(os.path.join(args.work, "intervalRestartFull"))
+    steps = [int(n) for n in re.findall(r"population-balance step of (\d+) time step", log)]
+    # 7, and shorter ones forced by the outputs (layers every 100 steps)
+    check(steps and max(steps) == 7 and min(steps) < 7,
+          "transportInterval 7: population-balance steps of %s time steps, expected 7"
+          " and shorter ones forced by the outputs" % sorted(set(steps)))
+    print("PASS interval")
 
 
 def write_initial_field(case, name, values, dims):
@@ -664,6 +696,7 @@ BAD = {
     "badHalfWidth": ({"halfWidth": "0"}, "Entry 'halfWidth'"),
     "badMaxCo": ({}, "Entry 'maxSegregationCo'"),
     "badSegregationScheme": ({}, "div(segregation,dqmom)"),
+    "badTransportInterval": ({}, "Entry 'transportInterval'"),
 }
 
 
@@ -676,6 +709,8 @@ def test_bad(args):
         add_function_entry(case, "psd ((0.001 0.5) (0.002 -0.5) (0.003 1));")
     if args.variant == "badMaxCo":
         add_function_entry(case, "maxSegregationCo 2;")
+    if args.variant == "badTransportInterval":
+        add_function_entry(case, "transportInterval 0;")
     if args.variant == "badSegregationScheme":
         set_entry(os.path.join(case, "system", "fvSchemes"), "div(segregation,dqmom)",
                   "Gauss linear")
@@ -721,7 +756,7 @@ def test_unshared(args):
 TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "restart": test_restart, "parallel": test_parallel, "bad": test_bad,
          "sources": test_sources, "nonFinite": test_non_finite,
-         "channel": test_channel, "unshared": test_unshared}
+         "channel": test_channel, "unshared": test_unshared, "interval": test_interval}
 
 
 def find_reduced1d(top):
