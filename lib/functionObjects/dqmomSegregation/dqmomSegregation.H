@@ -168,7 +168,11 @@ Usage
     Gauss upwind or linear bulk convection (no explicit correction) on an
     orthogonal mesh it is assembled once per step and shared, each field
     adding its own patch coefficients (fixedValue inlet values) and
-    sources; otherwise each field assembles its own.
+    sources; otherwise each field assembles its own. When every field's
+    solver is smoothSolver with the GaussSeidel smoother, the fields on the
+    shared operator are solved together by fusedGaussSeidel (the same
+    algorithm and controls per field, one pass over the matrix per sweep
+    for all of them); any other solver solves field by field.
 
     Boundary conditions of fields created at start-up follow alpha's
     patches: fixedValue (and derived) alpha patches get the PSD's inflow
@@ -186,6 +190,7 @@ SourceFiles
     dqmomSegregation.C
     dqmomSegregationSetup.C
     dqmomSegregationTransport.C
+    fusedGaussSeidel.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -474,18 +479,20 @@ private:
             const surfaceScalarField* DalphaFace
         ) const;
 
-        //- The shared operator applied to psi: its cell and coupled-patch
-        //  coefficients, psi's own non-coupled patch coefficients
+        //- The shared operator applied to psi: its coupled-patch
+        //  coefficients, psi's own non-coupled patch coefficients and,
+        //  withCoefficients, a copy of its cell and face coefficients
         tmp<fvScalarMatrix> sharedOperator
         (
             const volScalarField& psi,
             const fvScalarMatrix& shared,
             const surfaceScalarField& alphaPhi,
-            const surfaceScalarField* DalphaFace
+            const surfaceScalarField* DalphaFace,
+            const bool withCoefficients
         ) const;
 
-        //- Solve op psi = explicit time part of psi* + source
-        void solveTransport
+        //- Add the explicit time part of psi* and the source to op psi
+        void addExplicitPart
         (
             fvScalarMatrix& eqn,
             const scalarField& psiStar,

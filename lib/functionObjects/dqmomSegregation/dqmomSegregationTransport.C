@@ -36,6 +36,7 @@ Description
 #include "fvScalarMatrix.H"
 #include "coupledFvPatch.H"
 #include "profiling.H"
+#include "fusedGaussSeidel.H"
 
 #include <cmath>
 
@@ -917,13 +918,17 @@ Foam::functionObjects::dqmomSegregation::sharedOperator
     const volScalarField& psi,
     const fvScalarMatrix& shared,
     const surfaceScalarField& alphaPhi,
-    const surfaceScalarField* DalphaFace
+    const surfaceScalarField* DalphaFace,
+    const bool withCoefficients
 ) const
 {
     tmp<fvScalarMatrix> teqn(new fvScalarMatrix(psi, shared.dimensions()));
     fvScalarMatrix& eqn = teqn.ref();
 
-    static_cast<lduMatrix&>(eqn) = shared;
+    if (withCoefficients)
+    {
+        static_cast<lduMatrix&>(eqn) = shared;
+    }
 
     forAll(mesh_.boundary(), patchi)
     {
@@ -947,7 +952,7 @@ Foam::functionObjects::dqmomSegregation::sharedOperator
 }
 
 
-void Foam::functionObjects::dqmomSegregation::solveTransport
+void Foam::functionObjects::dqmomSegregation::addExplicitPart
 (
     fvScalarMatrix& eqn,
     const scalarField& psiStar,
@@ -961,9 +966,6 @@ void Foam::functionObjects::dqmomSegregation::solveTransport
     eqn.source() +=
         rDeltaT*(alpha0 + alphaRegularisation_)*psiStar*V
       + source*V;
-
-    addProfiling(solve, "dqmomSegregation::transport::solve");
-    eqn.solve();
 }
 
 
@@ -1149,31 +1151,84 @@ void Foam::functionObjects::dqmomSegregation::advance
         return true;
     };
 
-    auto transport = [&]
-    (
-        volScalarField& psi,
-        const scalarField& source
-    )
-    {
-        const scalarField psiStar(psi.primitiveField());
-        tmp<fvScalarMatrix> teqn
-        (
-            shared && samePatchTypes(psi)
-          ? sharedOperator(psi, tshared(), alphaPhi, DalphaFacePtr)
-          : transportOperator
-            (
-                psi, alpha1c, continuityError, alphaPhi, DalphaFacePtr
-            )
-        );
-        solveTransport(teqn.ref(), psiStar, source, alpha0c);
-    };
-
+    // The transported fields with their sources
+    UPtrList<volScalarField> fields(withSigma ? 2*n_ : n_);
+    List<const scalarField*> fieldSources(fields.size());
     for (label a = 0; a < n_; ++a)
     {
-        transport(weights_[a], cPhi[a]);
+        const label i = withSigma ? 2*a : a;
+        fields.set(i, &weights_[a]);
+        fieldSources[i] = &cPhi[a];
         if (withSigma)
         {
-            transport(sigmas_[a], cSigma[a]);
+            fields.set(i + 1, &sigmas_[a]);
+            fieldSources[i + 1] = &cSigma[a];
+        }
+    }
+
+    // smoothSolver/GaussSeidel on the shared operator: all fields swept
+    // together (fusedGaussSeidel.H)
+    bool fused = shared;
+    forAll(fields, i)
+    {
+        fused =
+            fused
+         && samePatchTypes(fields[i])
+         && fusedGaussSeidel::selects
+            (
+                mesh_.solverDict(fields[i].select(false))
+            );
+    }
+
+    if (fused)
+    {
+        // Explicit time part (alpha0 + regularisation) V/dt psi* + source V
+        const scalarField& V = mesh_.V();
+        const scalarField timeCoeff
+        (
+            (alpha0c + alphaRegularisation_)*V/stepDeltaT_
+        );
+
+        PtrList<fvScalarMatrix> systems(fields.size());
+        forAll(fields, i)
+        {
+            systems.set
+            (
+                i,
+                sharedOperator
+                (
+                    fields[i], tshared(), alphaPhi, DalphaFacePtr, false
+                ).ptr()
+            );
+            scalarField& b = systems[i].source();
+            const scalarField& psiStar = fields[i].primitiveField();
+            const scalarField& src = *fieldSources[i];
+            forAll(b, celli)
+            {
+                b[celli] += timeCoeff[celli]*psiStar[celli] + src[celli]*V[celli];
+            }
+        }
+        fusedGaussSeidel::solve(tshared(), systems);
+    }
+    else
+    {
+        forAll(fields, i)
+        {
+            volScalarField& psi = fields[i];
+            const scalarField psiStar(psi.primitiveField());
+            tmp<fvScalarMatrix> teqn
+            (
+                shared && samePatchTypes(psi)
+              ? sharedOperator(psi, tshared(), alphaPhi, DalphaFacePtr, true)
+              : transportOperator
+                (
+                    psi, alpha1c, continuityError, alphaPhi, DalphaFacePtr
+                )
+            );
+            addExplicitPart(teqn.ref(), psiStar, *fieldSources[i], alpha0c);
+
+            addProfiling(solve, "dqmomSegregation::transport::solve");
+            teqn.ref().solve();
         }
     }
 
@@ -1181,14 +1236,15 @@ void Foam::functionObjects::dqmomSegregation::advance
 
     addProfiling(finish, "dqmomSegregation::finish");
 
-    // Nearly empty cells (alpha < alphaMin) carry the round-off of the
-    // phase-weighted equations relative to alpha: renormalise their
-    // weights (a change of at most alphaMin |sum - 1| V of class volume)
+    // The exact solution has sum_a phi_a = 1 (the summed equations hold
+    // for 1); the solved one misses it by the linear solver's tolerance in
+    // the bed and by the round-off relative to alpha in nearly empty cells
+    // (alpha < alphaMin): project onto the sum, keeping the nodes (a change
+    // of class volume of at most |sum - 1|, reported per step)
+    scalar granularCorrection = 0;
     scalar emptyCellCorrection = 0;
     forAll(alpha, celli)
     {
-        if (alpha[celli] >= alphaMin_) continue;
-
         scalar sum = 0;
         for (label a = 0; a < n_; ++a)
         {
@@ -1196,7 +1252,11 @@ void Foam::functionObjects::dqmomSegregation::advance
         }
         if (sum > 0)
         {
-            emptyCellCorrection = max(emptyCellCorrection, mag(sum - 1));
+            scalar& correction =
+                alpha[celli] < alphaMin_
+              ? emptyCellCorrection
+              : granularCorrection;
+            correction = max(correction, mag(sum - 1));
             for (label a = 0; a < n_; ++a)
             {
                 weights_[a][celli] /= sum;
@@ -1204,6 +1264,7 @@ void Foam::functionObjects::dqmomSegregation::advance
             }
         }
     }
+    reduce(granularCorrection, maxOp<scalar>());
     reduce(emptyCellCorrection, maxOp<scalar>());
     for (label a = 0; a < n_; ++a)
     {
@@ -1252,7 +1313,8 @@ void Foam::functionObjects::dqmomSegregation::advance
         << ", sub-cycles " << nSub
         << ", max|sum w - 1| " << sumError << ", w in [" << wMin << ", "
         << wMax << "], nodes outside the PSD range " << nodesOutside
-        << ", renormalised near-empty cells by " << emptyCellCorrection
+        << ", renormalised granular cells by " << granularCorrection
+        << ", near-empty cells by " << emptyCellCorrection
         << endl;
 
 }

@@ -27,6 +27,8 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              (the Eq. 18 sources; without them the error is 2-6 %).
   channel    an open channel (template channel/): fixedValue inlet, inletOutlet
              outlet and top; patch types, bounds, inflow state, segregation.
+  fused      fusedGaussSeidel (the column's solver) against PBiCGStab per
+             field: fields and layers to 1e-9.
   interval   transportInterval 10 (one population-balance step per 10 flow
              steps): the checks of 'column'; restart with 7 steps per
              interval (not a divisor of the write interval) to 1e-10.
@@ -254,7 +256,7 @@ def check_conservation_and_bounds(case, n, with_sigma, tolerance=1e-8):
             if name.startswith("weight"):
                 weights.append(field)
         w = np.array(weights)
-        # round-off of the linear solves (tolerance 1e-14 per step) allowed
+        # round-off of the linear solves (tolerance 1e-13 per step) allowed
         check(w.min() >= -1e-12 and w.max() <= 1.0 + 1e-12,
               "t = %s: weights outside [0, 1]: [%g, %g]" % (t, w.min(), w.max()))
         sum_error = np.abs(w.sum(axis=0) - 1.0).max()
@@ -323,7 +325,7 @@ def compare_layers(mine, reference, with_nodes):
 def test_column(args):
     # Tolerances: the DQMOM nodes stay uniform (well-mixed start, same
     # equation for phi_a and sigma_a), so the sources vanish and each node
-    # is conserved up to the linear solver's tolerance (1e-14 per step,
+    # is conserved up to the linear solver's tolerance (1e-13 per step,
     # 6000 steps); 0.5 % on M1 is the accuracy the brief asks of the layer
     # statistics (vanLeer segregation flux on 0.5 mm cells; first-order
     # upwind misses it by about 1 %: see the report).
@@ -448,6 +450,42 @@ def test_parallel(args):
     print("  parallel: fields agree to %.3g, %d layer rows" % (worst, len(rows_s)))
 
 
+def test_fused(args):
+    # fusedGaussSeidel (smoothSolver/GaussSeidel on the shared matrix: all
+    # weights and weighted nodes swept together) against OpenFOAM's own
+    # PBiCGStab/DILU solving each field to 1e-14: the same linear systems,
+    # each solved to a normalised residual <= 1e-13 per step, so fields and
+    # layers agree to about 1e-13 per step, at most 1e-9 after 1000 steps.
+    names = ["weight1", "weight2", "sigma1", "sigma2"]
+    fused = prepare(args, "fused", 1.0)
+    reference = prepare(args, "fusedReference", 1.0)
+    fv = os.path.join(reference, "system", "fvSolution")
+    text = open(fv).read()
+    new = re.sub(r"solver\s+smoothSolver;\s*smoother\s+GaussSeidel;\s*tolerance\s+[0-9.eE+-]+;",
+                 "solver PBiCGStab; preconditioner DILU; tolerance 1e-14;", text, count=1)
+    check(new != text, "fused: the column's fvSolution has no GaussSeidel entry to replace")
+    open(fv, "w").write(new)
+    interfoam(fused)
+    interfoam(reference)
+    check(re.search(r"^fusedGaussSeidel:  Solving for sigma2", log_text(fused), re.M),
+          "fused: log.interFoam shows no fusedGaussSeidel solve")
+    check(re.search(r"^DILUPBiCGStab:  Solving for sigma2", log_text(reference), re.M)
+          and "fusedGaussSeidel" not in log_text(reference),
+          "fused: the reference run did not solve with PBiCGStab")
+    worst = compare_fields(reference, "1", fused, "1", names, 1e-9)
+    rows_f = read_layers(layers_file(fused))
+    rows_r = read_layers(layers_file(reference))
+    check(len(rows_f) == len(rows_r) and len(rows_r) >= 30,
+          "fused: %d layer rows against %d" % (len(rows_f), len(rows_r)))
+    for key, value in rows_r.items():
+        e = max(abs(x - y) / max(abs(x), 1e-300)
+                for x, y in zip(value, rows_f[key]) if not math.isnan(x) and x != 0)
+        check(e <= 1e-9, "fused: layer row %s differs by %.3g" % (key, e))
+    check_conservation_and_bounds(fused, 2, True)
+    print("  fused against PBiCGStab: fields agree to %.3g" % worst)
+    print("PASS fused")
+
+
 def test_interval(args):
     # transportInterval 10: the population balance advances once every 10
     # flow steps (1e-2 s) with the mean phase flux. The same checks and
@@ -563,8 +601,9 @@ def moment_errors(dqmom, classes, time):
     bed = alpha > 0.5
     errors = []
     for k in range(4):
-        a = read_field(dqmom, time, "M%d" % k)[bed]
-        b = read_field(classes, time, "M%d" % k)[bed]
+        # (a uniform field, e.g. M0 = 1 exactly, is read as one value)
+        a = np.broadcast_to(read_field(dqmom, time, "M%d" % k), alpha.shape)[bed]
+        b = np.broadcast_to(read_field(classes, time, "M%d" % k), alpha.shape)[bed]
         errors.append(np.abs(a - b).max() / np.abs(b).max())
     return errors
 
@@ -733,7 +772,7 @@ def test_unshared(args):
     # matrix. A second method for the same answer: in the 1-cell-wide
     # periodic column the fields are uniform in x, so linearUpwind gives the
     # upwind fluxes exactly and the two paths must agree to the solver
-    # tolerance (1e-14 per step; 1e-10 leaves room for 1000 steps).
+    # tolerance (1e-13 per step; 1e-10 leaves room for 1000 steps).
     results = {}
     for name, scheme in (("shared", "Gauss upwind"),
                          ("unshared", "Gauss linearUpwind grad(dqmom)")):
@@ -756,7 +795,8 @@ def test_unshared(args):
 TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "restart": test_restart, "parallel": test_parallel, "bad": test_bad,
          "sources": test_sources, "nonFinite": test_non_finite,
-         "channel": test_channel, "unshared": test_unshared, "interval": test_interval}
+         "channel": test_channel, "unshared": test_unshared, "interval": test_interval,
+         "fused": test_fused}
 
 
 def find_reduced1d(top):
