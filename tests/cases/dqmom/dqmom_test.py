@@ -31,7 +31,8 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              field: fields and layers to 1e-9.
   interval   transportInterval 10 (one population-balance step per 10 flow
              steps): the checks of 'column'; restart with 7 steps per
-             interval (not a divisor of the write interval) to 1e-10.
+             interval (not a divisor of the write interval) to 1e-10;
+             2 ranks against serial to 1e-6.
   nonFinite  a 1e300 weighted node: FatalError naming field, cell and time,
              last good state written.
   bad        a bad dictionary (--variant) stops at start-up with a
@@ -509,6 +510,17 @@ def test_interval(args):
     check(steps and max(steps) == 7 and min(steps) < 7,
           "transportInterval 7: population-balance steps of %s time steps, expected 7"
           " and shorter ones forced by the outputs" % sorted(set(steps)))
+    # 2 ranks (processor patches across the bed) = serial, as 'parallel'
+    serial = prepare(args, "intervalSerial", 1.0)
+    par = prepare(args, "intervalParallel", 1.0)
+    for case in (serial, par):
+        add_function_entry(case, "transportInterval 10;")
+    interfoam(serial)
+    interfoam(par, parallel=True)
+    run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
+    worst = compare_fields(serial, "1", par, "1",
+                           ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
+    print("  transportInterval 10, 2 ranks against serial: fields agree to %.3g" % worst)
     print("PASS interval")
 
 
