@@ -96,11 +96,9 @@ SCHEMES = {
                 "1 x 0.5 mm mesh"},
     "vanLeer": {
         "bulk": "Gauss vanLeer", "segregation": "Gauss vanLeer", "grad": None,
-        "note": "bounded TVD with implicit limited weights in the bulk term; "
-                "with the library of 2026-12-13 any implicit non-upwind bulk "
-                "weights (vanLeer, Minmod, limitedLinear, linear) stop interFoam "
-                "at its first steps with a floating-point exception in the "
-                "smoother of the weights"},
+        "note": "bounded TVD: implicit upwind plus the vanLeer deferred "
+                "correction (the function object's bulk transport), TVD "
+                "segregation flux"},
 }
 SECOND_ORDER_DEFAULT = "linearUpwindLimited"
 
@@ -118,7 +116,8 @@ VARIANTS = [
     ("2x1",    "2nd",     "classes", 10,   False),
     ("2x1",    "upwind",  "dqmom",   2,    False, 5),   # transportInterval 5
     ("2x1",    "upwind",  "dqmom",   2,    False, 10),  # and 10
-    ("1x0.5",  "upwind",  "dqmom",   2,    False),
+    # (1x0.5 upwind left out: the finest runs cost 20-30 min each on this
+    # machine; upwind against second order is compared on the other meshes)
     ("1x0.5",  "2nd",     "dqmom",   2,    False),
     ("1x0.5",  "2nd",     "classes", 10,   True),
 ]
@@ -941,9 +940,10 @@ def cost_projection(results, end):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--only", default="", help="NAME[,NAME]: these variants only")
-    ap.add_argument("--end", type=float, default=1.0,
-                    help="end time [s] (default 1: a 6 s run of the finest "
-                    "classes variant would take hours on 2 cores)")
+    ap.add_argument("--end", type=float, default=0.5,
+                    help="end time [s] (default 0.5: the finest mesh runs about "
+                    "1 min per 0.02 s on this 2-core machine; 6 s would take hours; by "
+                    "0.5 s the window's bottom layer M1 has fallen by 4 %%)")
     ap.add_argument("--jobs", type=int, default=None,
                     help="runs at once (default: nproc), each serial")
     ap.add_argument("--ranks", type=int, default=1,

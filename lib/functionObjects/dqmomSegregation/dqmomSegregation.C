@@ -335,6 +335,8 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
     alphaRegularisation_(1e-10),
     collapseTolerance_(seg::defaultCollapseTolerance),
     transportInterval_(1),
+    deferredCorrection_(false),
+    shareOperator_(true),
     intervalSteps_(0),
     intervalTime_(0),
     stepDeltaT_(0),
@@ -491,6 +493,18 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
             << exit(FatalIOError);
     }
     transportInterval_ = dict.getOrDefault<label>("transportInterval", 1);
+    shareOperator_ = dict.getOrDefault<bool>("shareOperator", true);
+    {
+        // Bulk convection other than 'Gauss upwind': deferred correction
+        ITstream& is = mesh_.divScheme("div(" + alphaPhiName_ + ",dqmom)");
+        deferredCorrection_ =
+            !(
+                is.size() == 2
+             && is[0].isWord() && is[0].wordToken() == "Gauss"
+             && is[1].isWord() && is[1].wordToken() == "upwind"
+            );
+        is.rewind();
+    }
     if (transportInterval_ < 1)
     {
         FatalIOErrorInFunction(dict)
@@ -518,7 +532,9 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
         << ", alphaMin " << alphaMin_ << ", alphaRegularisation "
         << alphaRegularisation_ << ", collapseTolerance "
         << collapseTolerance_ << ", transportInterval "
-        << transportInterval_ << " time step(s)" << nl
+        << transportInterval_ << " time step(s), bulk convection "
+        << (deferredCorrection_ ? "upwind + deferred correction" : "upwind")
+        << ", shareOperator " << shareOperator_ << nl
         << "    schemes: div(" << alphaPhiName_ << ",dqmom),"
         << " div(segregation,dqmom),"
         << " laplacian(Dalpha,dqmom); solvers for weight*, sigma*" << endl;

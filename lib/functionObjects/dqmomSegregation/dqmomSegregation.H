@@ -140,6 +140,7 @@ Usage
         alphaRegularisation | inertia added where alpha -> 0  | no  | 1e-10
         collapseTolerance | node collapse in the source solve  | no  | 1e-6
         transportInterval | flow time steps per population-balance step | no | 1
+        shareOperator | one transport matrix for all fields when possible | no | true
     \endtable
 
     transportInterval N > 1 advances the population balance once every N
@@ -155,20 +156,25 @@ Usage
     README.md gives the cost and the error of N = 1, 5, 10.
 
     The equations read their schemes and solvers like any field:
-    divSchemes div(<alphaPhi>,dqmom) (bulk transport, implicit),
-    div(segregation,dqmom) (Gauss upwind, vanLeer or Minmod: the face
-    reconstruction of the explicit segregation flux), laplacianSchemes
-    laplacian(Dalpha,dqmom), solvers "(weight|sigma).*". Bulk schemes whose
-    limiter depends on the field (TVD, NVD) break the exact sum of the
-    weights; use upwind, linear or unlimited linearUpwind there. interFoam
-    must not sub-cycle alpha (nAlphaSubCycles 1): its alphaPhi0 is then the
-    flux of the whole step.
+    divSchemes div(<alphaPhi>,dqmom) (bulk transport), div(segregation,dqmom)
+    (Gauss upwind, vanLeer or Minmod: the face reconstruction of the
+    explicit segregation flux), laplacianSchemes laplacian(Dalpha,dqmom),
+    solvers "(weight|sigma).*". The bulk convection is implicit upwind
+    plus, for any other scheme (linear, linearUpwind, vanLeer, ...), the
+    explicit deferred correction alphaPhi (psi_f - psi_f,upwind) of the
+    start-of-step field: the matrix stays an M-matrix (positive diagonal in
+    nearly empty cells, where implicit central weights fail). A limiter
+    that depends on the field (TVD, NVD, limited gradients) makes the
+    corrections of the weights sum to round-off only up to the limiting;
+    the projection onto sum 1 below takes the rest. interFoam must not
+    sub-cycle alpha (nAlphaSubCycles 1): its alphaPhi0 is then the flux of
+    the whole step.
 
-    All weights and weighted nodes obey the same implicit operator; with
-    Gauss upwind or linear bulk convection (no explicit correction) on an
-    orthogonal mesh it is assembled once per step and shared, each field
-    adding its own patch coefficients (fixedValue inlet values) and
-    sources; otherwise each field assembles its own. When every field's
+    All weights and weighted nodes obey the same implicit operator; on an
+    orthogonal mesh (or without diffusion) it is assembled once per step and
+    shared, each field adding its own patch coefficients (fixedValue inlet
+    values) and sources; otherwise, or with shareOperator false, each field
+    assembles its own. When every field's
     solver is smoothSolver with the GaussSeidel smoother, the fields on the
     shared operator are solved together by fusedGaussSeidel (the same
     algorithm and controls per field, one pass over the matrix per sweep
@@ -289,6 +295,12 @@ private:
 
         //- Flow time steps per population-balance step
         label transportInterval_;
+
+        //- Bulk convection scheme other than upwind: deferred correction
+        bool deferredCorrection_;
+
+        //- Share one assembled operator between the fields when possible
+        bool shareOperator_;
 
         // The pending interval (transportInterval > 1)
 
@@ -489,6 +501,15 @@ private:
             const surfaceScalarField& alphaPhi,
             const surfaceScalarField* DalphaFace,
             const bool withCoefficients
+        ) const;
+
+        //- Deferred correction of the implicit upwind bulk convection of
+        //  psi to the scheme div(<alphaPhi>,dqmom): sum over each cell's
+        //  faces of alphaPhi (psi_f - psi_f,upwind) [psi m^3/s]
+        tmp<scalarField> convectionCorrection
+        (
+            const volScalarField& psi,
+            const surfaceScalarField& alphaPhi
         ) const;
 
         //- Add the explicit time part of psi* and the source to op psi

@@ -37,6 +37,9 @@ Description
 #include "coupledFvPatch.H"
 #include "profiling.H"
 #include "fusedGaussSeidel.H"
+#include "convectionScheme.H"
+#include "gaussConvectionScheme.H"
+#include "upwind.H"
 
 #include <cmath>
 
@@ -773,17 +776,29 @@ Foam::functionObjects::dqmomSegregation::transportOperator
     const surfaceScalarField* DalphaFace
 ) const
 {
-    const word divScheme("div(" + alphaPhiName_ + ",dqmom)");
     const word laplacianScheme("laplacian(Dalpha,dqmom)");
 
     // (alpha1 psi - alpha0 psi*)/dt + div(alphaPhi psi) - psi contErr
     //   - div(alpha_f D grad psi) = source
     // with contErr = (alpha1 - alpha0)/dt + div(alphaPhi): algebraically
     // alpha0 (psi - psi*)/dt + (inflow) (psi - psi_upwind) + ..., an
-    // M-matrix for alpha0 >= 0 (hence the clipped phase fractions)
+    // M-matrix for alpha0 >= 0 (hence the clipped phase fractions). The
+    // implicit convection is upwind whatever the scheme: the scheme's
+    // difference to upwind is an explicit (deferred) correction
+    // (convectionCorrection), so that the rows of nearly empty cells keep
+    // a positive diagonal
+    const fv::gaussConvectionScheme<scalar> upwindConvection
+    (
+        mesh_,
+        alphaPhi,
+        tmp<surfaceInterpolationScheme<scalar>>
+        (
+            new upwind<scalar>(mesh_, alphaPhi)
+        )
+    );
     tmp<fvScalarMatrix> teqn
     (
-        fvm::div(alphaPhi, psi, divScheme)
+        upwindConvection.fvmDiv(alphaPhi, psi)
       - fvm::Sp(continuityError, psi)
     );
     fvScalarMatrix& eqn = teqn.ref();
@@ -845,26 +860,15 @@ bool Foam::functionObjects::dqmomSegregation::shareableOperator
 ) const
 {
     // The explicit parts of the operator depend on the field: share it
-    // only if there are none. Convection: interpolation weights without
-    // explicit correction (Gauss upwind or linear). Laplacian: its
-    // non-orthogonal correction is round-off on an orthogonal mesh (the
-    // correction vectors, ~ the non-orthogonality angle, below 1e-12).
-    const ITstream& divScheme =
-        mesh_.divScheme("div(" + alphaPhiName_ + ",dqmom)");
-    const bool plainConvection =
-        divScheme.size() == 2
-     && divScheme[0].isWord() && divScheme[0].wordToken() == "Gauss"
-     && divScheme[1].isWord()
-     && (
-            divScheme[1].wordToken() == "upwind"
-         || divScheme[1].wordToken() == "linear"
-        );
-
+    // only if there are none. Convection: implicit upwind (the scheme's
+    // correction is added per field). Laplacian: its non-orthogonal
+    // correction is round-off on an orthogonal mesh (the correction
+    // vectors, ~ the non-orthogonality angle, below 1e-12).
     const scalar nonOrthogonality =
         max(mag(mesh_.nonOrthCorrectionVectors())).value();
 
     bool shareable =
-        plainConvection
+        shareOperator_
      && (!DalphaFace || nonOrthogonality < 1e-12)
      && !op.faceFluxCorrectionPtr();
 
@@ -949,6 +953,38 @@ Foam::functionObjects::dqmomSegregation::sharedOperator
     }
 
     return teqn;
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::functionObjects::dqmomSegregation::convectionCorrection
+(
+    const volScalarField& psi,
+    const surfaceScalarField& alphaPhi
+) const
+{
+    // sum_f alphaPhi_f (psi_f - psi_f,upwind) over each cell's faces, with
+    // psi_f from div(<alphaPhi>,dqmom): the deferred correction of the
+    // implicit upwind convection (zero on non-coupled patches, where both
+    // take the patch value)
+    tmp<fv::convectionScheme<scalar>> scheme
+    (
+        fv::convectionScheme<scalar>::New
+        (
+            mesh_,
+            alphaPhi,
+            mesh_.divScheme("div(" + alphaPhiName_ + ",dqmom)")
+        )
+    );
+    const surfaceScalarField correctionFlux
+    (
+        alphaPhi
+       *(
+            scheme().interpolate(alphaPhi, psi)
+          - upwind<scalar>(mesh_, alphaPhi).interpolate(psi)
+        )
+    );
+    return fvc::surfaceIntegrate(correctionFlux)().primitiveField()*mesh_.V();
 }
 
 
@@ -1207,6 +1243,10 @@ void Foam::functionObjects::dqmomSegregation::advance
             {
                 b[celli] += timeCoeff[celli]*psiStar[celli] + src[celli]*V[celli];
             }
+            if (deferredCorrection_)
+            {
+                b -= convectionCorrection(fields[i], alphaPhi);
+            }
         }
         fusedGaussSeidel::solve(tshared(), systems);
     }
@@ -1216,6 +1256,11 @@ void Foam::functionObjects::dqmomSegregation::advance
         {
             volScalarField& psi = fields[i];
             const scalarField psiStar(psi.primitiveField());
+            tmp<scalarField> tcorrection;
+            if (deferredCorrection_)
+            {
+                tcorrection = convectionCorrection(psi, alphaPhi);
+            }
             tmp<fvScalarMatrix> teqn
             (
                 shared && samePatchTypes(psi)
@@ -1226,6 +1271,10 @@ void Foam::functionObjects::dqmomSegregation::advance
                 )
             );
             addExplicitPart(teqn.ref(), psiStar, *fieldSources[i], alpha0c);
+            if (tcorrection.valid())
+            {
+                teqn.ref().source() -= tcorrection();
+            }
 
             addProfiling(solve, "dqmomSegregation::transport::solve");
             teqn.ref().solve();

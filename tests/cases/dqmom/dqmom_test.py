@@ -27,6 +27,9 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              (the Eq. 18 sources; without them the error is 2-6 %).
   channel    an open channel (template channel/): fixedValue inlet, inletOutlet
              outlet and top; patch types, bounds, inflow state, segregation.
+  deferred   bulk schemes vanLeer and limitedLinear (implicit upwind +
+             deferred correction) on the channel: bounded, sum 1, nodes
+             in range, outlet dMean within 2 % of upwind and not equal.
   fused      fusedGaussSeidel (the column's solver) against PBiCGStab per
              field: fields and layers to 1e-9.
   interval   transportInterval 10 (one population-balance step per 10 flow
@@ -451,6 +454,49 @@ def test_parallel(args):
     print("  parallel: fields agree to %.3g, %d layer rows" % (worst, len(rows_s)))
 
 
+def test_deferred(args):
+    # The bulk convection is implicit upwind plus the scheme's explicit
+    # (deferred) correction, so schemes whose implicit central weights fail
+    # in nearly empty cells (vanLeer, linear) run. Open channel (inlet,
+    # outlet, free surface; gradients along the flow), 0.1 s: each scheme
+    # runs, keeps the weights in [0, 1] in the bed (TVD: within 1e-9),
+    # their sum 1 and the nodes in the PSD range, and changes the outlet's
+    # mean diameter against upwind (the correction is applied) by less than
+    # 2 % (the segregation itself changes it by about 10 %).
+    results = {}
+    for name, scheme in (("upwind", "Gauss upwind"), ("vanLeer", "Gauss vanLeer"),
+                         ("limitedLinear", "Gauss limitedLinear 1")):
+        case = prepare(args, "deferred_" + name, 0.1, template="channel")
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.05")
+        set_entry(os.path.join(case, "system", "fvSchemes"), "div(alphaPhi0.solid,dqmom)",
+                  scheme)
+        interfoam(case)
+        check_log(case, 500)
+        if name != "upwind":
+            check("upwind + deferred correction" in log_text(case),
+                  "%s: the start-up line does not show the deferred correction" % name)
+        alpha = read_field(case, "0.1", "alpha.solid")
+        bed = alpha > 1e-3
+        w = np.array([read_field(case, "0.1", "weight%d" % a) for a in (1, 2)])
+        check(w[:, bed].min() >= -1e-9 and w[:, bed].max() <= 1 + 1e-9,
+              "%s: weights outside [0, 1] in the bed: [%g, %g]"
+              % (name, w[:, bed].min(), w[:, bed].max()))
+        check(np.abs(w.sum(axis=0) - 1).max() <= 1e-10, "%s: weights do not sum to 1" % name)
+        for a in (1, 2):
+            xi = read_field(case, "0.1", "node%d" % a)
+            check(xi.min() >= PSD_RANGE_M[0] * (1 - 1e-9) and xi.max() <= PSD_RANGE_M[1] * (1 + 1e-9),
+                  "%s: node%d outside the PSD range" % (name, a))
+        dmean = read_field(case, "0.1", "dMean").reshape(40, 20)
+        results[name] = dmean[:30, -1]
+    for name in ("vanLeer", "limitedLinear"):
+        d = np.abs(results[name] - results["upwind"]) / results["upwind"]
+        print("  %s: outlet mean diameter against upwind: max difference %.3g %%"
+              % (name, 100 * d.max()))
+        check(0 < d.max() < 0.02, "%s: outlet dMean differs from upwind's by %.3g"
+              " (expected > 0: the correction applied, and < 2 %%)" % (name, d.max()))
+    print("PASS deferred")
+
+
 def test_fused(args):
     # fusedGaussSeidel (smoothSolver/GaussSeidel on the shared matrix: all
     # weights and weighted nodes swept together) against OpenFOAM's own
@@ -779,19 +825,20 @@ def test_bad(args):
 
 def test_unshared(args):
     # The transport matrix is assembled once per step and shared by every
-    # weight and weighted node when the bulk scheme is upwind or linear on
-    # an orthogonal mesh; any other scheme assembles each field's own
-    # matrix. A second method for the same answer: in the 1-cell-wide
-    # periodic column the fields are uniform in x, so linearUpwind gives the
-    # upwind fluxes exactly and the two paths must agree to the solver
-    # tolerance (1e-13 per step; 1e-10 leaves room for 1000 steps).
+    # weight and weighted node on an orthogonal mesh; shareOperator false
+    # assembles each field's own matrix (and solves field by field with
+    # OpenFOAM's smoothSolver). A second method for the same answer: the
+    # two paths must agree to the solver tolerance (1e-13 per step; 1e-10
+    # leaves room for 1000 steps).
     results = {}
-    for name, scheme in (("shared", "Gauss upwind"),
-                         ("unshared", "Gauss linearUpwind grad(dqmom)")):
+    for name, share in (("shared", "true"), ("unshared", "false")):
         case = prepare(args, name, 1.0)
-        set_entry(os.path.join(case, "system", "fvSchemes"),
-                  "div(alphaPhi0.solid,dqmom)", scheme)
+        add_function_entry(case, "shareOperator %s;" % share)
         interfoam(case)
+        fused = "fusedGaussSeidel:  Solving for sigma2" in log_text(case)
+        check(fused == (share == "true"),
+              "%s: fusedGaussSeidel %s, expected %s" % (name, "used" if fused else "not used",
+                                                      "used" if share == "true" else "not"))
         check_log(case, 1000)
         results[name] = read_layers(layers_file(case))
     worst = 0.0
@@ -808,7 +855,7 @@ TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "restart": test_restart, "parallel": test_parallel, "bad": test_bad,
          "sources": test_sources, "nonFinite": test_non_finite,
          "channel": test_channel, "unshared": test_unshared, "interval": test_interval,
-         "fused": test_fused}
+         "fused": test_fused, "deferred": test_deferred}
 
 
 def find_reduced1d(top):
