@@ -162,7 +162,8 @@ Usage
     solvers "(weight|sigma).*". The bulk convection is implicit upwind
     plus, for any other scheme (linear, linearUpwind, vanLeer, ...), the
     explicit deferred correction alphaPhi (psi_f - psi_f,upwind) of the
-    start-of-step field: the matrix stays an M-matrix (positive diagonal in
+    start-of-step field, on the faces between granular cells (upwind at the
+    free surface): the matrix stays an M-matrix (positive diagonal in
     nearly empty cells, where implicit central weights fail). A limiter
     that depends on the field (TVD, NVD, limited gradients) makes the
     corrections of the weights sum to round-off only up to the limiting;
@@ -506,10 +507,12 @@ private:
         //- Deferred correction of the implicit upwind bulk convection of
         //  psi to the scheme div(<alphaPhi>,dqmom): sum over each cell's
         //  faces of alphaPhi (psi_f - psi_f,upwind) [psi m^3/s]
+        //  on the faces between granular cells (alphaFace >= alphaMin)
         tmp<scalarField> convectionCorrection
         (
             const volScalarField& psi,
-            const surfaceScalarField& alphaPhi
+            const surfaceScalarField& alphaPhi,
+            const surfaceScalarField& alphaFace
         ) const;
 
         //- Add the explicit time part of psi* and the source to op psi

@@ -960,13 +960,17 @@ Foam::tmp<Foam::scalarField>
 Foam::functionObjects::dqmomSegregation::convectionCorrection
 (
     const volScalarField& psi,
-    const surfaceScalarField& alphaPhi
+    const surfaceScalarField& alphaPhi,
+    const surfaceScalarField& alphaFace
 ) const
 {
     // sum_f alphaPhi_f (psi_f - psi_f,upwind) over each cell's faces, with
     // psi_f from div(<alphaPhi>,dqmom): the deferred correction of the
     // implicit upwind convection (zero on non-coupled patches, where both
-    // take the patch value)
+    // take the patch value). Upwind at the free surface: only faces
+    // between granular cells (alpha_f = min(alpha_P, alpha_N) >= alphaMin)
+    // are corrected, else the correction of a nearly empty cell, relative
+    // to its tiny content, leaves its weights far outside [0, 1]
     tmp<fv::convectionScheme<scalar>> scheme
     (
         fv::convectionScheme<scalar>::New
@@ -976,7 +980,7 @@ Foam::functionObjects::dqmomSegregation::convectionCorrection
             mesh_.divScheme("div(" + alphaPhiName_ + ",dqmom)")
         )
     );
-    const surfaceScalarField correctionFlux
+    surfaceScalarField correctionFlux
     (
         alphaPhi
        *(
@@ -984,6 +988,23 @@ Foam::functionObjects::dqmomSegregation::convectionCorrection
           - upwind<scalar>(mesh_, alphaPhi).interpolate(psi)
         )
     );
+    const scalar alphaMin = alphaMin_;
+    auto granularOnly = [alphaMin](scalarField& flux, const scalarField& af)
+    {
+        forAll(flux, facei)
+        {
+            if (af[facei] < alphaMin) flux[facei] = 0;
+        }
+    };
+    granularOnly(correctionFlux.primitiveFieldRef(), alphaFace.primitiveField());
+    forAll(correctionFlux.boundaryField(), patchi)
+    {
+        granularOnly
+        (
+            correctionFlux.boundaryFieldRef()[patchi],
+            alphaFace.boundaryField()[patchi]
+        );
+    }
     return fvc::surfaceIntegrate(correctionFlux)().primitiveField()*mesh_.V();
 }
 
@@ -1053,7 +1074,7 @@ void Foam::functionObjects::dqmomSegregation::advance
     // Face phase fraction and node gradients of the start-of-step state,
     // shared by the sources and the first segregation sub-cycle
     tmp<surfaceScalarField> talphaFace0;
-    if (segregating || sources)
+    if (segregating || sources || deferredCorrection_)
     {
         talphaFace0 = facePhaseFraction(alphaOld);
     }
@@ -1245,7 +1266,7 @@ void Foam::functionObjects::dqmomSegregation::advance
             }
             if (deferredCorrection_)
             {
-                b -= convectionCorrection(fields[i], alphaPhi);
+                b -= convectionCorrection(fields[i], alphaPhi, talphaFace0());
             }
         }
         fusedGaussSeidel::solve(tshared(), systems);
@@ -1259,7 +1280,7 @@ void Foam::functionObjects::dqmomSegregation::advance
             tmp<scalarField> tcorrection;
             if (deferredCorrection_)
             {
-                tcorrection = convectionCorrection(psi, alphaPhi);
+                tcorrection = convectionCorrection(psi, alphaPhi, talphaFace0());
             }
             tmp<fvScalarMatrix> teqn
             (
