@@ -3,11 +3,13 @@
 
 Restarts copies of a finished or running cases/chute run from one of its
 written times and runs a fixed number of fixed time steps with
-  ranks 1 and 2 (the parallel speed-up), and, on 2 ranks, the solver
-  variants below (nCorrectors, U solver, the segregation function object
-  when the library has it),
+  ranks 1 and 2 (the parallel speed-up), each without and with the
+  segregation function object (when the library has it), and, on 2 ranks,
+  the solver variants below (nCorrectors, U solver),
 then prints a Markdown table: wall time per step, core-microseconds per
-cell and step, speed-up against 1 rank. Numbers depend on what else the
+cell and step, speed-up against 1 rank, and the function object's share of
+the step from OpenFOAM's profiling of the same run (its execute() against
+interFoam's own time-step loop). Numbers depend on what else the
 machine runs: the table says how loaded it was (load average).
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
@@ -25,11 +27,35 @@ import time
 VARIANTS = [
     # name, ranks, fvSolution edits, segregation
     ("1 rank", 1, {}, False),
+    ("1 rank, with dqmomSegregation", 1, {}, True),
     ("2 ranks", 2, {}, False),
+    ("2 ranks, with dqmomSegregation", 2, {}, True),
     ("2 ranks, nCorrectors 2", 2, {"nCorrectors": "2"}, False),
     ("2 ranks, U: PBiCGStab/DILU", 2, {"Usolver": True}, False),
-    ("2 ranks, with dqmomSegregation", 2, {}, True),
 ]
+
+
+def profiled_share(case, end_time):
+    """The function object's execute() per call in % of interFoam's own
+    time-step loop (OpenFOAM profiling of the same run, rank 0), or None."""
+    for root in (case, os.path.join(case, "processor0")):
+        names = [d for d in os.listdir(root) if re.match(r"^[0-9.eE+-]+$", d)] \
+            if os.path.isdir(root) else []
+        if not names:
+            continue
+        last = max(names, key=float)
+        path = os.path.join(root, last, "uniform", "profiling")
+        if abs(float(last) - end_time) > 1e-9 or not os.path.isfile(path):
+            continue
+        entries = {}
+        for m in re.finditer(r'description\s+"([^"]*)";\s*calls\s+(\d+);'
+                             r'\s*totalTime\s+([0-9.eE+-]+);', open(path).read()):
+            entries[m.group(1)] = float(m.group(3)) / int(m.group(2))
+        step = [t for name, t in entries.items() if name.startswith("time.run()")]
+        fo = entries.get("functionObject::segregation::execute")
+        if step and fo is not None:
+            return 100 * fo / step[0]
+    return None
 
 
 def set_entry(path, key, value):
@@ -59,12 +85,17 @@ def prepare(src, time_name, work, name, ranks, edits, segregation, steps, dt):
     t0 = float(time_name)
     variant = os.path.join(case, "constant", "runVariant")
     with open(variant, "a") as f:
-        f.write("endTime %.10g;\nwriteInterval 1000;\nnProcs %d;\nsegregation %s;\n"
-                % (t0 + steps * dt, ranks, "true" if segregation else "false"))
+        # written once, at the end: the profiling of the function object's
+        # share within the same run
+        f.write("endTime %.10g;\nwriteInterval %.10g;\nnProcs %d;\nsegregation %s;\n"
+                % (t0 + steps * dt, steps * dt, ranks, "true" if segregation else "false"))
     control = os.path.join(case, "system", "controlDict")
     set_entry(control, "adjustTimeStep", "no")
     set_entry(control, "deltaT", repr(dt))
     set_entry(control, "startFrom", "latestTime")
+    with open(control, "a") as f:
+        f.write("\nprofiling\n{\n    active true;\n    cpuInfo false;\n"
+                "    memInfo false;\n    sysInfo false;\n}\n")
     solution = os.path.join(case, "system", "fvSolution")
     if "nCorrectors" in edits:
         set_entry(solution, "nCorrectors", edits["nCorrectors"])
@@ -119,7 +150,7 @@ def main():
     load0 = os.getloadavg()[0]
     for name, ranks, edits, segregation in VARIANTS:
         if segregation and not has_fo:
-            rows.append("| %s | - | - | - | - | not run: the library has no dqmomSegregation |"
+            rows.append("| %s | - | - | - | - | - | not run: the library has no dqmomSegregation |"
                         % name)
             continue
         case = prepare(src, args.time, args.work, name, ranks, edits, segregation,
@@ -128,12 +159,15 @@ def main():
         start = time.time()
         run(cmd, case, "log.interFoam")
         per_step, cpu_step = cost(case, ranks, args.steps)
+        share = profiled_share(case, float(args.time) + args.steps * args.dt) \
+            if segregation else None
         if base is None and ranks == 1:
             base = per_step
         core_us = 1e6 * per_step * ranks / cells if cells else float("nan")
         speedup = "%.2f" % (base / per_step) if base else "-"
-        rows.append("| %s | %.1f | %.1f | %.1f | %s | %.0f s in all |"
+        rows.append("| %s | %.1f | %.1f | %.1f | %s | %s | %.0f s in all |"
                     % (name, 1e3 * per_step, 1e3 * cpu_step, core_us, speedup,
+                       "%.1f %%" % share if share is not None else "-",
                        time.time() - start))
         print(rows[-1], flush=True)
     table = ["Restart of %s at t = %s s, %d fixed steps of %g s, %s cells; load average "
@@ -141,8 +175,8 @@ def main():
              % (src, args.time, args.steps, args.dt, cells, load0, os.getloadavg()[0],
                 os.cpu_count()), "",
              "| variant | wall ms/step | CPU ms/step (rank 0) | core-us per cell-step (wall) "
-             "| speed-up vs 1 rank | |",
-             "|---|---|---|---|---|---|"] + rows
+             "| speed-up vs 1 rank | function object / interFoam step (profiling, same run) | |",
+             "|---|---|---|---|---|---|---|"] + rows
     print("\n".join(table))
     if args.out:
         with open(args.out, "w") as f:

@@ -478,12 +478,22 @@ void Foam::fusedGaussSeidel::solve
         for (label k = 0; k < nActive; ++k)
         {
             fusedSystem& s = sys[active[k]];
+            const scalar previous = s.performance.finalResidual();
             s.performance.finalResidual() = sums[active[k]]/s.normFactor;
             s.performance.nIterations() += nSweeps;
             const label nIter = s.performance.nIterations();
+
+            // Stagnation (a sweep that takes less than 10 % off the
+            // residual) is the round-off floor: a (nearly) uniform field
+            // has a normalisation factor of round-off size and would
+            // otherwise be swept to maxIter every step
+            const bool stagnated =
+                s.performance.finalResidual() > 0.9*previous;
+
             s.active =
                 (
                     nIter < s.maxIter
+                 && !stagnated
                  && !s.performance.checkConvergence(s.tolerance, s.relTol)
                 )
              || nIter < s.minIter;

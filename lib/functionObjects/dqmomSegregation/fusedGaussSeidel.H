@@ -41,7 +41,10 @@ Description
     iteration, and the convergence test on tolerance, relTol, minIter and
     maxIter read from each field's own fvSolution entry. A system stops
     being swept when it has converged, so each field gets the sweeps that
-    smoothSolver would give it.
+    smoothSolver would give it. One difference: a system also stops when an
+    iteration takes less than 10 % off its residual (the round-off floor;
+    a nearly uniform field, whose normalisation factor is of round-off
+    size, would otherwise be swept to maxIter at every step).
 
     Each system is given as an fvScalarMatrix that holds its source and its
     patch coefficients (internalCoeffs, boundaryCoeffs); the cell and face
