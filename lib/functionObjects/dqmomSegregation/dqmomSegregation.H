@@ -209,6 +209,7 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "fvMatricesFwd.H"
+#include "convectionScheme.H"
 #include "Enum.H"
 #include "layerStatistics.H"
 
@@ -504,24 +505,28 @@ private:
             const bool withCoefficients
         ) const;
 
-        //- Deferred correction of the implicit upwind bulk convection of
-        //  psi to the scheme div(<alphaPhi>,dqmom): sum over each cell's
-        //  faces of alphaPhi (psi_f - psi_f,upwind) [psi m^3/s]
-        //  on the faces between granular cells (alphaFace >= alphaMin)
-        tmp<scalarField> convectionCorrection
+        //- alphaPhi on the faces between granular cells (alphaFace >=
+        //  alphaMin), zero elsewhere: the faces of the deferred correction
+        tmp<surfaceScalarField> granularFlux
         (
-            const volScalarField& psi,
             const surfaceScalarField& alphaPhi,
             const surfaceScalarField& alphaFace
         ) const;
 
-        //- Add the explicit time part of psi* and the source to op psi
-        void addExplicitPart
+        //- Right-hand side of the transport of psi without its patch
+        //  terms: the explicit time part timeCoeff psi* (timeCoeff =
+        //  (alpha0 + regularisation) V/dt), source V, and minus the
+        //  deferred correction of the implicit upwind convection to
+        //  correctionScheme (when not null): the granularFlux-weighted sum
+        //  over each cell's faces of psi_f - psi_f,upwind
+        tmp<scalarField> explicitSource
         (
-            fvScalarMatrix& eqn,
-            const scalarField& psiStar,
+            const volScalarField& psi,
             const scalarField& source,
-            const scalarField& alpha0
+            const scalarField& timeCoeff,
+            const fv::convectionScheme<scalar>* correctionScheme,
+            const surfaceScalarField& alphaPhi,
+            const surfaceScalarField* granularFlux
         ) const;
 
         //- One population-balance step of length deltaT from the phase

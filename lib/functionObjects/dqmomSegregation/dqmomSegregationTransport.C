@@ -785,7 +785,7 @@ Foam::functionObjects::dqmomSegregation::transportOperator
     // M-matrix for alpha0 >= 0 (hence the clipped phase fractions). The
     // implicit convection is upwind whatever the scheme: the scheme's
     // difference to upwind is an explicit (deferred) correction
-    // (convectionCorrection), so that the rows of nearly empty cells keep
+    // (explicitSource), so that the rows of nearly empty cells keep
     // a positive diagonal
     const fv::gaussConvectionScheme<scalar> upwindConvection
     (
@@ -956,38 +956,18 @@ Foam::functionObjects::dqmomSegregation::sharedOperator
 }
 
 
-Foam::tmp<Foam::scalarField>
-Foam::functionObjects::dqmomSegregation::convectionCorrection
+Foam::tmp<Foam::surfaceScalarField>
+Foam::functionObjects::dqmomSegregation::granularFlux
 (
-    const volScalarField& psi,
     const surfaceScalarField& alphaPhi,
     const surfaceScalarField& alphaFace
 ) const
 {
-    // sum_f alphaPhi_f (psi_f - psi_f,upwind) over each cell's faces, with
-    // psi_f from div(<alphaPhi>,dqmom): the deferred correction of the
-    // implicit upwind convection (zero on non-coupled patches, where both
-    // take the patch value). Upwind at the free surface: only faces
-    // between granular cells (alpha_f = min(alpha_P, alpha_N) >= alphaMin)
-    // are corrected, else the correction of a nearly empty cell, relative
-    // to its tiny content, leaves its weights far outside [0, 1]
-    tmp<fv::convectionScheme<scalar>> scheme
-    (
-        fv::convectionScheme<scalar>::New
-        (
-            mesh_,
-            alphaPhi,
-            mesh_.divScheme("div(" + alphaPhiName_ + ",dqmom)")
-        )
-    );
-    surfaceScalarField correctionFlux
-    (
-        alphaPhi
-       *(
-            scheme().interpolate(alphaPhi, psi)
-          - upwind<scalar>(mesh_, alphaPhi).interpolate(psi)
-        )
-    );
+    // Upwind at the free surface: only faces between granular cells
+    // (alpha_f = min(alpha_P, alpha_N) >= alphaMin) carry the deferred
+    // correction, else the correction of a nearly empty cell, relative to
+    // its tiny content, leaves its weights far outside [0, 1]
+    tmp<surfaceScalarField> tflux(new surfaceScalarField("dqmomGranularFlux", alphaPhi));
     const scalar alphaMin = alphaMin_;
     auto granularOnly = [alphaMin](scalarField& flux, const scalarField& af)
     {
@@ -996,33 +976,51 @@ Foam::functionObjects::dqmomSegregation::convectionCorrection
             if (af[facei] < alphaMin) flux[facei] = 0;
         }
     };
-    granularOnly(correctionFlux.primitiveFieldRef(), alphaFace.primitiveField());
-    forAll(correctionFlux.boundaryField(), patchi)
+    surfaceScalarField& flux = tflux.ref();
+    granularOnly(flux.primitiveFieldRef(), alphaFace.primitiveField());
+    forAll(flux.boundaryField(), patchi)
     {
         granularOnly
         (
-            correctionFlux.boundaryFieldRef()[patchi],
+            flux.boundaryFieldRef()[patchi],
             alphaFace.boundaryField()[patchi]
         );
     }
-    return fvc::surfaceIntegrate(correctionFlux)().primitiveField()*mesh_.V();
+    return tflux;
 }
 
 
-void Foam::functionObjects::dqmomSegregation::addExplicitPart
+Foam::tmp<Foam::scalarField>
+Foam::functionObjects::dqmomSegregation::explicitSource
 (
-    fvScalarMatrix& eqn,
-    const scalarField& psiStar,
+    const volScalarField& psi,
     const scalarField& source,
-    const scalarField& alpha0
+    const scalarField& timeCoeff,
+    const fv::convectionScheme<scalar>* correctionScheme,
+    const surfaceScalarField& alphaPhi,
+    const surfaceScalarField* granularFlux
 ) const
 {
+    // (alpha0 + regularisation) V/dt psi* + source V
     const scalarField& V = mesh_.V();
-    const scalar rDeltaT = 1.0/stepDeltaT_;
+    tmp<scalarField> tb(timeCoeff*psi.primitiveField() + source*V);
 
-    eqn.source() +=
-        rDeltaT*(alpha0 + alphaRegularisation_)*psiStar*V
-      + source*V;
+    // minus the deferred correction: sum_f granular alphaPhi_f (psi_f -
+    // psi_f,upwind) over each cell's faces, psi_f from div(<alphaPhi>,dqmom)
+    // (zero on non-coupled patches, where both take the patch value)
+    if (correctionScheme)
+    {
+        const surfaceScalarField correctionFlux
+        (
+            *granularFlux
+           *(
+                correctionScheme->interpolate(alphaPhi, psi)
+              - upwind<scalar>(mesh_, alphaPhi).interpolate(psi)
+            )
+        );
+        tb.ref() -= fvc::surfaceIntegrate(correctionFlux)().primitiveField()*V;
+    }
+    return tb;
 }
 
 
@@ -1237,15 +1235,37 @@ void Foam::functionObjects::dqmomSegregation::advance
             );
     }
 
+    // The explicit parts: time coefficient, and the deferred-correction
+    // scheme and face fluxes, once per step for all fields
+    const scalarField timeCoeff
+    (
+        (alpha0c + alphaRegularisation_)*mesh_.V()/stepDeltaT_
+    );
+    tmp<fv::convectionScheme<scalar>> tcorrectionScheme;
+    tmp<surfaceScalarField> tgranularFlux;
+    if (deferredCorrection_)
+    {
+        tcorrectionScheme = fv::convectionScheme<scalar>::New
+        (
+            mesh_,
+            alphaPhi,
+            mesh_.divScheme("div(" + alphaPhiName_ + ",dqmom)")
+        );
+        tgranularFlux = granularFlux(alphaPhi, talphaFace0());
+    }
+    auto explicitPart = [&](const label i)
+    {
+        return explicitSource
+        (
+            fields[i], *fieldSources[i], timeCoeff,
+            tcorrectionScheme.valid() ? &tcorrectionScheme() : nullptr,
+            alphaPhi,
+            tgranularFlux.valid() ? &tgranularFlux() : nullptr
+        );
+    };
+
     if (fused)
     {
-        // Explicit time part (alpha0 + regularisation) V/dt psi* + source V
-        const scalarField& V = mesh_.V();
-        const scalarField timeCoeff
-        (
-            (alpha0c + alphaRegularisation_)*V/stepDeltaT_
-        );
-
         PtrList<fvScalarMatrix> systems(fields.size());
         forAll(fields, i)
         {
@@ -1257,17 +1277,7 @@ void Foam::functionObjects::dqmomSegregation::advance
                     fields[i], tshared(), alphaPhi, DalphaFacePtr, false
                 ).ptr()
             );
-            scalarField& b = systems[i].source();
-            const scalarField& psiStar = fields[i].primitiveField();
-            const scalarField& src = *fieldSources[i];
-            forAll(b, celli)
-            {
-                b[celli] += timeCoeff[celli]*psiStar[celli] + src[celli]*V[celli];
-            }
-            if (deferredCorrection_)
-            {
-                b -= convectionCorrection(fields[i], alphaPhi, talphaFace0());
-            }
+            systems[i].source() += explicitPart(i);
         }
         fusedGaussSeidel::solve(tshared(), systems);
     }
@@ -1276,12 +1286,7 @@ void Foam::functionObjects::dqmomSegregation::advance
         forAll(fields, i)
         {
             volScalarField& psi = fields[i];
-            const scalarField psiStar(psi.primitiveField());
-            tmp<scalarField> tcorrection;
-            if (deferredCorrection_)
-            {
-                tcorrection = convectionCorrection(psi, alphaPhi, talphaFace0());
-            }
+            const tmp<scalarField> texplicit(explicitPart(i));
             tmp<fvScalarMatrix> teqn
             (
                 shared && samePatchTypes(psi)
@@ -1291,11 +1296,7 @@ void Foam::functionObjects::dqmomSegregation::advance
                     psi, alpha1c, continuityError, alphaPhi, DalphaFacePtr
                 )
             );
-            addExplicitPart(teqn.ref(), psiStar, *fieldSources[i], alpha0c);
-            if (tcorrection.valid())
-            {
-                teqn.ref().source() -= tcorrection();
-            }
+            teqn.ref().source() += texplicit();
 
             addProfiling(solve, "dqmomSegregation::transport::solve");
             teqn.ref().solve();

@@ -12,7 +12,10 @@ the ExecutionTime lines (CPU time), after the first WARMUP steps; "added to
 'none'" compares it with the run without the function object. On a shared
 machine that difference is noisy: the last column is the wall time of the
 function object's execute() per step in % of interFoam's own time-step
-loop, both from OpenFOAM's profiling of the same run.
+loop, both from OpenFOAM's profiling of the same run; "loop ms" is that
+loop (interFoam without the function objects' execute()). The row
+"fieldMinMax only" runs a trivial OpenFOAM function object instead: what
+any function object adds to the loop apart from its own work.
 
 Usage (with the OpenFOAM environment of scripts/foam-env.sh):
   benchmark_dqmom.py --top REPO --work DIR [--lib LIB] [--nx 500] [--steps 200]
@@ -48,6 +51,18 @@ segregation
     }
     writeControl    adjustableRunTime;
     writeInterval   1;
+}
+"""
+
+
+MINMAX = """
+minMax
+{
+    type            fieldMinMax;
+    libs            (fieldFunctionObjects);
+    fields          (alpha.solid);
+    writeControl    timeStep;
+    writeInterval   100000;
 }
 """
 
@@ -116,11 +131,12 @@ def time_per_step(case, warmup):
     return (times[-1] - times[warmup]) / (len(times) - 1 - warmup), len(times)
 
 
-def profiled_share(case):
-    """Wall time of the function object's execute() per call against that
-    of interFoam's time-step loop body, from the OpenFOAM profiling of the
-    last time: both measured in the same run, so less sensitive to the
-    load of a shared machine than the difference of two runs."""
+def profiled(case, fo_name):
+    """interFoam's own time-step loop body [ms per step] and the wall time
+    of the function object fo_name's execute() per call in % of it, from
+    the OpenFOAM profiling of the last time: both measured in the same run,
+    so less sensitive to the load of a shared machine than the difference
+    of two runs (share None without the function object)."""
     last = max((d for d in os.listdir(case) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
     text = open(os.path.join(case, last, "uniform", "profiling")).read()
     entries = {}
@@ -128,10 +144,10 @@ def profiled_share(case):
                          text):
         entries[m.group(1)] = float(m.group(3)) / int(m.group(2))
     step = [t for name, t in entries.items() if name.startswith("time.run()")]
-    fo = entries.get("functionObject::segregation::execute")
-    if not step or fo is None:
-        return None
-    return 100 * fo / step[0]
+    if not step:
+        raise SystemExit("error: %s: no time.run() entry in the profiling" % case)
+    fo = entries.get("functionObject::%s::execute" % fo_name)
+    return 1e3 * step[0], (100 * fo / step[0] if fo is not None else None)
 
 
 def main():
@@ -154,39 +170,48 @@ def main():
     os.makedirs(args.work, exist_ok=True)
 
     base = prepare(args)
-    variants = [("none", None, 0, 1)]
+    # A trivial OpenFOAM function object: what any function object costs
+    # interFoam's own loop, apart from its work
+    variants = [("none", None, 0, 1), ("fieldMinMax only", "fieldMinMax", 0, 1)]
     for interval in args.intervals:
         variants += [("dqmom 1 node", "dqmom", 1, interval), ("dqmom 2 nodes", "dqmom", 2, interval),
                      ("dqmom 3 nodes", "dqmom", 3, interval), ("classes (10)", "classes", 2, interval)]
     rows = []
     for label, method, nodes, interval in variants:
-        if method:
+        dqmom = method in ("dqmom", "classes")
+        if dqmom:
             label += ", N = %d" % interval
         case = os.path.join(args.work, re.sub(r"[^A-Za-z0-9]+", "_", label).strip("_"))
         if os.path.exists(case):
             shutil.rmtree(case)
         shutil.copytree(base, case)
-        if method:
+        if dqmom:
             with open(os.path.join(case, "system", "functions"), "a") as f:
                 f.write(FUNCTION % {"lib": args.lib, "method": method, "nodes": nodes,
                                     "interval": interval})
+        elif method == "fieldMinMax":
+            with open(os.path.join(case, "system", "functions"), "a") as f:
+                f.write(MINMAX)
         run(["interFoam"], case, "log.interFoam")
         log = open(os.path.join(case, "log.interFoam")).read()
-        if method and "dqmomSegregation segregation: segregation Co" not in log:
+        if dqmom and "dqmomSegregation segregation: segregation Co" not in log:
             raise SystemExit("error: %s: the function object did not run" % case)
-        rows.append((label,) + time_per_step(case, args.warmup)
-                    + (profiled_share(case) if method else 0.0,))
+        loop, share = profiled(case, "minMax" if method == "fieldMinMax" else "segregation")
+        if method and share is None:
+            raise SystemExit("error: %s: no profiling entry of the function object" % case)
+        rows.append((label,) + time_per_step(case, args.warmup) + (loop, share))
 
     cells = args.nx * 30
     ref = rows[0][1]
     print("interFoam, periodic mu(I) chute, %d cells, %d steps of 2e-4 s (first %d not timed)"
           % (cells, args.steps, args.warmup))
     print("N = transportInterval (flow time steps per population-balance step)")
-    print("%-24s %12s %14s %16s %22s" % ("variant", "s per step", "us/cell/step",
-                                          "added to 'none'", "FO/step (profiling)"))
-    for label, t, n, share in rows:
-        print("%-24s %12.4g %14.3g %15.1f%% %21.1f%%"
-              % (label, t, 1e6 * t / cells, 100 * (t - ref) / ref, share or 0.0))
+    print("%-24s %12s %14s %16s %18s %22s" % ("variant", "s per step", "us/cell/step",
+                                               "added to 'none'", "loop ms (prof.)",
+                                               "FO/step (profiling)"))
+    for label, t, n, loop, share in rows:
+        print("%-24s %12.4g %14.3g %15.1f%% %18.2f %21.1f%%"
+              % (label, t, 1e6 * t / cells, 100 * (t - ref) / ref, loop, share or 0.0))
     return 0
 
 
