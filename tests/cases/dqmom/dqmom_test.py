@@ -422,6 +422,10 @@ def test_restart(args, prefix="restart", entry=None):
     check(abs(float(tf) - 2) < 1e-9 and abs(float(tp) - 2) < 1e-9,
           "restart: last times %s and %s, expected 2" % (tf, tp))
     worst = compare_fields(full, tf, part, tp, names, 1e-10)
+    # The fields the uninterrupted run wrote at 1 s are those of 1 s (the
+    # part run's end): a write time that is not a population-balance step
+    # would leave them behind by the pending steps
+    worst = max(worst, compare_fields(full, "1", part, "1", names, 1e-10))
     rows_full = read_layers(layers_file(full))
     rows_part = read_layers(layers_file(part, "1"))
     count = 0
