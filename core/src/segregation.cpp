@@ -1,5 +1,4 @@
 // Marks et al. (2012) size-conditioned segregation velocity (paper Eqs. 6-10)
-// and the diffusivity closures of the remixing flux.
 #include "seg/segregation.hpp"
 
 #include <cmath>
@@ -11,11 +10,6 @@
 
 namespace seg
 {
-
-namespace
-{
-
-} // namespace
 
 void validate(const SegregationParameters& p)
 {
@@ -46,26 +40,6 @@ double segregationVelocityStreamwise(double gammaDot, double xi, double M1,
                                      const SegregationParameters& p)
 {
     return gammaDot * (p.g * std::sin(p.theta) / p.c) * sizeRatioExcess(xi, M1);
-}
-
-Diffusivity Diffusivity::constant(double D0)
-{
-    if (!(D0 >= 0.0) || !std::isfinite(D0))
-    {
-        throw InputError("diffusivity: D0 = " + numberText(D0)
-                         + " m^2/s (expected a finite D0 >= 0)");
-    }
-    return Diffusivity(false, D0);
-}
-
-Diffusivity Diffusivity::shearScaled(double a)
-{
-    if (!(a >= 0.0) || !std::isfinite(a))
-    {
-        throw InputError("diffusivity: shear-scaled coefficient a = " + numberText(a)
-                         + " (expected a finite a >= 0)");
-    }
-    return Diffusivity(true, a);
 }
 
 } // namespace seg

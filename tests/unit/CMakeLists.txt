@@ -7,6 +7,7 @@ add_executable(segUnitTests
     test_dqmom_sources.cpp
     test_muI.cpp
     test_segregation.cpp
+    test_closures.cpp
     test_bagnold.cpp
     test_bad_input.cpp
 )

@@ -1,5 +1,6 @@
 // Size-conditioned segregation velocity (Marks et al. 2012, paper Eqs. 6-10)
-// and the diffusivity closures of the remixing flux.
+// (the diffusivity closures are in diffusivity.hpp, the other segregation-
+// velocity closures in segregationVelocity.hpp).
 //
 // In the chute frame (x downslope, z normal to the base, pointing up):
 //   v_s,x = gammaDot (g sin(theta) / c) (f_c - 1)        (Eq. 7)
@@ -11,6 +12,8 @@
 // flux vanishes only where the weights sum to one.
 #ifndef SEG_SEGREGATION_HPP
 #define SEG_SEGREGATION_HPP
+
+#include "seg/diffusivity.hpp"
 
 namespace seg
 {
@@ -33,28 +36,6 @@ double segregationVelocityNormal(double gammaDot, double xi, double M1,
                                  const SegregationParameters& p);
 double segregationVelocityStreamwise(double gammaDot, double xi, double M1,
                                      const SegregationParameters& p);
-
-// Diffusivity of the remixing flux [m^2/s]:
-//   constant:     D = D0                        (the paper's)
-//   shearScaled:  D = a gammaDot d^2            (Utter & Behringer 2004)
-class Diffusivity
-{
-public:
-    static Diffusivity constant(double D0);          // D0 >= 0
-    static Diffusivity shearScaled(double a);        // a >= 0 [-]
-    double operator()(double gammaDot, double d) const
-    {
-        return shear_ ? a_ * gammaDot * d * d : a_;
-    }
-    bool isShearScaled() const { return shear_; }
-    bool isZero() const { return a_ == 0.0; }
-    double coefficient() const { return a_; }
-
-private:
-    Diffusivity(bool shear, double a) : shear_(shear), a_(a) {}
-    bool shear_;
-    double a_;
-};
 
 } // namespace seg
 
