@@ -30,7 +30,7 @@ foreach(variant mu2BelowMuS missingD negativeRhoP unknownLaw gNotNormal)
 endforeach()
 
 # Further case suites, each in its own folder
-foreach(suite chute dqmom)
+foreach(suite chute dqmom inclinedPlane)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
         add_subdirectory(${suite})
     endif()

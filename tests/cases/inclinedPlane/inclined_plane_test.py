@@ -1,0 +1,463 @@
+#!/usr/bin/python3
+"""Case test of cases/inclinedPlane, the template open chute (20 cm x 2 cm,
+glass beads at 25 deg, 5-class PSD, 2-node DQMOM, 0.5 s).
+
+Copies the case to WORK/case, adds volume bookkeeping function objects after
+the template's own (system/bookkeeping: every time step, the volume of
+alpha.solid and of alpha w_a, alpha sigma_a in the domain and their fluxes
+through the open patches), runs the case's own ./Allrun and checks:
+
+  log      interFoam ended; no library failed to load ("Could not load");
+           muI was selected and uses the pressure field p and the dMean
+           field of the function object; dqmomSegregation was constructed
+           with normal (0 0 1) and theta = 25 deg, and executed once per
+           time step with weights in [0, 1], sum 1 to 1e-8 and no node
+           outside the PSD range.
+  volume   conservation: for the solid (alpha), for each DQMOM node's class
+           volume (alpha w_a) and for the first moment (alpha M1 = alpha
+           sum sigma_a),
+               V(t_n) - V(0) + sum_k dt_k F_k = 0,
+           F_k the net outflow through inlet, outlet and atmosphere at step
+           k, V(0) from the initial bed (bedHeight x length x span, well
+           mixed: the PSD's inflow weights and M1). Tolerance 1e-6 of the
+           volume: what is left of a conservative scheme is the alpha solver
+           tolerance (1e-8 per step) and the weights' (1e-13); a lost flux
+           shows at the size of the inflow (0.7 of V(0) in this run), a
+           loss of 1e-3 of it at 7e-4. The nodes stay uniform (well-mixed
+           start, inflow of the same PSD: model-notes.md), so the DQMOM
+           sources vanish and every node is a conserved class.
+  fines    fines sink: the bottom layer's M1 (layers.dat, the last output)
+           lies below the top layer's by Delta with
+               Delta_1d(t_end) / 3 <= Delta <= Delta_1d(steady),
+           Delta_1d from reduced1d (an independent 1D solver of the same
+           PBE in the steady Bagnold flow of the measured window depth,
+           same mu(I), PSD, c, D), averaged over the same layers of its
+           profile.csv. Upper: the CFD bed is sheared no harder than the
+           uniform flow, so it cannot pass the fully developed state. Lower:
+           the CFD bed starts at rest and reaches the Bagnold shear rate
+           only near the end (surface speed 0.07, 0.10, 0.12, 0.15, 0.17
+           m/s at 0.1 ... 0.5 s against 0.18 m/s): its accumulated strain
+           is about 0.6 of the uniform flow's; a third leaves room for the
+           non-linearity of segregation against diffusion. Without the
+           function object's segregation (c huge) Delta is 0.
+
+Usage (OpenFOAM environment of scripts/foam-env.sh):
+  inclined_plane_test.py --top REPO --work DIR [--reduced1d EXE]
+Exit status 0 when every check passes, 1 otherwise (one line per failure).
+"""
+
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+OPEN_PATCHES = ("inlet", "outlet", "atmosphere")
+NODES = 2
+VOLUME_TOLERANCE = 1e-7
+
+FAILURES = []
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    """A prerequisite: stop here when it fails."""
+    if not condition:
+        raise Failure(message)
+
+
+def expect(condition, message):
+    """An independent check: record the failure and go on."""
+    if not condition:
+        FAILURES.append(message)
+    return bool(condition)
+
+
+# ------------------------------------------------------------------ readers
+
+def read_parameters(case):
+    """The 'name value;' entries of constant/chuteParameters (numbers)."""
+    out = {}
+    for line in open(os.path.join(case, "constant", "chuteParameters")):
+        m = re.match(r"^\s*(\w+)\s+([-+0-9.eE]+)\s*;", line)
+        if m:
+            out[m.group(1)] = float(m.group(2))
+    return out
+
+
+def read_gravity(case):
+    text = open(os.path.join(case, "constant", "g")).read()
+    m = re.search(r"^value\s+\(([^)]*)\)\s*;", text, flags=re.M)
+    check(m, "constant/g: no 'value (gx gy gz);'")
+    return np.array([float(v) for v in m.group(1).split()])
+
+
+def read_psd(case):
+    data = np.loadtxt(os.path.join(case, "constant", "psd.csv"), delimiter=",", skiprows=1)
+    d, f = data[:, 0] * 1e-3, data[:, 1]
+    return d, f / f.sum()
+
+
+def two_node_quadrature(d, f):
+    """Weights and nodes of the 2-node Gauss quadrature of the PSD's
+    moments M0..M3 (the inflow state the function object sets up)."""
+    m = [np.sum(f * d ** k) for k in range(4)]
+    # nodes: roots of x^2 + a x + b orthogonal to 1, x over the moments
+    A = np.array([[m[1], m[0]], [m[2], m[1]]])
+    a, b = np.linalg.solve(A, [-m[2], -m[3]])
+    x = np.sort(np.roots([1.0, a, b]).real)
+    w = np.linalg.solve(np.vstack([np.ones(2), x]), [m[0], m[1]])
+    return w, x
+
+
+def read_series(case, name):
+    """postProcessing/<name>/0/*.dat of a field-value function object:
+    (t, 2D array of the value columns)."""
+    folder = os.path.join(case, "postProcessing", name, "0")
+    check(os.path.isdir(folder), "postProcessing/%s/0 missing" % name)
+    files = [f for f in os.listdir(folder) if f.endswith(".dat")]
+    check(len(files) == 1, "postProcessing/%s/0: expected one .dat file, found %s" % (name, files))
+    t, rows = [], []
+    for line in open(os.path.join(folder, files[0])):
+        if line.startswith("#") or not line.strip():
+            continue
+        fields = line.split()
+        t.append(float(fields[0]))
+        rows.append([float(v) for v in fields[1:]])
+    check(t, "postProcessing/%s: no rows" % name)
+    return np.array(t), np.array(rows)
+
+
+def read_csv_rows(path):
+    """A CSV with a header line: list of dicts (keys stripped)."""
+    lines = [l.strip() for l in open(path) if l.strip() and not l.startswith("#")]
+    header = [h.strip() for h in lines[0].split(",")]
+    return [dict(zip(header, [v.strip() for v in l.split(",")])) for l in lines[1:]]
+
+
+def read_layers(case):
+    rows = read_csv_rows(os.path.join(case, "postProcessing", "segregation", "0", "layers.dat"))
+    out = {}
+    for r in rows:
+        out.setdefault(r["layer"], []).append((float(r["t_s"]), float(r["M1_mm"])))
+    return {k: np.array(v) for k, v in out.items()}
+
+
+def read_depth(case):
+    rows = read_csv_rows(os.path.join(case, "postProcessing", "segregation", "0", "depth.dat"))
+    return np.array([[float(r["t_s"]), float(r["depth_mm"])] for r in rows])
+
+
+# ------------------------------------------------------------------ the run
+
+BOOKKEEPING = """
+// Written by inclined_plane_test.py: volume bookkeeping every time step
+solidVolume
+{
+    type            volFieldValue;
+    libs            (fieldFunctionObjects);
+    writeControl    timeStep;
+    writeInterval   1;
+    log             false;
+    writeFields     false;
+    regionType      all;
+    operation       volIntegrate;
+    fields          (alpha.solid);
+}
+classVolume
+{
+    $solidVolume;
+    operation       weightedVolIntegrate;
+    weightField     alpha.solid;
+    fields          (%(fields)s);
+}
+%(fluxes)s
+%(gradients)s
+classDiffusion_inlet
+{
+    $solidFlux_inlet;
+    operation       areaNormalIntegrate;
+    fields          (%(gradFields)s);
+}
+"""
+
+# The fixedValue inflow weights also let the classes diffuse through the
+# inlet, D alpha_f grad(w).S (the function object's laplacian with the
+# patch's snGrad); the stock 'grad' function object's patch values carry
+# that snGrad in their normal component (Gauss gradient)
+GRADIENT = """
+grad_%(field)s
+{
+    type            grad;
+    libs            (fieldFunctionObjects);
+    field           %(field)s;
+    executeControl  timeStep;
+    executeInterval 1;
+    writeControl    none;
+    log             false;
+}
+"""
+
+FLUX = """
+solidFlux_%(patch)s
+{
+    type            surfaceFieldValue;
+    libs            (fieldFunctionObjects);
+    writeControl    timeStep;
+    writeInterval   1;
+    log             false;
+    writeFields     false;
+    regionType      patch;
+    name            %(patch)s;
+    operation       sum;
+    fields          (alphaPhi0.solid);
+}
+classFlux_%(patch)s
+{
+    $solidFlux_%(patch)s;
+    operation       weightedSum;
+    weightField     alphaPhi0.solid;
+    fields          (%(fields)s);
+}
+"""
+
+
+def class_fields():
+    return ["weight%d" % (a + 1) for a in range(NODES)] + ["sigma%d" % (a + 1) for a in range(NODES)]
+
+
+def prepare_case(args):
+    case = os.path.join(args.work, "case")
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    shutil.copytree(os.path.join(args.top, "cases", "inclinedPlane"), case,
+                    ignore=shutil.ignore_patterns("0", "[1-9]*", "0.[0-9]*", "processor*",
+                                                  "log.*", "polyMesh", "postProcessing"))
+    fields = " ".join(class_fields())
+    with open(os.path.join(case, "system", "bookkeeping"), "w") as f:
+        f.write(BOOKKEEPING % {
+            "fields": fields,
+            "fluxes": "".join(FLUX % {"patch": p, "fields": fields} for p in OPEN_PATCHES),
+            "gradients": "".join(GRADIENT % {"field": f} for f in class_fields()),
+            "gradFields": " ".join("grad(%s)" % f for f in class_fields())})
+    # after the template's own function objects: the last '}' of 'functions'
+    path = os.path.join(case, "system", "controlDict")
+    text = open(path).read()
+    start = text.find("\nfunctions\n{")
+    check(start >= 0, "system/controlDict of the template has no 'functions' dictionary")
+    end = text.find("\n}", start + 1)
+    open(path, "w").write(text[:end] + "\n    #include \"bookkeeping\"" + text[end:])
+    return case
+
+
+def run_case(args):
+    case = prepare_case(args)
+    print("running ./Allrun in %s" % case)
+    t0 = time.time()
+    r = subprocess.run(["./Allrun"], cwd=case, env=dict(os.environ, SEG_TOP=args.top),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    wall = time.time() - t0
+    sys.stdout.write("".join("  | " + l + "\n" for l in r.stdout.splitlines()))
+    check(r.returncode == 0, "Allrun failed (exit %d): see %s/log.*" % (r.returncode, case))
+    log_path = os.path.join(case, "log.interFoam")
+    check(os.path.isfile(log_path), "Allrun wrote no log.interFoam")
+    log = open(log_path, errors="replace").read()
+    m = re.findall(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", log, flags=re.M)
+    if m:
+        print("  Allrun %.1f s wall; interFoam %s s CPU, %s s clock" % (wall, m[-1][0], m[-1][1]))
+    return case, log
+
+
+# ------------------------------------------------------------------ checks
+
+def check_log(case, log):
+    check(re.search(r"^End\s*$", log, flags=re.M), "log.interFoam: the run did not end")
+    not_loaded = re.search(r".*Could not load.*", log)
+    expect(not_loaded is None, "log.interFoam: a library did not load: %s"
+           % (not_loaded.group(0).strip() if not_loaded else ""))
+    for proof in ("Selecting viscosityModel muI for nu1 (phase solid)",
+                  "muI (nu1): granular pressure p - pRef from field p",
+                  "muI (nu1): mean diameter from field dMean"):
+        expect(proof in log, "log.interFoam: no '%s'" % proof)
+    check(re.search(r"^dqmomSegregation segregation:\s*$", log, flags=re.M),
+          "log.interFoam: dqmomSegregation 'segregation' was not constructed")
+    m = re.search(r"chute: normal \(([^)]*)\), flow direction \(([^)]*)\), theta (\S+) deg", log)
+    check(m, "log.interFoam: no 'chute: normal ... theta ...' line of dqmomSegregation")
+    normal = np.array([float(v) for v in m.group(1).split()])
+    theta = float(m.group(3))
+    g = read_gravity(case)
+    theta_g = math.degrees(math.atan2(abs(g[0]), -g[2]))
+    print("  dqmomSegregation: normal %s, theta %.3f deg (constant/g: %.3f deg)"
+          % (m.group(1), theta, theta_g))
+    expect(np.allclose(normal, [0, 0, 1]), "normal %s, expected (0 0 1) (base-aligned mesh)" % normal)
+    expect(abs(theta - theta_g) < 1e-3, "theta %.4f deg, constant/g gives %.4f" % (theta, theta_g))
+
+    steps = len(re.findall(r"^deltaT = ", log, flags=re.M))
+    execs = re.findall(r"^dqmomSegregation segregation: segregation Co (\S+), sub-cycles (\d+), "
+                       r"max\|sum w - 1\| (\S+), w in \[(\S+), (\S+)\], nodes outside the PSD "
+                       r"range (\d+)", log, flags=re.M)
+    print("  dqmomSegregation executed %d times in %d time steps" % (len(execs), steps))
+    check(execs, "log.interFoam: dqmomSegregation never executed")
+    expect(len(execs) == steps, "dqmomSegregation executed %d times in %d time steps"
+           % (len(execs), steps))
+    sum_err = max(float(e[2]) for e in execs)
+    w_lo = min(float(e[3]) for e in execs)
+    w_hi = max(float(e[4]) for e in execs)
+    outside = max(int(e[5]) for e in execs)
+    print("  max|sum w - 1| %.3g, w in [%.4f, %.4f], nodes outside the PSD range %d"
+          % (sum_err, w_lo, w_hi, outside))
+    expect(sum_err <= 1e-8, "sum of the weights off 1 by %.3g" % sum_err)
+    expect(0 <= w_lo and w_hi <= 1, "weights outside [0, 1]: [%.4g, %.4g]" % (w_lo, w_hi))
+    expect(outside == 0, "%d nodes outside the PSD range" % outside)
+
+
+def balance_residual(dts, t, V, F, V0):
+    """max |V(t_n) - V0 + sum_k<=n dt_k F_k| / V(end)."""
+    check(len(dts) >= len(t), "log: %d time steps, bookkeeping: %d rows" % (len(dts), len(t)))
+    res = V - V0 + np.cumsum(dts[-len(t):] * F)
+    return float(np.max(np.abs(res)) / abs(V[-1])), float(np.sum(dts[-len(t):] * np.maximum(-F, 0)))
+
+
+def check_volume(case, log):
+    p = read_parameters(case)
+    dts = np.array([float(v) for v in re.findall(r"^deltaT = (\S+)", log, flags=re.M)])
+    V0 = p["bedHeight"] * p["length"] * p["span"]
+    w_in, x_in = two_node_quadrature(*read_psd(case))
+
+    t, V = read_series(case, "solidVolume")
+    F = np.zeros_like(t)
+    for patch in OPEN_PATCHES:
+        tp, Fp = read_series(case, "solidFlux_" + patch)
+        check(len(tp) == len(t), "solidFlux_%s: %d rows, solidVolume %d" % (patch, len(tp), len(t)))
+        F += Fp[:, 0]
+    worst, _ = balance_residual(dts, t, V[:, 0], F, V0)
+    print("  solid: balance residual %.2e of the volume" % worst)
+    expect(worst <= VOLUME_TOLERANCE, "solid volume balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
+    # the inflow: alpha = 1 and U fixed on the inlet
+    inflow = -float(np.sum(dts[-len(t):] * read_series(case, "solidFlux_inlet")[1][:, 0]))
+    expected = p["inletVelocity"] * p["bedHeight"] * p["span"] * float(np.sum(dts))
+    print("  inflow %.6g m^3 (u_in H w t = %.6g m^3, %.2f of the initial bed)"
+          % (inflow, expected, inflow / V0))
+    expect(abs(inflow - expected) <= 1e-9 * expected, "inflow %.6g m^3, expected u_in H w t = %.6g"
+           % (inflow, expected))
+
+    t, C = read_series(case, "classVolume")
+    names = class_fields()
+    check(C.shape[1] == len(names), "classVolume: %d columns, expected %d" % (C.shape[1], len(names)))
+    Fc = np.zeros_like(C)
+    for patch in OPEN_PATCHES:
+        tp, Fp = read_series(case, "classFlux_" + patch)
+        check(Fp.shape == C.shape, "classFlux_%s: shape %s, classVolume %s" % (patch, Fp.shape, C.shape))
+        Fc += Fp
+    # diffusion out through the inlet: -D alpha_f grad(w).S (alpha_f = 1
+    # there: the inlet fixes alpha = 1 and its cells are full)
+    _, G = read_series(case, "classDiffusion_inlet")
+    check(G.shape == C.shape, "classDiffusion_inlet: shape %s, classVolume %s" % (G.shape, C.shape))
+    Fc -= p["D"] * G
+    initial = list(V0 * w_in) + list(V0 * w_in * x_in)
+    for a, name in enumerate(names):
+        worst, _ = balance_residual(dts, t, C[:, a], Fc[:, a], initial[a])
+        print("  alpha %s: balance residual %.2e of its volume" % (name, worst))
+        expect(worst <= VOLUME_TOLERANCE, "%s balance residual %.3g > %g" % (name, worst, VOLUME_TOLERANCE))
+    m1 = slice(NODES, 2 * NODES)
+    worst, _ = balance_residual(dts, t, C[:, m1].sum(axis=1), Fc[:, m1].sum(axis=1),
+                                V0 * np.sum(w_in * x_in))
+    print("  alpha M1 = alpha sum sigma_a: balance residual %.2e" % worst)
+    expect(worst <= VOLUME_TOLERANCE, "alpha M1 balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
+
+
+def reduced1d_layer_difference(args, case, depth, t_end, thickness, outdir, steady):
+    """M1(top) - M1(bottom) [mm] of reduced1d's final profile over layers of
+    the given thickness (overlap-weighted cells)."""
+    p = read_parameters(case)
+    g = read_gravity(case)
+    theta = math.degrees(math.atan2(abs(g[0]), -g[2]))
+    cmd = [args.reduced1d, "--psd", os.path.join(case, "constant", "psd.csv"),
+           "--theta", "%.6f" % theta, "--depth", "%.6g" % depth, "--c", "%g" % p["c"],
+           "--D", "%g" % p["D"], "--mu-s", "%g" % p["muS"], "--mu-2", "%g" % p["mu2"],
+           "--I0", "%g" % p["I0"], "--rho-p", "%g" % p["rhoP"],
+           "--phi", "%.6g" % (p["rhoBulk"] / p["rhoP"]), "--g", "%.6g" % np.linalg.norm(g),
+           "--method", "dqmom", "--nodes", str(NODES), "--out", outdir, "--no-plots"]
+    cmd += ["--steady"] if steady else ["--t-end", "%g" % t_end]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    check(r.returncode == 0, "reduced1d failed: %s\n%s" % (" ".join(cmd), r.stdout))
+    data = np.loadtxt(os.path.join(outdir, "profile.csv"), delimiter=",", skiprows=1, ndmin=2)
+    header = open(os.path.join(outdir, "profile.csv")).readline().strip().split(",")
+    z, M1 = data[:, header.index("z_m")], data[:, header.index("M1_mm")]
+    dz = depth / len(z)
+
+    def layer(a, b):
+        o = np.clip(np.minimum(z + dz / 2, b) - np.maximum(z - dz / 2, a), 0, None)
+        return float(np.sum(o * M1) / np.sum(o))
+
+    return layer(depth - thickness, depth) - layer(0, thickness)
+
+
+def check_fines(args, case):
+    p = read_parameters(case)
+    layers = read_layers(case)
+    for name in ("bottom", "middle", "top"):
+        check(name in layers, "layers.dat: no %s rows" % name)
+    t_end = float(layers["bottom"][-1, 0])
+    check(abs(t_end - p["endTime"]) < 1e-6, "layers.dat ends at %g s, endTime %g" % (t_end, p["endTime"]))
+    m1 = {k: float(v[-1, 1]) for k, v in layers.items()}
+    d, f = read_psd(case)
+    m1_in = 1e3 * float(np.sum(f * d))
+    delta = m1["top"] - m1["bottom"]
+    depth = read_depth(case)
+    H = 1e-3 * float(depth[-1, 1])
+    print("  layers at %g s (window depth %.2f mm): M1 bottom %.4f, middle %.4f, top %.4f mm "
+          "(inflow %.4f): top - bottom %.4f mm" % (t_end, 1e3 * H, m1["bottom"], m1["middle"],
+                                                   m1["top"], m1_in, delta))
+    expect(m1["bottom"] < m1_in < m1["top"],
+           "fines did not sink: M1 bottom %.4f, inflow %.4f, top %.4f mm" % (m1["bottom"], m1_in, m1["top"]))
+    if not args.reduced1d:
+        expect(delta > 0, "top - bottom M1 %.4g mm not positive (no reduced1d for a margin)" % delta)
+        return
+    thickness = p["layerThickness"]
+    lo = reduced1d_layer_difference(args, case, H, t_end, thickness,
+                                    os.path.join(args.work, "reduced1d-t"), steady=False) / 3
+    hi = reduced1d_layer_difference(args, case, H, t_end, thickness,
+                                    os.path.join(args.work, "reduced1d-steady"), steady=True)
+    print("  reduced1d (depth %.2f mm): top - bottom %.4f mm at %g s, %.4f mm steady: "
+          "expected %.4f <= %.4f <= %.4f" % (1e3 * H, 3 * lo, t_end, hi, lo, delta, hi))
+    expect(lo <= delta <= hi, "top - bottom M1 %.4f mm outside [%.4f, %.4f] (reduced1d: a third "
+           "of its %g s value, its steady value)" % (delta, lo, hi, t_end))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--top", required=True, help="repository root")
+    ap.add_argument("--work", required=True, help="work folder (the case is copied there)")
+    ap.add_argument("--reduced1d", default="", help="reduced1d executable (the fines margin)")
+    args = ap.parse_args()
+    args.top = os.path.abspath(args.top)
+    args.work = os.path.abspath(args.work)
+    os.makedirs(args.work, exist_ok=True)
+    t0 = time.time()
+    try:
+        case, log = run_case(args)
+        check_log(case, log)
+        check_volume(case, log)
+        check_fines(args, case)
+    except Failure as e:
+        FAILURES.append(str(e))
+    print("  test wall time %.1f s" % (time.time() - t0))
+    for f in FAILURES:
+        print("FAIL: %s" % f)
+    if FAILURES:
+        return 1
+    print("PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
