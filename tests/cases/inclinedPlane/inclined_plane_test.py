@@ -13,19 +13,25 @@ through the open patches), runs the case's own ./Allrun and checks:
            with normal (0 0 1) and theta = 25 deg, and executed once per
            time step with weights in [0, 1], sum 1 to 1e-8 and no node
            outside the PSD range.
-  volume   conservation: for the solid (alpha), for each DQMOM node's class
-           volume (alpha w_a) and for the first moment (alpha M1 = alpha
-           sum sigma_a),
+  volume   the inflow is u_in H w t (alpha = 1 and U fixed on the inlet) to
+           1e-9; conservation for the solid (alpha), for each DQMOM node's
+           class volume (alpha w_a, alpha sigma_a) and for the first moment
+           (alpha M1 = alpha sum sigma_a),
                V(t_n) - V(0) + sum_k dt_k F_k = 0,
            F_k the net outflow through inlet, outlet and atmosphere at step
-           k, V(0) from the initial bed (bedHeight x length x span, well
-           mixed: the PSD's inflow weights and M1). Tolerance 1e-6 of the
-           volume: what is left of a conservative scheme is the alpha solver
-           tolerance (1e-8 per step) and the weights' (1e-13); a lost flux
-           shows at the size of the inflow (0.7 of V(0) in this run), a
-           loss of 1e-3 of it at 7e-4. The nodes stay uniform (well-mixed
-           start, inflow of the same PSD: model-notes.md), so the DQMOM
-           sources vanish and every node is a conserved class.
+           k: the convective alphaPhi0 w_b of every patch plus, for the
+           classes, the diffusion -D alpha_f grad(w).S through the inlet,
+           whose fixed inflow weights differ from those of the segregating
+           bed next to it (1.2e-4 of a node's volume in 0.5 s: leaving it
+           out fails the check). V(0) from the initial bed (bedHeight x
+           length x span, well mixed: the PSD's 2-node quadrature and M1).
+           Tolerance 1e-7 of the volume: what a conservative scheme leaves
+           is the solver tolerances (alpha 1e-12, weights 1e-13 per step;
+           measured 1e-9 to 3e-9); the alpha tolerance of 1e-8 drifts by
+           4e-6, a lost flux shows at the scale of the inflow (0.25 of
+           V(0)). The nodes stay uniform (well-mixed start, inflow of the
+           same PSD: model-notes.md), so the DQMOM sources vanish and every
+           node is a conserved class.
   fines    fines sink: the bottom layer's M1 (layers.dat, the last output)
            lies below the top layer's by Delta with
                Delta_1d(t_end) / 3 <= Delta <= Delta_1d(steady),
@@ -34,12 +40,13 @@ through the open patches), runs the case's own ./Allrun and checks:
            same mu(I), PSD, c, D), averaged over the same layers of its
            profile.csv. Upper: the CFD bed is sheared no harder than the
            uniform flow, so it cannot pass the fully developed state. Lower:
-           the CFD bed starts at rest and reaches the Bagnold shear rate
-           only near the end (surface speed 0.07, 0.10, 0.12, 0.15, 0.17
-           m/s at 0.1 ... 0.5 s against 0.18 m/s): its accumulated strain
-           is about 0.6 of the uniform flow's; a third leaves room for the
-           non-linearity of segregation against diffusion. Without the
-           function object's segregation (c huge) Delta is 0.
+           the CFD bed starts at rest and is still accelerating at the end
+           (surface speed 0.06, 0.09, 0.12, 0.15, 0.17 m/s at 0.1 ... 0.5 s
+           at x = 0.15 m, against 0.19 m/s of the uniform flow of the
+           window's 11 mm): its accumulated shear is about half the
+           uniform flow's; a third leaves room for the non-linearity of
+           segregation against diffusion (measured: Delta = 0.59
+           Delta_1d(t_end)). Without segregation (c huge) Delta is 0.
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   inclined_plane_test.py --top REPO --work DIR [--reduced1d EXE]
