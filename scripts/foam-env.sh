@@ -43,6 +43,12 @@ export SEG_FOAM_SOURCE
 export FOAM_USER_LIBBIN="$SEG_TOP/build/lib"
 export WM_PROJECT_USER_DIR="$SEG_TOP/build/foam-user"
 export FOAM_SIGFPE=true
+# The project's Python package (python/granseg) for the case scripts,
+# reports, studies, benchmarks and case tests
+case ":${PYTHONPATH:-}:" in
+    *":$SEG_TOP/python:"*) ;;
+    *) export PYTHONPATH="$SEG_TOP/python${PYTHONPATH:+:$PYTHONPATH}" ;;
+esac
 # mpirun as root (containers, CI)
 if [ "$(id -u)" -eq 0 ]; then
     export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

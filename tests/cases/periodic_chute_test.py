@@ -13,7 +13,8 @@ interFoam and libgranularSegregation.so.
       with a FatalIOError naming the entry.
 
 Needs the OpenFOAM environment (scripts/foam-env.sh, which the ctest command
-sources) and build/lib/libgranularSegregation.so (./Allwmake).
+sources; it puts python/granseg on PYTHONPATH) and
+build/lib/libgranularSegregation.so (./Allwmake).
 """
 
 import argparse
@@ -23,6 +24,8 @@ import re
 import shutil
 import subprocess
 import sys
+
+from granseg import bagnold, foamcase, foamdict, runcase
 
 
 # Friction sets (model-notes.md): the paper's at 30 deg (I_theta ~ 1.71,
@@ -55,57 +58,25 @@ def fail(message):
     sys.exit(1)
 
 
-def case_module(top):
-    # No __pycache__ in the source tree
-    sys.dont_write_bytecode = True
-    sys.path.insert(0, os.path.join(top, "cases", "periodicChute"))
-    import initBagnold
-    return initBagnold
-
-
 def copy_case(top, work):
     """A clean copy of the case's inputs in work/."""
-    source = os.path.join(top, "cases", "periodicChute")
-    if os.path.exists(work):
-        shutil.rmtree(work)
-    os.makedirs(work)
-    for name in ("0.orig", "constant", "system", "Allrun", "Allclean", "initBagnold.py"):
-        src = os.path.join(source, name)
-        if os.path.isdir(src):
-            shutil.copytree(src, os.path.join(work, name),
-                            ignore=shutil.ignore_patterns("polyMesh"))
-        else:
-            shutil.copy2(src, os.path.join(work, name))
+    foamcase.copy_case(os.path.join(top, "cases", "periodicChute"), work)
     # The Bagnold tests are of the monodisperse bed (d of chuteParameters):
     # the case's size segregation (dqmomSegregation) is switched off
-    set_entry(os.path.join(work, "system", "functions"), "enabled", "false")
+    set_entry(os.path.join(work, "system", "functions"), "segregation/enabled", "false")
 
 
 def set_entry(path, key, value):
-    """Set 'key value;' at the start of a line of a dictionary file."""
-    text = open(path).read()
-    new, count = re.subn(r"^(\s*)%s\s[^;]*;" % re.escape(key),
-                         lambda m: "%s%s %s;" % (m.group(1), key, value),
-                         text, count=1, flags=re.M)
-    if count != 1:
-        fail("%s: no entry '%s' to set" % (path, key))
-    open(path, "w").write(new)
+    try:
+        foamdict.set_entry(path, key, value)
+    except foamdict.DictionaryError as e:
+        fail(str(e))
 
 
 def check_library():
     lib = os.path.join(os.environ.get("FOAM_USER_LIBBIN", ""), "libgranularSegregation.so")
     if not os.path.isfile(lib):
         fail("%s not found: build it with ./Allwmake (or source scripts/foam-env.sh)" % lib)
-
-
-def latest_time(case):
-    times = []
-    for name in os.listdir(case):
-        try:
-            times.append((float(name), name))
-        except ValueError:
-            pass
-    return max(times)[1]
 
 
 def check_log(log_path, extra=()):
@@ -125,7 +96,6 @@ def rms(values):
 
 
 def steady(args):
-    B = case_module(args.top)
     check_library()
     copy_case(args.top, args.work)
     params_path = os.path.join(args.work, "constant", "chuteParameters")
@@ -135,11 +105,11 @@ def steady(args):
     set_entry(control, "endTime", END_TIME)
     set_entry(control, "writeInterval", "0.5")
 
-    P = B.read_parameters(args.work)
-    flow = B.Bagnold(P)
+    P = foamdict.read(params_path)
+    flow = bagnold.Bagnold.from_parameters(P)
     lawLine = ["Selecting viscosityModel muI for nu1 (phase solid): law %s" % P["law"]]
     if args.mean_diameter_field:
-        diameter = run_with_mean_diameter(B, args.work, flow)
+        diameter = run_with_mean_diameter(args.work, flow)
         check_log(os.path.join(args.work, "log.interFoam"),
                   lawLine + ["muI (nu1): mean diameter from field dMean"])
     else:
@@ -157,16 +127,16 @@ def steady(args):
 
     def local_diameter(z):
         return P["d"] if diameter is None else diameter(z)
-    time = latest_time(args.work)
+    time = foamcase.latest_time(args.work)
     if abs(float(time) - float(END_TIME)) > 1e-9:
         fail("latest time %s, expected %s" % (time, END_TIME))
-    z = [c[2] for c in B.read_internal_field(os.path.join(args.work, "0", "C"))]
-    u = [v[0] for v in B.read_internal_field(os.path.join(args.work, time, "U"))]
-    p = B.read_internal_field(os.path.join(args.work, time, "p"))
-    nu = B.read_internal_field(os.path.join(args.work, time, "nu1"))
+    z = foamcase.read_field(args.work, "0", "C")[:, 2]
+    u = foamcase.read_field(args.work, time, "U")[:, 0]
+    p = foamcase.read_field(args.work, time, "p")
+    nu = foamcase.read_field(args.work, time, "nu1")
     rows = sorted(zip(z, u, p, nu))
     bed = [r for r in rows if r[0] < flow.H]
-    height = B.read_height(args.work)
+    height = foamdict.get(os.path.join(args.work, "system", "blockMeshDict"), "height")
     tanTheta = math.tan(flow.theta)
     us = analytic_velocity(flow.H)
 
@@ -197,7 +167,7 @@ def steady(args):
         pg = pi - P["pRef"]
         muModel = P["rhoBulk"] * nui * gammaDot / pg
         I = local_diameter(zi) * gammaDot / math.sqrt(pg / P["rhoP"])
-        muLaw = B.jop_mu(P, I)
+        muLaw = bagnold.jop_mu(P["muS"], P["mu2"], P["I0"], I)
         worstModel = max(worstModel, abs(muModel / tanTheta - 1))
         worstLaw = max(worstLaw, abs(muLaw / tanTheta - 1))
         worstAgreement = max(worstAgreement, abs(muModel - muLaw) / tanTheta)
@@ -248,13 +218,13 @@ def mean_diameter(z, H):
 
 
 def run_app(work, app):
-    with open(os.path.join(work, "log." + os.path.basename(app[0])), "w") as log:
-        result = subprocess.run(app, cwd=work, stdout=log, stderr=subprocess.STDOUT)
-    if result.returncode != 0:
-        fail("%s failed (see %s/log.%s)" % (app[0], work, app[0]))
+    try:
+        runcase.run(app, work)
+    except runcase.RunError as e:
+        fail(str(e))
 
 
-def run_with_mean_diameter(B, work, flow):
+def run_with_mean_diameter(work, flow):
     """The case's Allrun steps, plus a registered field dMean (read by the
     stock readFields function object, as the DQMOM function object would
     publish it) and the analytic start for that d(z)."""
@@ -270,7 +240,7 @@ def run_with_mean_diameter(B, work, flow):
     def diameter(z):
         return mean_diameter(z, flow.H)
 
-    z = [c[2] for c in B.read_internal_field(os.path.join(work, "0", "C"))]
+    z = foamcase.read_field(work, "0", "C")[:, 2]
     dMean = os.path.join(work, "0", "dMean")
     text = open(os.path.join(work, "0.orig", "alpha.solid")).read()
     text = text.replace("object      alpha.solid;", "object      dMean;")
@@ -278,9 +248,9 @@ def run_with_mean_diameter(B, work, flow):
     text = re.sub(r"top\s*\{[^}]*\}", "top\n    {\n        type            zeroGradient;\n    }",
                   text)
     open(dMean, "w").write(text)
-    B.write_internal_field(dMean, "scalar", [diameter(zi) for zi in z])
+    foamcase.write_internal_field(dMean, "scalar", [diameter(zi) for zi in z])
     surface = flow.velocity_with_diameter(flow.H, diameter)
-    B.write_internal_field(os.path.join(work, "0", "U"), "vector",
+    foamcase.write_internal_field(os.path.join(work, "0", "U"), "vector",
                            [(flow.velocity_with_diameter(zi, diameter) if zi < flow.H
                              else surface, 0.0, 0.0) for zi in z])
     run_app(work, ["interFoam"])

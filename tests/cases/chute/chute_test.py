@@ -39,13 +39,15 @@ interFoam: a coarse run (Allrun -coarse: 250 x 16 cells of 4 x 1.875 mm,
                - depth.dat agrees with the bed depth of the sampled
                  columns (stock 'sets') within 2 %.
 
+Readers: python/granseg (chute.py, layers.py), on PYTHONPATH through
+scripts/foam-env.sh.
+
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   chute_test.py --top REPO --work DIR [--np N] [--end T] run|flow|segregation
 Exit status 0 when every check passes, 1 otherwise (one line per failure).
 """
 
 import argparse
-import math
 import os
 import re
 import shutil
@@ -53,6 +55,9 @@ import subprocess
 import sys
 
 import numpy as np
+
+from granseg import chute
+from granseg import layers, quadrature
 
 OPEN_PATCHES = ("inlet", "outlet", "top", "inletAbove")
 
@@ -75,12 +80,6 @@ def expect(condition, message):
     if not condition:
         FAILURES.append(message)
     return bool(condition)
-
-
-def report_module(top):
-    sys.path.insert(0, os.path.join(top, "cases", "chute"))
-    import makeReport
-    return makeReport
 
 
 def case_dir(args):
@@ -107,14 +106,14 @@ def time_steps(log):
     return np.array([float(v) for v in re.findall(r"^deltaT = (\S+)", log, flags=re.M)])
 
 
-def balance(mr, case, dts, volume_name, volume_column, flux_prefix, flux_column, V0):
+def balance(case, dts, volume_name, volume_column, flux_prefix, flux_column, V0):
     """Residual series of V(t) - V0 + sum dt F for one field."""
-    series = mr.read_patch_series_columns(case, volume_name)
+    series = chute.read_patch_series_columns(case, volume_name)
     check(series is not None, "postProcessing/%s missing" % volume_name)
     t, V = series[0], series[1][:, volume_column]
     F = np.zeros_like(V)
     for patch in OPEN_PATCHES:
-        s = mr.read_patch_series_columns(case, flux_prefix + patch)
+        s = chute.read_patch_series_columns(case, flux_prefix + patch)
         check(s is not None, "postProcessing/%s%s missing" % (flux_prefix, patch))
         check(len(s[0]) == len(t), "%s%s: %d rows, %s: %d" % (flux_prefix, patch, len(s[0]),
                                                               volume_name, len(t)))
@@ -124,10 +123,10 @@ def balance(mr, case, dts, volume_name, volume_column, flux_prefix, flux_column,
     return V - V0 + np.cumsum(dt * F), V, np.sum(dt * np.maximum(-F, 0))
 
 
-def check_flow(args, mr):
+def check_flow(args):
     case = case_dir(args)
     log = open(os.path.join(case, "log.interFoam"), errors="replace").read()
-    params = mr.read_parameters(case)
+    params = chute.read_parameters(case)
     check("Selecting viscosityModel muI" in log, "log.interFoam: mu(I) (muI) was not selected")
     check(re.search(r"^End\s*$", log, flags=re.M), "log.interFoam: the run did not end")
     dts = time_steps(log)
@@ -135,7 +134,7 @@ def check_flow(args, mr):
 
     # volume balance: the bed initially fills z < bedDepth over the whole chute
     V0 = params["bedDepth"] * 1.0 * 0.002
-    res, V, inflow = balance(mr, case, dts, "solidVolume", 0, "solidFlux_", 0, V0)
+    res, V, inflow = balance(case, dts, "solidVolume", 0, "solidFlux_", 0, V0)
     worst = float(np.max(np.abs(res)) / V[-1])
     print("  solid volume balance: worst residual %.3g of the solid volume "
           "(net inflow %.3g m^3, volume %.3g m^3)" % (worst, inflow, V[-1]))
@@ -153,11 +152,11 @@ def check_flow(args, mr):
     g = params["gMag"]
     n = 0
     for folder_name in ("windowProfiles", "chuteProfiles"):
-        for t, folder in mr.time_dirs(os.path.join(case, "postProcessing", folder_name)):
+        for t, folder in chute.time_dirs(os.path.join(case, "postProcessing", folder_name)):
             for f in os.listdir(folder):
                 if not f.endswith("_U.xy"):
                     continue
-                p = mr.read_profile(folder, f[:-len("_U.xy")])
+                p = chute.read_profile(folder, f[:-len("_U.xy")])
                 check(p is not None, "%s/%s unreadable" % (folder, f))
                 speed = np.hypot(p["ux"], p["uz"])
                 check(np.all(np.isfinite(speed)) and np.all(np.isfinite(p["alpha"]))
@@ -170,7 +169,7 @@ def check_flow(args, mr):
     check(n > 0, "no sampled profiles in postProcessing/windowProfiles, chuteProfiles")
     print("  %d sampled profiles finite and below the free-fall bound" % n)
 
-    hist, last = mr.read_window_history(case)
+    hist, last = chute.read_window_history(case)
     check(last is not None, "no window profiles")
     t_last, profiles = last
     check(abs(t_last - args.end) < 1e-6, "last window sample at t = %g, expected %g" % (t_last, args.end))
@@ -179,14 +178,14 @@ def check_flow(args, mr):
     expect(H < params["bedDepth"], "window bed depth %.4g m not below the initial %.4g m"
           % (H, params["bedDepth"]))
     for p in profiles:
-        bed = p["alpha"] > mr.SOLID
+        bed = p["alpha"] > chute.SOLID
         expect(bed.any() and np.all(p["ux"][bed] > 0), "window: bed cells not moving downslope")
 
 
-def check_segregation(args, mr):
+def check_segregation(args):
     case = case_dir(args)
     log = open(os.path.join(case, "log.interFoam"), errors="replace").read()
-    params = mr.read_parameters(case)
+    params = chute.read_parameters(case)
     check(str(params.get("segregation")) == "true",
           "the run had segregation %s (constant/runVariant): the library has no "
           "dqmomSegregation function object" % params.get("segregation"))
@@ -212,17 +211,17 @@ def check_segregation(args, mr):
     # class volume balance (each node's and their sum)
     V0 = params["bedDepth"] * 1.0 * 0.002
     n_nodes = int(params.get("nodes", 2))
-    d_psd, f_psd = mr.read_psd(case)
+    d_psd, f_psd = chute.read_psd(case)
     total = None
     for a in range(n_nodes):
-        q = mr.two_node([np.sum(f_psd * d_psd ** k) for k in range(4)])
-        w0 = (q[1], q[3])[a] if n_nodes == 2 else None
-        res, V, _ = balance(mr, case, dts, "classVolume", a, "classFlux_", a, V0 * w0)
+        _, w = quadrature.two_node(*quadrature.moments(d_psd, f_psd))
+        w0 = w[a] if n_nodes == 2 else None
+        res, V, _ = balance(case, dts, "classVolume", a, "classFlux_", a, V0 * w0)
         worst = float(np.max(np.abs(res)) / V[-1])
         print("  node %d: volume balance residual %.3g of its volume (DQMOM sources included)"
               % (a + 1, worst))
         total = res if total is None else total + res
-    series = mr.read_patch_series_columns(case, "classVolume")
+    series = chute.read_patch_series_columns(case, "classVolume")
     V_all = np.sum(series[1], axis=1)
     worst = float(np.max(np.abs(total)) / V_all[-1])
     print("  class volumes: sum over the nodes balanced to %.3g of the solid volume" % worst)
@@ -230,18 +229,18 @@ def check_segregation(args, mr):
 
     # layers.dat
     path = None
-    for _, folder in mr.time_dirs(os.path.join(case, "postProcessing", "segregation")):
+    for _, folder in chute.time_dirs(os.path.join(case, "postProcessing", "segregation")):
         if os.path.isfile(os.path.join(folder, "layers.dat")):
             path = os.path.join(folder, "layers.dat")
     check(path, "postProcessing/segregation/*/layers.dat missing")
     header = [l for l in open(path) if l.strip() and not l.startswith("#")][0].strip()
-    expect(header == ",".join(mr.LAYER_COLUMNS), "%s: header '%s', expected '%s'"
-          % (path, header, ",".join(mr.LAYER_COLUMNS)))
-    layers = mr.read_layers(case)
+    expect(header == layers.HEADER, "%s: header '%s', expected '%s'"
+           % (path, header, layers.HEADER))
+    L_all = layers.by_layer(layers.read_function_object(case))
     lo, hi = 1e3 * 0.999 * min(d_psd) * 1e-3, 1e3 * 1.001 * max(d_psd) * 1e-3
     times = None
-    for l in mr.LAYERS:
-        L = layers[l]
+    for l in layers.LAYERS:
+        L = L_all[l]
         check(len(L["t_s"]) > 0, "layers.dat: no %s rows" % l)
         times = L["t_s"] if times is None else times
         check(len(L["t_s"]) == len(times) and np.allclose(L["t_s"], times),
@@ -257,13 +256,13 @@ def check_segregation(args, mr):
               "layers.dat: %s M1 not between the nodes" % l)
         expect(np.all((L["w1"] >= 0) & (L["w2"] >= 0) & (np.abs(L["w1"] + L["w2"] - L["M0"]) <= 1e-9)),
               "layers.dat: %s weights negative or not summing to M0" % l)
-    m1 = [layers[l]["M1_mm"][-1] for l in mr.LAYERS]
+    m1 = [L_all[l]["M1_mm"][-1] for l in layers.LAYERS]
     print("  layers at t = %g s: M1 bottom %.4f, middle %.4f, top %.4f mm" % (times[-1], m1[0], m1[1], m1[2]))
     expect(m1[0] < m1[1] < m1[2], "no inverse grading at the end: M1 %s" % m1)
 
-    depth = mr.read_depth_file(case)
+    depth = chute.read_depth_file(case)
     check(depth is not None, "postProcessing/segregation/*/depth.dat missing")
-    hist, _ = mr.read_window_history(case)
+    hist, _ = chute.read_window_history(case)
     H_sets = float(np.interp(depth[0][-1], hist["t"], hist["H"]))
     print("  window depth: function object %.3f mm, sampled columns %.3f mm"
           % (1e3 * depth[1][-1], 1e3 * H_sets))
@@ -282,19 +281,19 @@ def main():
     args.top = os.path.abspath(args.top)
     args.work = os.path.abspath(args.work)
     os.makedirs(args.work, exist_ok=True)
-    mr = report_module(args.top)
+    errors = (Failure, layers.LayersError, ValueError)
     try:
         if args.test == "run":
             run_case(args)
         elif args.test == "flow":
             check(os.path.isfile(os.path.join(case_dir(args), "log.interFoam")),
                   "no run in %s (test 'run' first)" % case_dir(args))
-            check_flow(args, mr)
+            check_flow(args)
         else:
             check(os.path.isfile(os.path.join(case_dir(args), "log.interFoam")),
                   "no run in %s (test 'run' first)" % case_dir(args))
-            check_segregation(args, mr)
-    except Failure as e:
+            check_segregation(args)
+    except errors as e:
         FAILURES.append(str(e))
     for f in FAILURES:
         print("FAIL: %s" % f)

@@ -41,21 +41,22 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
   bad        a bad dictionary (--variant) stops at start-up with a
              FOAM FATAL IO ERROR naming the entry.
 
-Usage (with the OpenFOAM environment of scripts/foam-env.sh):
+Usage (with the OpenFOAM environment of scripts/foam-env.sh, which puts
+python/granseg on PYTHONPATH):
   dqmom_test.py --top REPO --work DIR [--lib LIB] [--reduced1d EXE] TEST [--variant V]
 Exit status 0 when every check passes, 1 otherwise (one line per failure).
 """
 
 import argparse
-import glob
 import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 
 import numpy as np
+
+from granseg import foamcase, foamdict, layers, reduced1d, runcase
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -74,43 +75,22 @@ def check(condition, message):
 
 # ----------------------------------------------------------------- case set-up
 
+# Errors of the helpers (a failed command, a missing dictionary entry, a
+# layers.dat off the schema, an unreadable field) fail the test
+ERRORS = (Failure, runcase.RunError, foamdict.DictionaryError, layers.LayersError, ValueError)
+
+
 def run(cmd, cwd, log, allow_failure=False):
-    with open(os.path.join(cwd, log), "w") as f:
-        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT,
-                             shell=isinstance(cmd, str))
-    if rc != 0 and not allow_failure:
-        raise Failure("%s failed (exit %d), see %s" % (cmd, rc, os.path.join(cwd, log)))
-    return rc
+    return runcase.run(cmd, cwd, log, check=not allow_failure)
 
 
-def set_entry(path, key, value):
-    """Replace the first 'key value;' line of a dictionary file (the key at
-    the start of a line, any indentation)."""
-    text = open(path).read()
-    new, count = re.subn(r"^(\s*)%s\s[^;]*;" % re.escape(key),
-                         lambda m: "%s%s %s;" % (m.group(1), key, value), text,
-                         count=1, flags=re.M)
-    if count != 1:
-        raise Failure("%s: no entry '%s' to set" % (path, key))
-    open(path, "w").write(new)
+set_entry = foamdict.set_entry
 
 
-def remove_entry(path, key):
-    text = open(path).read()
-    new, count = re.subn(r"^\s*%s\s[^;]*;\n" % re.escape(key), "", text,
-                         count=1, flags=re.M)
-    if count != 1:
-        raise Failure("%s: no entry '%s' to remove" % (path, key))
-    open(path, "w").write(new)
-
-
-def add_function_entry(case, line):
-    """Add a line to the segregation dictionary of system/functions."""
-    path = os.path.join(case, "system", "functions")
-    text = open(path).read()
-    new = text.replace("    type            dqmomSegregation;\n",
-                       "    type            dqmomSegregation;\n    %s\n" % line, 1)
-    open(path, "w").write(new)
+def add_function_entry(case, key, value):
+    """Add (or set) an entry of the segregation dictionary of system/functions."""
+    foamdict.set_entry(os.path.join(case, "system", "functions"), "segregation/" + key,
+                       value, add=True)
 
 
 def prepare(args, name, end_time, functions=None, template="column"):
@@ -126,14 +106,14 @@ def prepare(args, name, end_time, functions=None, template="column"):
 
     libs = '("%s")' % args.lib
     set_entry(os.path.join(case, "system", "controlDict"), "libs", libs)
-    set_entry(os.path.join(case, "system", "functions"), "libs", libs)
+    set_entry(os.path.join(case, "system", "functions"), "segregation/libs", libs)
     set_entry(os.path.join(case, "system", "controlDict"), "endTime", repr(end_time))
     for key, value in (functions or {}).items():
         fpath = os.path.join(case, "system", "functions")
         if value is None:
-            remove_entry(fpath, key)
+            foamdict.remove_entry(fpath, "segregation/" + key)
         else:
-            set_entry(fpath, key, value)
+            set_entry(fpath, "segregation/" + key, value)
 
     run(["blockMesh"], case, "log.blockMesh")
     run(["postProcess", "-func", "writeCellCentres", "-time", "0"], case,
@@ -154,52 +134,16 @@ def interfoam(case, parallel=False, allow_failure=False):
 # ----------------------------------------------------------------- reading
 
 _number = r"[-+0-9.eEnaif]+"
-
-
-def read_field(case, time, name):
-    """Internal field of an ascii volScalarField as a numpy array."""
-    path = os.path.join(case, time, name)
-    text = open(path).read()
-    m = re.search(r"internalField\s+uniform\s+(%s)\s*;" % _number, text)
-    if m:
-        return np.array([float(m.group(1))])
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
-    if not m:
-        raise Failure("%s: no ascii scalar internalField" % path)
-    n = int(m.group(1))
-    values = np.array([float(v) for v in text[m.end():].split(")")[0].split()])
-    check(len(values) == n, "%s: expected %d values, read %d" % (path, n, len(values)))
-    return values
-
-
-def time_dirs(case):
-    times = []
-    for d in os.listdir(case):
-        try:
-            times.append((float(d), d))
-        except ValueError:
-            pass
-    return [d for _, d in sorted(times)]
+read_field = foamcase.read_field
+time_dirs = foamcase.time_names
 
 
 def read_layers(path):
-    """{(t rounded to 1e-6, layer): [M0, M1_mm, M2, M3, xi1_mm, w1, xi2_mm, w2]}"""
-    rows = {}
-    with open(path) as f:
-        header = f.readline().strip()
-        check(header == "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2",
-              "%s: unexpected header '%s'" % (path, header))
-        for line in f:
-            parts = line.strip().split(",")
-            if len(parts) != 10:
-                continue
-            values = [float(v) for v in parts[2:]]
-            # Every row finite, also for single-size layers (one node, a
-            # fully segregated layer): those report (M1/M0, M0) and (M1/M0, 0)
-            check(all(math.isfinite(v) for v in values),
-                  "%s: non-finite value in row '%s'" % (path, line.strip()))
-            rows[(round(float(parts[0]), 6), parts[1])] = values
-    return rows
+    """{(t rounded to 1e-6, layer): (M0, M1_mm, M2, M3, xi1_mm, w1, xi2_mm, w2)}
+    of layers.dat, its header the schema's (granseg.layers) and every row
+    finite, also for single-size layers (one node, a fully segregated
+    layer): those report (M1/M0, M0) and (M1/M0, 0)."""
+    return layers.read_rows(path, finite=True)
 
 
 def layers_file(case, start="0"):
@@ -229,7 +173,6 @@ def check_conservation_and_bounds(case, n, with_sigma, tolerance=1e-8):
     uniform inflow values of time 0 (the fields are created at start-up)."""
     times = [t for t in time_dirs(case) if float(t) > 0]
     check(times, "%s: no time directories written" % case)
-    first = times[0]
     alpha0 = read_field(case, "0", "alpha.solid")
 
     # t = 0 state: uniform initial weights from the start-up log
@@ -279,23 +222,14 @@ def check_conservation_and_bounds(case, n, with_sigma, tolerance=1e-8):
 
 def reduced1d_layers(args, method, out_name):
     out = os.path.join(args.work, out_name)
-    if os.path.exists(out):
-        shutil.rmtree(out)
     cmd = [args.reduced1d, "--fixed-d", "1.25", "--theta", "30", "--depth", "0.015",
            "--c", "6e4", "--D", "1.2e-5", "--method", method, "--cells", "200",
            "--dt", "1e-3", "--t-end", "6", "--no-plots", "--out", out]
     if method == "dqmom":
         cmd += ["--nodes", "2"]
-    with open(out + ".log", "w") as f:
-        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT)
+    rc, _ = reduced1d.run(cmd, out, out + ".log")
     check(rc == 0, "reduced1d failed (exit %d), see %s.log" % (rc, out))
-    rows = {}
-    with open(os.path.join(out, "layers.csv")) as f:
-        f.readline()
-        for line in f:
-            parts = line.strip().split(",")
-            rows[(round(float(parts[0]), 6), parts[1])] = [float(v) for v in parts[2:]]
-    return rows
+    return layers.read_reduced1d(out, finite=True)
 
 
 def compare_layers(mine, reference, with_nodes):
@@ -407,8 +341,8 @@ def test_restart(args, prefix="restart", entry=None):
     full = prepare(args, prefix + "Full", 2.0)
     part = prepare(args, prefix + "Part", 1.0)
     if entry:
-        add_function_entry(full, entry)
-        add_function_entry(part, entry)
+        add_function_entry(full, *entry)
+        add_function_entry(part, *entry)
     interfoam(full)
     interfoam(part)
     set_entry(os.path.join(part, "system", "controlDict"), "startFrom", "latestTime")
@@ -472,8 +406,8 @@ def test_deferred(args):
                          ("limitedLinear", "Gauss limitedLinear 1")):
         case = prepare(args, "deferred_" + name, 0.1, template="channel")
         set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.05")
-        set_entry(os.path.join(case, "system", "fvSchemes"), "div(alphaPhi0.solid,dqmom)",
-                  scheme)
+        set_entry(os.path.join(case, "system", "fvSchemes"),
+                  "divSchemes/div(alphaPhi0.solid,dqmom)", scheme)
         interfoam(case)
         check_log(case, 500)
         if name != "upwind":
@@ -547,13 +481,13 @@ def test_interval(args):
     # between outputs: the steps forced at the output times must leave a
     # restart identical to the uninterrupted run (1e-10).
     case = prepare(args, "interval", 6.0)
-    add_function_entry(case, "transportInterval 10;")
+    add_function_entry(case, "transportInterval", "10")
     interfoam(case)
     check_log(case, 600)
     check_conservation_and_bounds(case, 2, True)
     compare_layers(read_layers(layers_file(case)), reduced1d_layers(args, "dqmom", "r1d_dqmom"),
                    with_nodes=True)
-    test_restart(args, "intervalRestart", "transportInterval 7;")
+    test_restart(args, "intervalRestart", ("transportInterval", "7"))
     log = log_text(os.path.join(args.work, "intervalRestartFull"))
     steps = [int(n) for n in re.findall(r"population-balance step of (\d+) time step", log)]
     # 7, and shorter ones forced by the outputs (layers every 100 steps)
@@ -564,7 +498,7 @@ def test_interval(args):
     serial = prepare(args, "intervalSerial", 1.0)
     par = prepare(args, "intervalParallel", 1.0)
     for case in (serial, par):
-        add_function_entry(case, "transportInterval 10;")
+        add_function_entry(case, "transportInterval", "10")
     interfoam(serial)
     interfoam(par, parallel=True)
     run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
@@ -637,9 +571,7 @@ def prepare_stratified(args, name, method, extra=None):
     functions = {"method": method, "c": "1e12"}
     functions.update(extra or {})
     case = prepare(args, name, 2.0, functions)
-    z = np.array([float(v) for v in re.findall(
-        r"\(\s*[-+0-9.eE]+\s+[-+0-9.eE]+\s+([-+0-9.eE]+)\s*\)",
-        open(os.path.join(case, "0", "C")).read().split("internalField")[1].split("boundaryField")[0])])
+    z = read_field(case, "0", "C")[:, 2]
     d, f = stratified_psd(args, z)
     if method == "classes":
         for i in range(len(d)):
@@ -794,7 +726,7 @@ BAD = {
     "missingPsdFile": ({"psdFile": '"<constant>/none.csv"'}, "Entry 'psdFile'"),
     "nodesAboveClasses": ({"psdFile": None, "nodes": "3"}, "Entry 'nodes'"),
     "nonRealizablePsd": ({"psdFile": None}, "Entry 'psd'"),
-    "badHalfWidth": ({"halfWidth": "0"}, "Entry 'halfWidth'"),
+    "badHalfWidth": ({"layers/halfWidth": "0"}, "Entry 'halfWidth'"),
     "badMaxCo": ({}, "Entry 'maxSegregationCo'"),
     "badSegregationScheme": ({}, "div(segregation,dqmom)"),
     "badTransportInterval": ({}, "Entry 'transportInterval'"),
@@ -805,15 +737,15 @@ def test_bad(args):
     edits, expected = BAD[args.variant]
     case = prepare(args, "bad_" + args.variant, 0.002, edits)
     if args.variant == "nodesAboveClasses":
-        add_function_entry(case, "psd ((0.001 0.5) (0.002 0.5));")
+        add_function_entry(case, "psd", "((0.001 0.5) (0.002 0.5))")
     if args.variant == "nonRealizablePsd":
-        add_function_entry(case, "psd ((0.001 0.5) (0.002 -0.5) (0.003 1));")
+        add_function_entry(case, "psd", "((0.001 0.5) (0.002 -0.5) (0.003 1))")
     if args.variant == "badMaxCo":
-        add_function_entry(case, "maxSegregationCo 2;")
+        add_function_entry(case, "maxSegregationCo", "2")
     if args.variant == "badTransportInterval":
-        add_function_entry(case, "transportInterval 0;")
+        add_function_entry(case, "transportInterval", "0")
     if args.variant == "badSegregationScheme":
-        set_entry(os.path.join(case, "system", "fvSchemes"), "div(segregation,dqmom)",
+        set_entry(os.path.join(case, "system", "fvSchemes"), "divSchemes/div(segregation,dqmom)",
                   "Gauss linear")
     rc = interfoam(case, allow_failure=True)
     log = log_text(case)
@@ -837,7 +769,7 @@ def test_unshared(args):
     results = {}
     for name, share in (("shared", "true"), ("unshared", "false")):
         case = prepare(args, name, 1.0)
-        add_function_entry(case, "shareOperator %s;" % share)
+        add_function_entry(case, "shareOperator", share)
         interfoam(case)
         fused = "fusedGaussSeidel:  Solving for sigma2" in log_text(case)
         check(fused == (share == "true"),
@@ -860,15 +792,6 @@ TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "sources": test_sources, "nonFinite": test_non_finite,
          "channel": test_channel, "unshared": test_unshared, "interval": test_interval,
          "fused": test_fused, "deferred": test_deferred}
-
-
-def find_reduced1d(top):
-    for path in [os.environ.get("REDUCED1D", "")] + \
-            sorted(glob.glob(os.path.join(top, "build", "*", "reduced1d", "reduced1d"))) + \
-            [os.path.join(top, "build", "reduced1d", "reduced1d")]:
-        if path and os.access(path, os.X_OK):
-            return path
-    return None
 
 
 def main():
@@ -901,7 +824,7 @@ def main():
         sys.stderr.write("error: %s not found\n" % args.init_bagnold)
         return 1
     if args.test in ("column", "classes"):
-        args.reduced1d = args.reduced1d or find_reduced1d(args.top)
+        args.reduced1d = reduced1d.find(args.top, args.reduced1d)
         if not args.reduced1d:
             sys.stderr.write("error: reduced1d not found: build it or pass --reduced1d\n")
             return 1
@@ -912,7 +835,7 @@ def main():
 
     try:
         TESTS[args.test](args)
-    except Failure as f:
+    except ERRORS as f:
         print("FAIL %s: %s" % (args.test, f))
         return 1
     print("PASS %s%s" % (args.test, " " + args.variant if args.variant else ""))

@@ -1,0 +1,113 @@
+"""OpenFOAM case folders: time folders, clean copies, internal fields.
+
+The readers take ascii files as the cases of this project write them
+(``writeFormat ascii`` in the test cases; cases/chute writes binary fields,
+read only through its sampled lines and function-object files).
+"""
+
+import os
+import re
+import shutil
+
+import numpy as np
+
+# What a run adds to a case: left out of a clean copy
+RUN_OUTPUTS = ("[1-9]*", "0.[0-9]*", "-[0-9]*", "processor*", "postProcessing",
+               "log.*", "polyMesh", "runVariant", "dynamicCode", "__pycache__", "*.pyc")
+
+
+def read_text(path):
+    with open(path, errors="replace") as f:
+        return f.read()
+
+
+def is_time_name(name):
+    try:
+        float(name)
+        return True
+    except ValueError:
+        return False
+
+
+def time_dirs(folder):
+    """Numeric sub-folders of folder, sorted by value: [(t, path)]; [] when
+    folder does not exist."""
+    if not os.path.isdir(folder):
+        return []
+    return sorted((float(n), os.path.join(folder, n)) for n in os.listdir(folder)
+                  if is_time_name(n) and os.path.isdir(os.path.join(folder, n)))
+
+
+def time_names(case):
+    """The time folder names of a case in time order ('0', '0.5', '1' ...)."""
+    return [os.path.basename(p) for _, p in time_dirs(case)]
+
+
+def latest_time(case):
+    names = time_names(case)
+    if not names:
+        raise FileNotFoundError("%s: no time folders" % case)
+    return names[-1]
+
+
+def copy_case(source, dest, keep_zero=False):
+    """A clean copy of a case's inputs (0.orig, constant, system, scripts)
+    in dest (replaced): no time folders but 0.orig (and 0 with keep_zero),
+    no mesh, processor folders, postProcessing, logs or run variants."""
+    patterns = RUN_OUTPUTS + (() if keep_zero else ("0",))
+    if os.path.exists(dest):
+        shutil.rmtree(dest)
+    shutil.copytree(source, dest, ignore=shutil.ignore_patterns(*patterns))
+    return dest
+
+
+# ---------------------------------------------------------------- fields
+
+_NUMBER = r"[-+0-9.eEnaif]+"
+
+
+def read_internal_field(path):
+    """internalField of an ascii field file as a numpy array: shape (n,)
+    for scalars, (n, 3) for vectors; a uniform value gives one row."""
+    text = read_text(path)
+    m = re.search(r"internalField\s+uniform\s+(\([^)]*\)|%s)\s*;" % _NUMBER, text)
+    if m:
+        value = m.group(1).strip()
+        if value.startswith("("):
+            return np.array([[float(v) for v in value.strip("()").split()]])
+        return np.array([float(value)])
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
+    if not m:
+        raise ValueError("%s: no ascii internalField found" % path)
+    n = int(m.group(2))
+    body = text[m.end():]
+    if m.group(1) == "vector":
+        triples = re.findall(r"\(\s*(%s)\s+(%s)\s+(%s)\s*\)" % ((_NUMBER,) * 3), body)[:n]
+        values = np.array([[float(v) for v in t] for t in triples]).reshape(-1, 3)
+    else:
+        values = np.array([float(v) for v in body.split(")")[0].split()[:n]])
+    if len(values) != n:
+        raise ValueError("%s: expected %d values, read %d" % (path, n, len(values)))
+    return values
+
+
+def read_field(case, time, name):
+    return read_internal_field(os.path.join(case, time, name))
+
+
+def write_internal_field(path, kind, values):
+    """Replace the internalField entry of an ascii field file by the
+    nonuniform list of values (kind scalar or vector, 10 digits)."""
+    text = read_text(path)
+    if kind == "vector":
+        items = "\n".join("(%.10g %.10g %.10g)" % tuple(v) for v in values)
+    else:
+        items = "\n".join("%.10g" % v for v in values)
+    entry = "internalField   nonuniform List<%s>\n%d\n(\n%s\n);" % (kind, len(values), items)
+    new, count = re.subn(r"^internalField\s[^;]*;", lambda m: entry, text, count=1, flags=re.M)
+    if count != 1:
+        raise ValueError("%s: no internalField entry to replace" % path)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(new)
+    os.replace(tmp, path)

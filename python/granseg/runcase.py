@@ -1,0 +1,116 @@
+"""Running OpenFOAM applications and measuring what a run cost.
+
+``run`` starts a command with its output in a log file (as OpenFOAM's
+RunFunctions do: ``log.<application>`` in the case); ``solver_cost`` reads
+interFoam's log (time steps, ClockTime, ExecutionTime, deltaT);
+``profiling`` reads OpenFOAM's own profiling (``uniform/profiling`` of a
+written time, switched on by ``enable_profiling``).
+"""
+
+import os
+import re
+import subprocess
+
+from granseg import foamcase
+
+
+class RunError(RuntimeError):
+    """A command that failed: names it, its exit status and its log."""
+
+
+def run(cmd, cwd, log=None, check=True, env=None):
+    """Run cmd (a list) in cwd with stdout and stderr in cwd/log (default
+    log.<command>); returns the exit status. With check, a non-zero status
+    raises RunError naming the command and the log."""
+    log = log or "log." + os.path.basename(cmd[0])
+    path = os.path.join(cwd, log)
+    # PWD as the cwd: OpenFOAM warns when they differ
+    env = dict(env if env is not None else os.environ, PWD=os.path.abspath(cwd))
+    with open(path, "w") as f:
+        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT, env=env)
+    if rc != 0 and check:
+        raise RunError("%s failed (exit %d), see %s" % (" ".join(cmd), rc, path))
+    return rc
+
+
+def interfoam(case, ranks=1, check=True, log="log.interFoam"):
+    """interFoam in case, on ranks MPI ranks (decomposePar first)."""
+    if ranks > 1:
+        run(["decomposePar", "-force"], case, "log.decomposePar")
+        return run(["mpirun", "-np", str(ranks), "interFoam", "-parallel"], case, log, check)
+    return run(["interFoam"], case, log, check)
+
+
+def read_log(case, log="log.interFoam"):
+    with open(os.path.join(case, log), errors="replace") as f:
+        return f.read()
+
+
+_FLOAT = r"([-+0-9.eE]+)"
+
+
+def solver_cost(text):
+    """From a solver log's text: time steps (the 'Time = ' lines), deltaT
+    of each step, ExecutionTime and ClockTime of each step [s]."""
+    return {
+        "steps": len(re.findall(r"^Time = ", text, flags=re.M)),
+        "dt": [float(v) for v in re.findall(r"^deltaT = " + _FLOAT, text, flags=re.M)],
+        "cpu": [float(v) for v in re.findall(r"^ExecutionTime = " + _FLOAT + " s", text,
+                                             flags=re.M)],
+        "clock": [float(v) for v in re.findall(r"ClockTime = " + _FLOAT + " s", text)],
+    }
+
+
+def per_step(series, skip=0):
+    """Mean increment per step of a cumulative time series (ExecutionTime
+    or ClockTime), leaving out the first skip + 1 steps (start-up)."""
+    if len(series) <= skip + 1:
+        raise ValueError("only %d steps, %d left out" % (len(series), skip + 1))
+    return (series[-1] - series[skip]) / (len(series) - 1 - skip)
+
+
+PROFILING = ("\nprofiling\n{\n    active true;\n    cpuInfo false;\n"
+             "    memInfo false;\n    sysInfo false;\n}\n")
+
+
+def enable_profiling(control_dict):
+    """Append OpenFOAM's profiling switch to a controlDict: each written
+    time then holds uniform/profiling."""
+    with open(control_dict, "a") as f:
+        f.write(PROFILING)
+
+
+def profiling(case, time=None):
+    """{description: seconds per call} of the profiling of a written time
+    (default the latest; the case's or, in parallel, processor0's), or None
+    when there is none."""
+    for root in (case, os.path.join(case, "processor0")):
+        names = foamcase.time_names(root)
+        if not names:
+            continue
+        name = names[-1]
+        if time is not None and abs(float(name) - time) > 1e-9:
+            continue
+        path = os.path.join(root, name, "uniform", "profiling")
+        if not os.path.isfile(path):
+            continue
+        entries = {}
+        for m in re.finditer(r'description\s+"([^"]*)";\s*calls\s+(\d+);'
+                             r'\s*totalTime\s+([0-9.eE+-]+);', foamcase.read_text(path)):
+            entries[m.group(1)] = float(m.group(3)) / int(m.group(2))
+        return entries
+    return None
+
+
+def time_step_loop(entries):
+    """interFoam's own time-step loop [s per call] in profiling entries."""
+    step = [t for name, t in entries.items() if name.startswith("time.run()")]
+    return step[0] if step else None
+
+
+def function_object_share(entries, name):
+    """Function object name's execute() per call in % of the time-step
+    loop, or None when the profiling has no entry of it."""
+    loop = time_step_loop(entries)
+    fo = entries.get("functionObject::%s::execute" % name)
+    return 100 * fo / loop if loop and fo is not None else None

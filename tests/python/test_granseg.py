@@ -1,0 +1,284 @@
+#!/usr/bin/python3
+"""Unit tests of python/granseg against independent answers.
+
+  quadrature  the closed-form two-node inversion reproduces known two-point
+              distributions (moments computed from them) to 1e-12
+  layers      the schema's reader on synthetic files: rows, restarts, a bad
+              header, a short row, a non-finite value; and, with
+              --reduced1d EXE, the writer reduced1d: its layers.csv follows
+              the schema, M0 = 1, w1 + w2 = M0, and its nodes (the C++
+              Wheeler inversion) equal granseg.quadrature's to 1e-8
+  foamdict    the parser on a dictionary with comments, sub-dictionaries,
+              lists and bracketed keys; with foamDictionary on PATH,
+              foamDictionary's reading of cases/chute equals the text
+              fallback's, set_entry round-trips doubles exactly, a missing
+              entry is an error
+  bagnold     mu(I_theta) = tan(theta); Eq. 41 (Simpson) with a constant d
+              equals the closed-form profile to 1e-9; p linear
+  foamcase    internalField write/read round trip; time folders in order
+  runcase     solver_cost and per_step of a synthetic log
+
+Usage: test_granseg.py [--reduced1d EXE] [unittest options]
+"""
+
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "python"))
+from granseg import bagnold, foamcase, foamdict, layers, quadrature, runcase  # noqa: E402
+
+# reduced1d to test as a writer of layers.csv: --reduced1d EXE or $REDUCED1D
+REDUCED1D = os.environ.get("REDUCED1D")
+if "--reduced1d" in sys.argv:
+    i = sys.argv.index("--reduced1d")
+    REDUCED1D = sys.argv[i + 1]
+    del sys.argv[i:i + 2]
+
+
+def write(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+class Quadrature(unittest.TestCase):
+    def test_known_two_point_distributions(self):
+        cases = [((0.919, 1.471), (0.4, 0.6), 1.0),      # the chute's inflow nodes
+                 ((0.5, 1.8), (0.93, 0.07), 0.97),       # skewed, M0 != 1
+                 ((1.0, 1.5), (0.5, 0.5), 1.0),          # symmetric
+                 ((0.65, 1.6), (0.02, 0.98), 1.03)]      # negative skewness
+        for (x1, x2), (w1, w2), M0 in cases:
+            M = [M0 * (w1 * x1 ** k + w2 * x2 ** k) for k in range(4)]
+            (y1, y2), (v1, v2) = quadrature.two_node(*M)
+            # nodes ~1 mm apart: the central moments lose a few digits only
+            for got, want in ((y1, x1), (y2, x2), (v1, M0 * w1), (v2, M0 * w2)):
+                self.assertLess(abs(got - want), 1e-12)
+
+    def test_single_size(self):
+        (y1, y2), (v1, v2) = quadrature.two_node(2.0, 2.5, 3.125, 3.90625)
+        self.assertAlmostEqual(y1, 1.25, delta=1e-12)
+        self.assertEqual((y1, v1, v2), (y2, 2.0, 0.0))
+
+    def test_moments(self):
+        self.assertEqual(quadrature.moments([1.0, 2.0], [0.5, 0.5]), [1.0, 1.5, 2.5, 4.5])
+
+    def test_bad_m0(self):
+        self.assertRaises(ValueError, quadrature.two_node, 0.0, 1.0, 1.0, 1.0)
+
+
+ROWS = "\n".join([layers.HEADER,
+                  "0.1,bottom,1,1.2,1.6,2.2,0.9,0.4,1.5,0.6",
+                  "0.1,middle,1,1.25,1.65,2.3,0.9,0.4,1.5,0.6",
+                  "0.1,top,1,1.3,1.8,2.6,0.9,0.4,1.5,0.6",
+                  "0.2,bottom,1,1.1,1.5,2.1,0.8,0.5,1.4,0.5"]) + "\n"
+
+
+class Layers(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_rows_and_columns(self):
+        rows = layers.read_rows(write(os.path.join(self.dir, "layers.csv"), ROWS))
+        self.assertEqual(len(rows), 4)
+        self.assertEqual(rows[(0.2, "bottom")][1], 1.1)
+        L = layers.by_layer(rows)
+        self.assertEqual(list(L["bottom"]["t_s"]), [0.1, 0.2])
+        self.assertEqual(list(L["top"]["M1_mm"]), [1.3])
+        self.assertEqual(layers.as_dict(rows[(0.1, "top")])["w2"], 0.6)
+
+    def test_restarts(self):
+        for start, text in (("0", ROWS), ("0.15", layers.HEADER + "\n0.2,bottom,1,9,9,9,9,9,9,9\n")):
+            os.makedirs(os.path.join(self.dir, "postProcessing", "segregation", start))
+            write(os.path.join(self.dir, "postProcessing", "segregation", start, "layers.dat"),
+                  text)
+        rows = layers.read_function_object(self.dir)
+        self.assertEqual(rows[(0.2, "bottom")][1], 9.0)   # the later start wins
+        self.assertEqual(rows[(0.1, "bottom")][1], 1.2)
+        self.assertIsNone(layers.read_function_object(self.dir, "none"))
+
+    def test_bad_files(self):
+        for name, text in (("header", ROWS.replace("xi1_mm", "x1")),
+                           ("short", ROWS + "0.3,top,1,2\n"),
+                           ("layer", ROWS + "0.3,side,1,1,1,1,1,1,1,0\n"),
+                           ("empty", "")):
+            path = write(os.path.join(self.dir, name), text)
+            self.assertRaises(layers.LayersError, layers.read_rows, path)
+        path = write(os.path.join(self.dir, "nan"), ROWS + "0.3,top,1,nan,1,1,1,1,1,0\n")
+        self.assertEqual(len(layers.read_rows(path)), 5)
+        self.assertRaises(layers.LayersError, layers.read_rows, path, True)
+
+    @unittest.skipUnless(REDUCED1D, "no reduced1d given")
+    def test_reduced1d_writes_the_schema(self):
+        exe = REDUCED1D
+        out = os.path.join(self.dir, "r1d")
+        subprocess.check_call([exe, "--t-end", "1", "--no-plots", "--out", out],
+                              stdout=subprocess.DEVNULL)
+        rows = layers.read_reduced1d(out, finite=True)
+        self.assertGreaterEqual(len(rows), 30)
+        for (t, layer), v in rows.items():
+            r = layers.as_dict(v)
+            self.assertAlmostEqual(r["M0"], 1.0, delta=1e-12)
+            self.assertAlmostEqual(r["w1"] + r["w2"], r["M0"], delta=1e-12)
+            (x1, x2), (w1, w2) = quadrature.two_node(*v[:4])
+            # layers.csv holds 11 significant digits: rounding the moments
+            # by ~1e-11 moves the inversion by that times the condition of
+            # the variance and third central moment (1e2-1e3 here)
+            for got, want in ((r["xi1_mm"], x1), (r["xi2_mm"], x2), (r["w1"], w1), (r["w2"], w2)):
+                self.assertLess(abs(got - want), 1e-8, (t, layer))
+
+
+DICTIONARY = """FoamFile { version 2.0; format ascii; class dictionary; object test; }
+// a comment; with a semicolon
+theta       30;         // inclination
+name        "a b";      /* a block
+comment */
+libs        ("liba.so" "libb.so");
+divSchemes
+{
+    default             Gauss upwind;
+    div(phi,alpha)      Gauss vanLeer;
+    inner { value (0 0 -9.81); }
+}
+theta       25;         // a later entry replaces an earlier one
+"""
+
+
+class FoamDict(unittest.TestCase):
+    def test_parse_text(self):
+        d = foamdict.parse_text(DICTIONARY)
+        self.assertEqual(d["theta"], 25.0)
+        self.assertEqual(d["name"], "a b")
+        self.assertEqual(d["libs"], '("liba.so" "libb.so")')
+        self.assertEqual(foamdict.lookup(d, "divSchemes/div(phi,alpha)"), "Gauss vanLeer")
+        self.assertEqual(foamdict.lookup(d, "divSchemes/inner/value"), "(0 0 -9.81)")
+        self.assertNotIn("FoamFile", d)
+        self.assertRaises(foamdict.DictionaryError, foamdict.lookup, d, "divSchemes/none")
+
+    def test_missing_semicolon(self):
+        self.assertRaises(foamdict.DictionaryError, foamdict.parse_text, "a 1;\nb 2\n")
+
+    @unittest.skipUnless(foamdict.have_foam_dictionary(), "no foamDictionary on PATH")
+    def test_foam_dictionary_equals_the_fallback(self):
+        # the fallback follows #include; the repository's chute has no macros
+        # in chuteParameters: both readings must be the same numbers
+        path = os.path.join(TOP, "cases", "chute", "constant", "chuteParameters")
+        env = dict(os.environ)
+        fallback = subprocess.check_output(
+            [sys.executable, "-c", "import sys; sys.path.insert(0, %r); from granseg import "
+             "foamdict; print(repr(foamdict.read(%r)))" % (os.path.join(TOP, "python"), path)],
+            env=dict(env, WM_PROJECT_DIR=""), universal_newlines=True)
+        self.assertEqual(foamdict.read(path), eval(fallback))
+
+    @unittest.skipUnless(foamdict.have_foam_dictionary(), "no foamDictionary on PATH")
+    def test_set_entry_round_trips_doubles(self):
+        with tempfile.TemporaryDirectory() as case:
+            os.makedirs(os.path.join(case, "system"))
+            path = write(os.path.join(case, "system", "testDict"), DICTIONARY)
+            value = 0.1 + 0.2                     # 0.30000000000000004: 17 digits
+            foamdict.set_entry(path, "divSchemes/inner/x", repr(value), add=True)
+            foamdict.set_entry(path, "theta", "1.2534965e-3")
+            d = foamdict.read(path)
+            self.assertEqual(foamdict.lookup(d, "divSchemes/inner/x"), value)
+            self.assertEqual(d["theta"], 1.2534965e-3)
+            self.assertRaises(foamdict.DictionaryError, foamdict.set_entry, path, "nothere", "1")
+            foamdict.remove_entry(path, "name")
+            self.assertNotIn("name", foamdict.read(path))
+
+
+class Bagnold(unittest.TestCase):
+    def setUp(self):
+        self.flow = bagnold.Bagnold(30, 0.015, 1.25e-3, 1260, 2000, 9.81, 0.176, 0.643, 0.279)
+
+    def test_friction_balances_the_slope(self):
+        f = self.flow
+        self.assertAlmostEqual(bagnold.jop_mu(0.176, 0.643, 0.279, f.I), math.tan(f.theta),
+                               delta=1e-14)
+
+    def test_eq41_with_constant_diameter(self):
+        f = self.flow
+        for z in (0.0, 0.003, 0.0075, 0.0149, 0.015):
+            self.assertAlmostEqual(f.velocity_with_diameter(z, lambda s: f.d), f.velocity(z),
+                                   delta=1e-9 * f.surface_velocity())
+
+    def test_arrays_and_pressure(self):
+        import numpy as np
+        f = self.flow
+        z = np.array([0.0, 0.005, 0.02])
+        self.assertEqual(list(f.velocity(z)), [f.velocity(v) for v in z])
+        self.assertAlmostEqual(f.pressure(0.0), 1260 * f.gc * 0.015, delta=1e-12)
+        self.assertEqual(f.pressure(0.02), 0.0)
+
+    def test_no_steady_flow(self):
+        self.assertRaises(bagnold.FlowError, bagnold.Bagnold, 5, 0.015, 1e-3, 1260, 2000, 9.81,
+                          0.176, 0.643, 0.279)
+        self.assertRaises(bagnold.FlowError, bagnold.Bagnold, 30, 0.015, 1e-3, 1260, 2000, 9.81,
+                          0.176, 0.643, 0.279, "unknown")
+
+
+FIELD = """FoamFile { version 2.0; format ascii; class volVectorField; object U; }
+dimensions      [0 1 -1 0 0 0 0];
+internalField   uniform (0 0 0);
+boundaryField { }
+"""
+
+
+class FoamCase(unittest.TestCase):
+    def test_field_round_trip(self):
+        with tempfile.TemporaryDirectory() as case:
+            path = write(os.path.join(case, "U"), FIELD)
+            self.assertEqual(foamcase.read_internal_field(path).tolist(), [[0.0, 0.0, 0.0]])
+            values = [(0.1, 0.0, -1e-3), (3.86634, 0.0, 0.0)]
+            foamcase.write_internal_field(path, "vector", values)
+            self.assertEqual(foamcase.read_internal_field(path).tolist(), [list(v) for v in values])
+            for name in ("0.5", "10", "2", "0", "constant", "1e-3"):
+                os.makedirs(os.path.join(case, name))
+            self.assertEqual(foamcase.time_names(case), ["0", "1e-3", "0.5", "2", "10"])
+            self.assertEqual(foamcase.latest_time(case), "10")
+
+
+LOG = """Time = 0.001
+
+deltaT = 0.001
+ExecutionTime = 0.5 s  ClockTime = 1 s
+
+Time = 0.002
+
+deltaT = 0.002
+ExecutionTime = 0.75 s  ClockTime = 1 s
+
+Time = 0.003
+
+deltaT = 0.002
+ExecutionTime = 1.25 s  ClockTime = 2 s
+"""
+
+
+class RunCase(unittest.TestCase):
+    def test_solver_cost(self):
+        c = runcase.solver_cost(LOG)
+        self.assertEqual(c["steps"], 3)
+        self.assertEqual(c["dt"], [0.001, 0.002, 0.002])
+        self.assertEqual(runcase.per_step(c["cpu"]), 0.375)
+        self.assertEqual(runcase.per_step(c["cpu"], skip=1), 0.5)
+        self.assertRaises(ValueError, runcase.per_step, c["cpu"], 2)
+
+    def test_run_error_names_the_log(self):
+        with tempfile.TemporaryDirectory() as d:
+            with self.assertRaises(runcase.RunError) as e:
+                runcase.run(["false"], d)
+            self.assertIn("log.false", str(e.exception))
+            self.assertEqual(runcase.run(["true"], d), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
