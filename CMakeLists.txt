@@ -27,3 +27,4 @@ if(SEG_BUILD_REDUCED1D AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reduced1d/CMakeLis
     add_subdirectory(reduced1d)
 endif()
 add_subdirectory(tests)
+add_subdirectory(benchmarks)

@@ -1,6 +1,8 @@
-# reduced1d: the standalone 1D chute solver (library + thin command line)
-# and its benchmark. The default PSD and the plotting script are found in
-# the source tree through compile definitions.
+# reduced1d: the standalone 1D chute solver (library + thin command line).
+# The default PSD is found in the source tree through a compile
+# definition; the plotting script and the python that runs it are the
+# command line's only (the library computes and writes CSV files). Its
+# benchmark is benchmarks/reduced1d.
 add_library(reduced1dlib STATIC
     src/grid.cpp
     src/model.cpp
@@ -11,21 +13,18 @@ add_library(reduced1dlib STATIC
     src/layers.cpp
     src/prediction.cpp
     src/output.cpp
-    src/commandLine.cpp
-    src/benchmark.cpp)
+    src/commandLine.cpp)
 target_include_directories(reduced1dlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reduced1dlib PUBLIC segcore)
+target_compile_definitions(reduced1dlib PUBLIC
+    R1D_DEFAULT_PSD="${PROJECT_SOURCE_DIR}/data/seed_psd_10class.csv")
 
-set(R1D_DEFINITIONS
-    R1D_DEFAULT_PSD="${PROJECT_SOURCE_DIR}/data/seed_psd_10class.csv"
-    R1D_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_reduced1d.py"
-    R1D_BENCH_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_benchmark.py"
-    R1D_PYTHON="/usr/bin/python3")
-target_compile_definitions(reduced1dlib PUBLIC ${R1D_DEFINITIONS})
+# Figures of the command-line programs (reduced1d, reduced1d-bench)
+add_library(reduced1dfigures STATIC src/figures.cpp)
+target_include_directories(reduced1dfigures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(reduced1dfigures PUBLIC R1D_PYTHON="/usr/bin/python3")
 
 add_executable(reduced1d src/main.cpp)
-target_link_libraries(reduced1d PRIVATE reduced1dlib)
-
-
-add_executable(reduced1d-bench src/benchMain.cpp)
-target_link_libraries(reduced1d-bench PRIVATE reduced1dlib)
+target_link_libraries(reduced1d PRIVATE reduced1dlib reduced1dfigures)
+target_compile_definitions(reduced1d PRIVATE
+    R1D_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_reduced1d.py")

@@ -81,6 +81,7 @@ class Run(object):
     def __init__(self, args):
         self.case = os.path.abspath(args.case)
         self.out = args.out
+        self.top = os.path.abspath(args.top)
         self.params = chute.read_parameters(self.case)
         p = self.params
         self.mono = abs(p["d"] - 1.25e-3) < 1e-9 \
@@ -515,10 +516,12 @@ def section_cost(rep, run):
         rep.table(["quantity", "value"], rows)
     else:
         rep.paragraph("No cost data (postProcessing/cost.dat, log.interFoam).")
-    bench = os.path.join(run.out, "benchmark.md")
+    bench = os.path.join(run.top, "benchmarks", "chute", "result.md")
     if os.path.isfile(bench):
-        rep.paragraph("Benchmark (`benchmarks/chute/benchmark.py`, copied from `%s`):" % bench)
-        rep.lines.extend(open(bench).read().splitlines())
+        rep.paragraph("The latest committed benchmark (`benchmarks/chute/result.md`, "
+                      "a restart of this case; not of this run):")
+        with open(bench) as f:
+            rep.lines.extend(f.read().splitlines()[1:])   # without its title
         rep.add()
     if run.r1d_runs:
         rep.add("reduced1d commands:")

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "r1d/commandLine.hpp"
+#include "r1d/figures.hpp"
 #include "r1d/output.hpp"
 #include "r1d/prediction.hpp"
 

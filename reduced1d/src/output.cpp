@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "seg/errors.hpp"
@@ -57,23 +56,6 @@ std::string parentOf(const std::string& path)
         return ".";
     }
     return slash == 0 ? "/" : p.substr(0, slash);
-}
-
-std::string shellQuote(const std::string& s)
-{
-    std::string q = "'";
-    for (char c : s)
-    {
-        if (c == '\'')
-        {
-            q += "'\\''";
-        }
-        else
-        {
-            q += c;
-        }
-    }
-    return q + "'";
 }
 
 const char* methodName(Method m)
@@ -197,36 +179,6 @@ void writeOutputs(const Prediction& p, const std::string& dir)
         ::rmdir(tmp.c_str());
         throw seg::InputError("--out " + dir + ": writing the CSV files failed (" + why + ")");
     }
-}
-
-std::string makeFigures(const std::string& python, const std::string& script, const std::string& dir)
-{
-    if (::access(python.c_str(), X_OK) != 0)
-    {
-        return "no figures: " + python + " not found (CSV files written)";
-    }
-    if (!exists(script))
-    {
-        return "no figures: plotting script " + script + " not found (CSV files written)";
-    }
-    const std::string cmd = shellQuote(python) + " " + shellQuote(script) + " " + shellQuote(dir);
-    const int status = std::system(cmd.c_str());
-    if (status == -1 || !WIFEXITED(status))
-    {
-        return "no figures: could not run " + python;
-    }
-    const int code = WEXITSTATUS(status);
-    if (code == 3)
-    {
-        return "no figures: matplotlib is not installed for " + python + " (CSV files written)";
-    }
-    if (code != 0)
-    {
-        std::ostringstream os;
-        os << "no figures: the plotting script failed with exit code " << code << " (CSV files written)";
-        return os.str();
-    }
-    return "";
 }
 
 void printSummary(const Prediction& p, std::ostream& os)

@@ -1,6 +1,7 @@
 // Writing a prediction: layers.csv and profile.csv, written into a fresh
 // temporary folder beside the target and then moved into place, so a
-// failure leaves nothing half-written; figures by the python script.
+// failure leaves nothing half-written (figures: r1d/figures.hpp, in the
+// command-line programs only).
 #ifndef R1D_OUTPUT_HPP
 #define R1D_OUTPUT_HPP
 
@@ -18,11 +19,6 @@ void writeProfileCsv(const Prediction& p, std::ostream& os);
 // Writes both CSVs into dir (created if missing; existing files of the same
 // names replaced). Throws seg::InputError naming the path on failure.
 void writeOutputs(const Prediction& p, const std::string& dir);
-
-// Runs "python script dir"; returns an empty string on success or the
-// one-line reason why no figures were made.
-std::string makeFigures(const std::string& python, const std::string& script,
-                        const std::string& dir);
 
 // The stdout summary (method, cells, run time, layer means, conservation).
 void printSummary(const Prediction& p, std::ostream& os);

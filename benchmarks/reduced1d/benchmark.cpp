@@ -1,4 +1,4 @@
-#include "r1d/benchmark.hpp"
+#include "benchmark.hpp"
 
 #include <algorithm>
 #include <cmath>

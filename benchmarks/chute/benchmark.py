@@ -11,19 +11,26 @@ then prints a Markdown table: wall time per step, core-microseconds per
 cell and step, speed-up against 1 rank, and the function object's share of
 the step from OpenFOAM's profiling of the same run (its execute() against
 interFoam's own time-step loop). Numbers depend on what else the
-machine runs: the table says how loaded it was (load average).
+machine runs: the table says how loaded it was (load average). Writes
+OUT/result.csv and OUT/result.md. Exit status 77 (ctest: skipped) when the
+case has no run to restart from (run ./Allrun or cases/chute/Allrun first).
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
-  benchmark.py --from CASE --time T --work DIR [--steps N] [--dt S] [--out FILE]
+  benchmarks/chute/benchmark.py [--from CASE] [--time T] [--work DIR]
+                                [--steps N] [--dt S] [--out DIR]
 """
 
 import argparse
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "python"))
+from granseg import bench, foamdict, runcase  # noqa: E402
 
 VARIANTS = [
     # name, ranks, fvSolution edits, segregation
@@ -40,40 +47,12 @@ VARIANTS = [
 def profiled_share(case, end_time):
     """The function object's execute() per call in % of interFoam's own
     time-step loop (OpenFOAM profiling of the same run, rank 0), or None."""
-    for root in (case, os.path.join(case, "processor0")):
-        names = [d for d in os.listdir(root) if re.match(r"^[0-9.eE+-]+$", d)] \
-            if os.path.isdir(root) else []
-        if not names:
-            continue
-        last = max(names, key=float)
-        path = os.path.join(root, last, "uniform", "profiling")
-        if abs(float(last) - end_time) > 1e-9 or not os.path.isfile(path):
-            continue
-        entries = {}
-        for m in re.finditer(r'description\s+"([^"]*)";\s*calls\s+(\d+);'
-                             r'\s*totalTime\s+([0-9.eE+-]+);', open(path).read()):
-            entries[m.group(1)] = float(m.group(3)) / int(m.group(2))
-        step = [t for name, t in entries.items() if name.startswith("time.run()")]
-        fo = entries.get("functionObject::segregation::execute")
-        if step and fo is not None:
-            return 100 * fo / step[0]
-    return None
+    entries = runcase.profiling(case, end_time)
+    return runcase.function_object_share(entries, "segregation") if entries else None
 
 
-def set_entry(path, key, value):
-    text = open(path).read()
-    new, n = re.subn(r"^(\s*)%s\s[^;]*;" % re.escape(key),
-                     lambda m: "%s%s %s;" % (m.group(1), key, value), text, count=1, flags=re.M)
-    if n != 1:
-        sys.exit("benchmark: %s: no entry '%s'" % (path, key))
-    open(path, "w").write(new)
-
-
-def run(cmd, cwd, log):
-    with open(os.path.join(cwd, log), "w") as f:
-        r = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode != 0:
-        sys.exit("benchmark: %s failed in %s (see %s)" % (" ".join(cmd), cwd, log))
+set_entry = foamdict.set_entry
+run = runcase.run
 
 
 def prepare(src, time_name, work, name, ranks, edits, segregation, steps, dt):
@@ -97,12 +76,10 @@ def prepare(src, time_name, work, name, ranks, edits, segregation, steps, dt):
     set_entry(control, "adjustTimeStep", "no")
     set_entry(control, "deltaT", repr(dt))
     set_entry(control, "startFrom", "latestTime")
-    with open(control, "a") as f:
-        f.write("\nprofiling\n{\n    active true;\n    cpuInfo false;\n"
-                "    memInfo false;\n    sysInfo false;\n}\n")
+    runcase.enable_profiling(control)
     solution = os.path.join(case, "system", "fvSolution")
     if "nCorrectors" in edits:
-        set_entry(solution, "nCorrectors", edits["nCorrectors"])
+        set_entry(solution, "PIMPLE/nCorrectors", edits["nCorrectors"])
     if edits.get("Usolver"):
         text = open(solution).read()
         text = re.sub(r'("U\.\*"\s*\{)[^}]*\}', r'\1\n        solver PBiCGStab;\n'
@@ -115,33 +92,34 @@ def prepare(src, time_name, work, name, ranks, edits, segregation, steps, dt):
 
 
 def cost(case, ranks, steps):
-    log = os.path.join(case, "log.interFoam")
-    text = open(log).read()
-    clocks = [float(v) for v in re.findall(r"ClockTime = ([0-9.]+) s", text)]
-    n = len(re.findall(r"^Time = ", text, flags=re.M))
-    if n < steps or len(clocks) < 2:
-        sys.exit("benchmark: %s: %d of %d steps" % (log, n, steps))
+    c = runcase.solver_cost(runcase.read_log(case))
+    n = c["steps"]
+    if n < steps or len(c["clock"]) < 2:
+        raise ValueError("%s/log.interFoam: %d of %d steps" % (case, n, steps))
     # the first step (start-up, first-touch) is left out; ClockTime is
     # printed in whole seconds: use a few hundred steps
-    cpus = [float(v) for v in re.findall(r"^ExecutionTime = ([0-9.]+) s", text, flags=re.M)]
-    return (clocks[-1] - clocks[0]) / (n - 1), (cpus[-1] - cpus[0]) / (n - 1)
+    return ((c["clock"][-1] - c["clock"][0]) / (n - 1),
+            (c["cpu"][-1] - c["cpu"][0]) / (n - 1))
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--from", dest="src", required=True, help="a cases/chute run")
-    ap.add_argument("--time", required=True, help="its written time to restart from")
-    ap.add_argument("--work", required=True)
-    ap.add_argument("--steps", type=int, default=300)
-    ap.add_argument("--dt", type=float, default=5e-4)
-    ap.add_argument("--out", help="also write the table to this file")
+    ap.add_argument("--from", dest="src", default=os.path.join(TOP, "cases", "chute"),
+                    help="a cases/chute run (default: %(default)s)")
+    ap.add_argument("--time", default="3", help="its written time to restart from (default 3)")
+    ap.add_argument("--work", default=os.path.join(TOP, "build", "benchmarks", "chute"))
+    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--dt", type=float, default=1e-3)
+    ap.add_argument("--out", default=HERE, help="result.csv, result.md (default: %(default)s)")
     args = ap.parse_args()
     src = os.path.abspath(args.src)
     if not os.path.isdir(os.path.join(src, args.time)) \
             and os.path.isdir(os.path.join(src, "processor0", args.time)):
         run(["reconstructPar", "-time", args.time], src, "log.reconstructPar.benchmark")
     if not os.path.isdir(os.path.join(src, args.time)):
-        sys.exit("benchmark: %s has no time folder %s" % (src, args.time))
+        print("benchmark: %s has no time folder %s: run ./Allrun (or cases/chute/Allrun) first"
+              % (src, args.time), file=sys.stderr)
+        return 77
     os.makedirs(args.work, exist_ok=True)
     lib = os.path.join(os.environ.get("FOAM_USER_LIBBIN", ""), "libgranularSegregation.so")
     has_fo = os.path.isfile(lib) and b"dqmomSegregation" in open(lib, "rb").read()
@@ -149,13 +127,13 @@ def main():
     owner = os.path.join(src, "constant", "polyMesh", "owner")
     m = re.search(r"nCells:\s*(\d+)", open(owner, errors="replace").read(4000))
     cells = int(m.group(1)) if m else None
-    rows = []
+    rows, csv_rows = [], []
     base = None
-    load0 = os.getloadavg()[0]
+    load0, t0 = os.getloadavg()[0], time.time()
     for name, ranks, edits, segregation in VARIANTS:
         if segregation and not has_fo:
-            rows.append("| %s | - | - | - | - | - | not run: the library has no dqmomSegregation |"
-                        % name)
+            rows.append((name, "-", "-", "-", "-", "-", "not run: the library has no dqmomSegregation"))
+            csv_rows.append((name, "", "", "", "", ""))
             continue
         case = prepare(src, args.time, args.work, name, ranks, edits, segregation,
                        args.steps, args.dt)
@@ -169,24 +147,29 @@ def main():
             base = per_step
         core_us = 1e6 * per_step * ranks / cells if cells else float("nan")
         speedup = "%.2f" % (base / per_step) if base else "-"
-        rows.append("| %s | %.1f | %.1f | %.1f | %s | %s | %.0f s in all |"
-                    % (name, 1e3 * per_step, 1e3 * cpu_step, core_us, speedup,
-                       "%.1f %%" % share if share is not None else "-",
-                       time.time() - start))
-        print(rows[-1], flush=True)
-    table = ["Restart of %s at t = %s s, %d fixed steps of %g s, %s cells; load average "
-             "%.1f at the start, %.1f at the end (%d cores)."
-             % (src, args.time, args.steps, args.dt, cells, load0, os.getloadavg()[0],
-                os.cpu_count()), "",
-             "| variant | wall ms/step | CPU ms/step (rank 0) | core-us per cell-step (wall) "
-             "| speed-up vs 1 rank | function object / interFoam step (profiling, same run) | |",
-             "|---|---|---|---|---|---|---|"] + rows
-    print("\n".join(table))
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write("\n".join(table) + "\n")
+        rows.append((name, "%.1f" % (1e3 * per_step), "%.1f" % (1e3 * cpu_step), "%.1f" % core_us,
+                     speedup, "%.1f %%" % share if share is not None else "-",
+                     "%.0f s in all" % (time.time() - start)))
+        csv_rows.append((name, "%.6g" % (1e3 * per_step), "%.6g" % (1e3 * cpu_step),
+                         "%.6g" % core_us, speedup, "%.4g" % share if share is not None else ""))
+        print("| " + " | ".join(rows[-1]) + " |", flush=True)
+    header = ["variant", "wall ms/step", "CPU ms/step (rank 0)", "core-us per cell-step (wall)",
+              "speed-up vs 1 rank", "function object / interFoam step (profiling, same run)", ""]
+    note = ("Restart of %s at t = %s s, %d fixed steps of %g s, %s cells."
+            % (os.path.relpath(src, TOP) if src.startswith(TOP) else src, args.time,
+               args.steps, args.dt, cells))
+    text = bench.write_result(args.out, "The paper's chute: cost per time step", header, rows,
+                              notes=[note], load_before=load0, wall=time.time() - t0)
+    bench.write_atomic(os.path.join(args.out, "result.csv"),
+                       "variant,wall_ms_per_step,cpu_ms_per_step,core_us_per_cell_step,"
+                       "speedup_vs_1_rank,fo_share_of_step_pct\n"
+                       + "".join(",".join(r) + "\n" for r in csv_rows))
+    print(text)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (runcase.RunError, foamdict.DictionaryError, ValueError) as e:
+        sys.exit("benchmark: error: %s" % e)

@@ -34,13 +34,14 @@ numbers). Resumable: a variant whose run has finished in WORK/end<T>/<name>
 again; an unfinished one is run again from the start. A benchmark command:
 it asserts nothing about the numbers.
 
-Usage: studies/chuteConvergence.py [--only NAME[,NAME]] [--end T]
+Usage: benchmarks/chuteConvergence/benchmark.py [--only NAME[,NAME]] [--end T]
            [--jobs J] [--ranks K] [--second-order linearUpwind|vanLeer]
            [--work DIR] [--out DIR] [--lib-dir DIR] [--list] [--self-test]
+(the committed result: README.md, results.csv, errors_vs_time.csv and
+error_vs_runtime.png in benchmarks/chuteConvergence, the default --out)
 """
 
 import argparse
-import csv
 import math
 import os
 import re
@@ -52,7 +53,9 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-TOP = os.path.dirname(HERE)
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "python"))
+from granseg import bench, foamcase, foamdict, layers, quadrature  # noqa: E402
 CASE = os.path.join(TOP, "cases", "chute")
 FOAM_ENV = os.path.join(TOP, "scripts", "foam-env.sh")
 LIBRARY = os.path.join(TOP, "build", "lib", "libgranularSegregation.so")
@@ -140,7 +143,7 @@ def library_stamp():
 
 
 def fail(msg, code=1):
-    print("chuteConvergence.py: " + msg, file=sys.stderr)
+    print("chuteConvergence: " + msg, file=sys.stderr)
     sys.exit(code)
 
 
@@ -176,30 +179,10 @@ class Variant(object):
 
 def two_node_quadrature(M0, M1, M2, M3):
     """Nodes (x1 <= x2) and weights (w1 + w2 = 1) of the two-point
-    distribution with the normalised moments M1/M0, M2/M0, M3/M0: the 2-node
-    Gauss quadrature (what Wheeler's algorithm gives for 2 nodes), in closed
-    form. With mean m, standard deviation s and skewness g of the moments,
-    the points are m + s t with t^2 - g t - 1 = 0 and the weights
-    t2/(t2 - t1), -t1/(t2 - t1). A single size (variance <= 1e-14 m^2,
-    relative to the mean's square) gives (m, m), (1, 0)."""
-    if not M0 > 0:
-        raise ValueError("two-node quadrature: M0 = %r, expected > 0" % M0)
-    m1, m2, m3 = M1/M0, M2/M0, M3/M0
-    var = m2 - m1*m1
-    if not var > 1e-14*m1*m1:
-        return (m1, m1), (1.0, 0.0)
-    s = math.sqrt(var)
-    c3 = m3 - 3.0*m1*m2 + 2.0*m1**3
-    g = c3/s**3
-    r = math.sqrt(g*g + 4.0)
-    # t1 t2 = -1: take the root without cancellation, the other from it
-    if g >= 0:
-        t2 = 0.5*(g + r)
-        t1 = -1.0/t2
-    else:
-        t1 = 0.5*(g - r)
-        t2 = -1.0/t1
-    return (m1 + s*t1, m1 + s*t2), (t2/(t2 - t1), -t1/(t2 - t1))
+    distribution with the normalised moments M1/M0, M2/M0, M3/M0
+    (granseg.quadrature, weights divided by M0)."""
+    (x1, x2), (w1, w2) = quadrature.two_node(M0, M1, M2, M3)
+    return (x1, x2), (w1 / M0, w2 / M0)
 
 
 def self_test():
@@ -250,13 +233,10 @@ def self_test():
 # ---- reading a run ------------------------------------------------------------
 
 def read_layers(path):
-    """layers.dat -> {t: {layer: row dict}} (t rounded to TIME_TOL)."""
+    """layers.dat -> {t: {layer: row dict}} (t rounded to 1e-6 s)."""
     out = {}
-    with open(path) as f:
-        for r in csv.DictReader(f):
-            t = round(float(r["t_s"])/TIME_TOL)*TIME_TOL
-            out.setdefault(t, {})[r["layer"]] = dict(
-                (k, float(v)) for k, v in r.items() if k != "layer")
+    for (t, layer), values in layers.read_rows(path).items():
+        out.setdefault(t, {})[layer] = dict(layers.as_dict(values), t_s=t)
     return out
 
 
@@ -301,6 +281,7 @@ def layer_errors(moments, ref_moments, quadrature):
 
 
 def tail_text(path, nbytes=65536):
+    """The last nbytes of a (growing) log file, '' when it is missing."""
     try:
         with open(path, "rb") as f:
             f.seek(0, os.SEEK_END)
@@ -376,12 +357,7 @@ def run_cost(work):
 
 # ---- preparing a run ------------------------------------------------------------
 
-def is_time_name(name):
-    try:
-        float(name)
-        return True
-    except ValueError:
-        return False
+is_time_name = foamcase.is_time_name
 
 
 def copy_case(dest):
@@ -418,7 +394,7 @@ def sub_once(pattern, repl, text, what):
 def write_variant(v, work, end):
     """The case files of variant v in work (a fresh copy of cases/chute)."""
     with open(os.path.join(work, "constant", "runVariant"), "w") as f:
-        f.write("// Written by studies/chuteConvergence.py: variant %s "
+        f.write("// Written by benchmarks/chuteConvergence/benchmark.py: variant %s "
                 "(overrides of chuteParameters)\n" % v.name)
         f.write("nx          %d;\nnzBed       %d;\nnzAir       %d;\n"
                 % (v.nx, v.nzBed, v.nzAir))
@@ -468,63 +444,36 @@ def write_variant(v, work, end):
     with open(path, "w") as f:
         f.write(text)
 
-    # The commands of cases/chute/Allrun, in a script that reruns by hand
+    # The commands of cases/chute/Allrun (OpenFOAM's RunFunctions: log.<app>),
+    # in a script that reruns by hand
     lines = [
         "#!/bin/bash",
-        "# Written by studies/chuteConvergence.py: variant %s (rerun: bash run.sh)" % v.name,
+        "# Written by benchmarks/chuteConvergence/benchmark.py: variant %s (rerun: bash run.sh)"
+        % v.name,
         'cd "${0%/*}" || exit 1',
         "set +u",
         ". %s >/dev/null || exit 1" % shlex.quote(FOAM_ENV),
         # the library the study runs with (--lib-dir)
         "export FOAM_USER_LIBBIN=%s" % shlex.quote(os.path.dirname(LIBRARY)),
-        "runApplication() # LOG APP [args]",
-        "{",
-        '    local log=$1; shift',
-        '    "$@" > "$log" 2>&1 || { echo "run.sh: $* failed, see $PWD/$log" >&2;'
-        ' tail -n 15 "$log" >&2; exit 1; }',
-        "}",
-        "runApplication log.blockMesh blockMesh",
+        '. "$WM_PROJECT_DIR/bin/tools/RunFunctions"',
+        "runApplication blockMesh || exit 1",
         "rm -rf 0 && cp -r 0.orig 0",
-        "runApplication log.setFields setFields",
+        "runApplication setFields || exit 1",
     ]
     if v.ranks > 1:
-        lines += ["runApplication log.decomposePar decomposePar -force",
-                  "runApplication log.interFoam mpirun -np %d interFoam -parallel" % v.ranks]
+        lines += ["runApplication decomposePar -force || exit 1",
+                  "runParallel interFoam || exit 1"]
     else:
-        lines += ["runApplication log.interFoam interFoam"]
+        lines += ["runApplication interFoam || exit 1"]
     with open(os.path.join(work, "run.sh"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
-def expanded_dictionary(work, dict_file):
-    """The dictionary as OpenFOAM reads it (foamDictionary -expand)."""
-    cmd = ". %s >/dev/null || exit 1; cd %s && foamDictionary -expand %s" % (
-        shlex.quote(FOAM_ENV), shlex.quote(work), dict_file)
-    p = subprocess.run(["bash", "-c", cmd], stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, universal_newlines=True)
-    if p.returncode != 0:
-        fail("foamDictionary -expand %s failed in %s:\n%s" % (dict_file, work, p.stdout[-2000:]))
-    return p.stdout
-
-
-def dictionary_entry(text, block, key):
-    """The value of key in the top-level block (None: the top level) of
-    foamDictionary -expand's output, or None."""
-    if block is not None:
-        m = re.search(r"^%s\n\{\n(.*?)^\}" % re.escape(block), text, re.M | re.S)
-        if not m:
-            return None
-        text, indent = m.group(1), "    "
-    else:
-        indent = ""
-    m = re.search(r"^%s%s\s+(.*?);\s*$" % (indent, re.escape(key)), text, re.M)
-    return m.group(1).strip() if m else None
-
-
 def check_dictionaries(v, work, end):
-    """The edited entries, as OpenFOAM reads them, are the variant's."""
+    """The edited entries, as OpenFOAM reads them (foamDictionary -expand),
+    are the variant's."""
     def same(got, want):
-        if got == want:
+        if str(got) == want:
             return True
         try:
             return abs(float(got) - float(want)) <= 1e-9*abs(float(want))
@@ -546,11 +495,19 @@ def check_dictionaries(v, work, end):
               ("system/decomposeParDict", None, "numberOfSubdomains", str(v.ranks))]
     if v.grad_scheme is not None:
         checks.append(("system/fvSchemes", "gradSchemes") + v.grad_scheme)
+    if not foamdict.have_foam_dictionary():
+        os.environ.update(foam_environment())
     texts = {}
     for dict_file, block, key, want in checks:
         if dict_file not in texts:
-            texts[dict_file] = expanded_dictionary(work, dict_file)
-        got = dictionary_entry(texts[dict_file], block, key)
+            try:
+                texts[dict_file] = foamdict.read(os.path.join(work, dict_file))
+            except foamdict.DictionaryError as e:
+                fail(str(e))
+        try:
+            got = foamdict.lookup(texts[dict_file], key if block is None else block + "/" + key)
+        except foamdict.DictionaryError:
+            got = None
         if not same(got, want):
             fail("%s: %s/%s%s is %r, expected %r (has cases/chute changed?)" % (
                 v.name, dict_file, block + "/" if block else "", key, got, want))
@@ -717,11 +674,17 @@ def fmt_csv(x):
     return str(x)
 
 
-def write_atomic(path, text):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+write_atomic = bench.write_atomic
+
+
+def foam_environment():
+    """The environment of scripts/foam-env.sh (for foamDictionary when
+    this command runs without it)."""
+    p = subprocess.run(["bash", "-c", ". %s >/dev/null && env -0" % shlex.quote(FOAM_ENV)],
+                       stdout=subprocess.PIPE, universal_newlines=True)
+    if p.returncode != 0:
+        fail("%s failed: run ./Allwmake first" % FOAM_ENV)
+    return dict(kv.split("=", 1) for kv in p.stdout.split("\0") if "=" in kv)
 
 
 def pct(x, digits=3):
@@ -951,8 +914,8 @@ def main():
     ap.add_argument("--second-order", default=SECOND_ORDER_DEFAULT,
                     choices=[k for k in SCHEMES if k != "upwind"],
                     help="the second-order DQMOM scheme (default %s)" % SECOND_ORDER_DEFAULT)
-    ap.add_argument("--work", default=os.path.join(TOP, "build", "studies", "chuteConvergence"))
-    ap.add_argument("--out", default=os.path.join(TOP, "studies", "chuteConvergence"))
+    ap.add_argument("--work", default=os.path.join(TOP, "build", "benchmarks", "chuteConvergence"))
+    ap.add_argument("--out", default=HERE)
     ap.add_argument("--lib-dir", help="folder of the libgranularSegregation.so to run with"
                     " (default build/lib; a copy keeps a long study on one build while"
                     " the library is rebuilt)")
@@ -1041,16 +1004,8 @@ def main():
             print("%-33s %12.0f %10.4f %14.0f" % (name, sps, spst, t6))
 
     rec = recommendation(results, ref_name, a.second_order, a.end)
-    cpu_model = ""
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu_model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    cmd = " ".join(shlex.quote(x) for x in ["studies/chuteConvergence.py"] + sys.argv[1:])
+    cpu_model = bench.cpu_model()
+    cmd = bench.command()
     missing = [v.name for v in variants if v.name not in runs]
     ref = [r for r in results if r["variant"] == ref_name]
     md = ["# CFD error against run time: cases/chute", "",

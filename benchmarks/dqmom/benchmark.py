@@ -17,19 +17,24 @@ loop (interFoam without the function objects' execute()). The row
 "fieldMinMax only" runs a trivial OpenFOAM function object instead: what
 any function object adds to the loop apart from its own work.
 
+Writes OUT/result.csv and OUT/result.md.
+
 Usage (with the OpenFOAM environment of scripts/foam-env.sh):
-  benchmark_dqmom.py --top REPO --work DIR [--lib LIB] [--nx 500] [--steps 200]
-                     [--intervals 1,10]
+  benchmarks/dqmom/benchmark.py [--work DIR] [--out DIR] [--lib LIB] [--nx 500]
+                                [--steps 200] [--intervals 1,10]
 """
 
 import argparse
 import os
 import re
 import shutil
-import subprocess
 import sys
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "python"))
+from granseg import bench, foamcase, foamdict, runcase  # noqa: E402
 
 FUNCTION = """
 segregation
@@ -67,68 +72,42 @@ minMax
 """
 
 
-def sub(path, pattern, replacement):
-    text = open(path).read()
-    new, count = re.subn(pattern, replacement, text, count=1, flags=re.M)
-    if count != 1:
-        raise SystemExit("error: %s: '%s' not found" % (path, pattern))
-    open(path, "w").write(new)
-
-
-def run(cmd, cwd, log):
-    with open(os.path.join(cwd, log), "w") as f:
-        if subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT) != 0:
-            raise SystemExit("error: %s failed, see %s" % (" ".join(cmd), os.path.join(cwd, log)))
-
-
 def prepare(args):
-    base = os.path.join(args.work, "base")
-    if os.path.exists(base):
-        shutil.rmtree(base)
-    shutil.copytree(os.path.join(args.top, "cases", "periodicChute"), base,
-                    ignore=shutil.ignore_patterns("log.*", "postProcessing", "processor*"))
-    for d in os.listdir(base):
-        try:
-            float(d)
-            shutil.rmtree(os.path.join(base, d))
-        except ValueError:
-            pass
+    base = foamcase.copy_case(os.path.join(TOP, "cases", "periodicChute"),
+                              os.path.join(args.work, "base"))
     shutil.copytree(os.path.join(base, "0.orig"), os.path.join(base, "0"))
-    shutil.copy(os.path.join(args.top, "data", "seed_psd_10class.csv"),
+    shutil.copy(os.path.join(TOP, "data", "seed_psd_10class.csv"),
                 os.path.join(base, "constant", "psd.csv"))
     bm = os.path.join(base, "system", "blockMeshDict")
-    sub(bm, r"^lengthX\s.*$", "lengthX     %g;" % (0.002 * args.nx))
-    sub(bm, r"\(1 1 \$cellsZ\)", "(%d 1 $cellsZ)" % args.nx)
-    sub(bm, r"^cellsZ\s.*$", "cellsZ      30;")
+    text = foamcase.read_text(bm)
+    if "(1 1 $cellsZ)" not in text:
+        raise ValueError("%s: no block '(1 1 $cellsZ)' to widen" % bm)
+    bench.write_atomic(bm, text.replace("(1 1 $cellsZ)", "(%d 1 $cellsZ)" % args.nx))
+    foamdict.set_entry(bm, "lengthX", "%g" % (0.002 * args.nx))
+    foamdict.set_entry(bm, "cellsZ", "30")
     cd = os.path.join(base, "system", "controlDict")
-    sub(cd, r"^startFrom\s.*$", "startFrom       startTime;")
-    sub(cd, r"^adjustTimeStep\s.*$", "adjustTimeStep  no;")
-    sub(cd, r"^deltaT\s.*$", "deltaT          2e-4;")
-    sub(cd, r"^endTime\s.*$", "endTime         %g;" % (2e-4 * args.steps))
     # Written once, at the end: the profiling of that time holds the
     # function object's share measured within the same run
-    sub(cd, r"^writeControl\s.*$", "writeControl    timeStep;")
-    sub(cd, r"^writeInterval\s.*$", "writeInterval   %d;" % args.steps)
-    with open(cd, "a") as f:
-        f.write("\nprofiling\n{\n    active true;\n    cpuInfo false;\n"
-                "    memInfo false;\n    sysInfo false;\n}\n")
+    for key, value in (("startFrom", "startTime"), ("adjustTimeStep", "no"),
+                       ("deltaT", "2e-4"), ("endTime", "%g" % (2e-4 * args.steps)),
+                       ("writeControl", "timeStep"), ("writeInterval", "%d" % args.steps)):
+        foamdict.set_entry(cd, key, value)
+    runcase.enable_profiling(cd)
     # The case's fvSchemes and fvSolution hold the function object's
     # entries; its system/functions is replaced by each variant's
     open(os.path.join(base, "system", "functions"), "w").write(
         "FoamFile { version 2.0; format ascii; class dictionary; object functions; }\n")
-    run(["blockMesh"], base, "log.blockMesh")
-    run(["postProcess", "-func", "writeCellCentres", "-time", "0"], base, "log.writeCellCentres")
-    run(["setFields"], base, "log.setFields")
-    run(["/usr/bin/python3", "initBagnold.py", "."], base, "log.initBagnold")
+    runcase.run(["blockMesh"], base)
+    runcase.run(["postProcess", "-func", "writeCellCentres", "-time", "0"], base,
+                "log.writeCellCentres")
+    runcase.run(["setFields"], base)
+    runcase.run(["/usr/bin/python3", "initBagnold.py", "."], base, "log.initBagnold")
     return base
 
 
 def time_per_step(case, warmup):
-    times = [float(t) for t in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s",
-                                          open(os.path.join(case, "log.interFoam")).read(), re.M)]
-    if len(times) <= warmup + 1:
-        raise SystemExit("error: %s: only %d steps" % (case, len(times)))
-    return (times[-1] - times[warmup]) / (len(times) - 1 - warmup), len(times)
+    cpu = runcase.solver_cost(runcase.read_log(case))["cpu"]
+    return runcase.per_step(cpu, warmup), len(cpu)
 
 
 def profiled(case, fo_name):
@@ -137,23 +116,17 @@ def profiled(case, fo_name):
     the OpenFOAM profiling of the last time: both measured in the same run,
     so less sensitive to the load of a shared machine than the difference
     of two runs (share None without the function object)."""
-    last = max((d for d in os.listdir(case) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
-    text = open(os.path.join(case, last, "uniform", "profiling")).read()
-    entries = {}
-    for m in re.finditer(r'description\s+"([^"]*)";\s*calls\s+(\d+);\s*totalTime\s+([0-9.eE+-]+);',
-                         text):
-        entries[m.group(1)] = float(m.group(3)) / int(m.group(2))
-    step = [t for name, t in entries.items() if name.startswith("time.run()")]
-    if not step:
-        raise SystemExit("error: %s: no time.run() entry in the profiling" % case)
-    fo = entries.get("functionObject::%s::execute" % fo_name)
-    return 1e3 * step[0], (100 * fo / step[0] if fo is not None else None)
+    entries = runcase.profiling(case)
+    loop = runcase.time_step_loop(entries or {})
+    if not loop:
+        raise ValueError("%s: no time.run() entry in the profiling" % case)
+    return 1e3 * loop, runcase.function_object_share(entries, fo_name)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--top", required=True)
-    parser.add_argument("--work", required=True)
+    parser.add_argument("--work", default=os.path.join(TOP, "build", "benchmarks", "dqmom"))
+    parser.add_argument("--out", default=HERE, help="result.csv, result.md (default: %(default)s)")
     parser.add_argument("--lib")
     parser.add_argument("--nx", type=int, default=500)
     parser.add_argument("--steps", type=int, default=200)
@@ -164,10 +137,12 @@ def main():
     args.intervals = [int(v) for v in args.intervals.split(",")]
     if min(args.intervals) < 1:
         parser.error("--intervals: values >= 1 expected")
-    args.top = os.path.abspath(args.top)
     args.work = os.path.abspath(args.work)
+    if not args.lib and not os.environ.get("FOAM_USER_LIBBIN"):
+        parser.error("no --lib and no FOAM_USER_LIBBIN: source scripts/foam-env.sh")
     args.lib = args.lib or os.path.join(os.environ["FOAM_USER_LIBBIN"], "libgranularSegregation.so")
     os.makedirs(args.work, exist_ok=True)
+    load0, t0 = os.getloadavg()[0], time.time()
 
     base = prepare(args)
     # A trivial OpenFOAM function object: what any function object costs
@@ -192,28 +167,43 @@ def main():
         elif method == "fieldMinMax":
             with open(os.path.join(case, "system", "functions"), "a") as f:
                 f.write(MINMAX)
-        run(["interFoam"], case, "log.interFoam")
-        log = open(os.path.join(case, "log.interFoam")).read()
-        if dqmom and "dqmomSegregation segregation: segregation Co" not in log:
-            raise SystemExit("error: %s: the function object did not run" % case)
+        runcase.run(["interFoam"], case)
+        if dqmom and "dqmomSegregation segregation: segregation Co" not in runcase.read_log(case):
+            raise ValueError("%s: the function object did not run" % case)
         loop, share = profiled(case, "minMax" if method == "fieldMinMax" else "segregation")
         if method and share is None:
-            raise SystemExit("error: %s: no profiling entry of the function object" % case)
+            raise ValueError("%s: no profiling entry of the function object" % case)
         rows.append((label,) + time_per_step(case, args.warmup) + (loop, share))
 
     cells = args.nx * 30
     ref = rows[0][1]
-    print("interFoam, periodic mu(I) chute, %d cells, %d steps of 2e-4 s (first %d not timed)"
-          % (cells, args.steps, args.warmup))
+    title = ("interFoam, periodic mu(I) chute, %d cells, %d steps of 2e-4 s (first %d not timed)"
+             % (cells, args.steps, args.warmup))
+    print(title)
     print("N = transportInterval (flow time steps per population-balance step)")
     print("%-24s %12s %14s %16s %18s %22s" % ("variant", "s per step", "us/cell/step",
                                                "added to 'none'", "loop ms (prof.)",
                                                "FO/step (profiling)"))
+    table = []
     for label, t, n, loop, share in rows:
         print("%-24s %12.4g %14.3g %15.1f%% %18.2f %21.1f%%"
               % (label, t, 1e6 * t / cells, 100 * (t - ref) / ref, loop, share or 0.0))
+        table.append((label, "%.4g" % t, "%.3g" % (1e6 * t / cells),
+                      "%.1f" % (100 * (t - ref) / ref), "%.2f" % loop,
+                      "%.1f" % share if share is not None else "-"))
+    bench.write_result(args.out, "dqmomSegregation: cost in interFoam",
+                       ["variant", "s_per_step", "us_per_cell_step", "added_to_none_pct",
+                        "loop_ms_profiling", "fo_share_of_step_pct"], table,
+                       notes=[title + "; N = transportInterval (flow time steps per "
+                              "population-balance step); CPU time per step from ExecutionTime; "
+                              "the function object's share and the loop from OpenFOAM's "
+                              "profiling of the same run."],
+                       load_before=load0, wall=time.time() - t0)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (runcase.RunError, foamdict.DictionaryError, ValueError) as e:
+        sys.exit("benchmark: error: %s" % e)

@@ -1,0 +1,39 @@
+# Benchmarks (benchmarks/README.md): commands that print a table and write
+# their result files; they assert nothing about the numbers and are not
+# part of the default ctest run. With -DSEG_BENCHMARKS=ON each is a ctest
+# test labelled 'bench' (ctest -L bench) writing into this build folder;
+# run the command itself to refresh the committed result beside it.
+if(TARGET reduced1dlib)
+    add_subdirectory(reduced1d)
+endif()
+
+option(SEG_BENCHMARKS "Register the benchmarks as ctest tests (label bench)" OFF)
+if(NOT SEG_BENCHMARKS)
+    return()
+endif()
+
+# seg_benchmark(name timeout command...): in the OpenFOAM environment of
+# scripts/foam-env.sh, alone on the machine (timings), exit 77 = skipped
+function(seg_benchmark name timeout)
+    add_test(NAME bench.${name}
+        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec \"$@\"" bench ${ARGN})
+    set_tests_properties(bench.${name} PROPERTIES LABELS bench RUN_SERIAL ON
+        TIMEOUT ${timeout} SKIP_RETURN_CODE 77)
+endfunction()
+
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+set(py /usr/bin/python3)
+if(TARGET reduced1d-bench)
+    seg_benchmark(reduced1d 3600 $<TARGET_FILE:reduced1d-bench> --out ${out}/reduced1d)
+    seg_benchmark(sensitivity 600 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity/benchmark.py
+        --reduced1d $<TARGET_FILE:reduced1d> --out ${out}/sensitivity)
+endif()
+foreach(name periodicChute dqmom)
+    seg_benchmark(${name} 7200 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/benchmark.py
+        --work ${out}/${name}/work --out ${out}/${name})
+endforeach()
+# restarts a finished cases/chute run (./Allrun): skipped without one
+seg_benchmark(chute 7200 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/chute/benchmark.py
+    --work ${out}/chute/work --out ${out}/chute)
+seg_benchmark(chuteConvergence 14400 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/chuteConvergence/benchmark.py
+    --work ${out}/chuteConvergence/work --out ${out}/chuteConvergence)
