@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Source this file (bash): sets up the OpenFOAM environment used to build
 # and run the library.
 #  - An OpenFOAM environment already sourced by the user (WM_PROJECT_DIR set
@@ -9,6 +10,8 @@
 # libgranularSegregation.so is built and from where cases load it.
 SEG_TOP=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export SEG_TOP
+# shellcheck source=scripts/functions.sh
+. "$SEG_TOP/scripts/functions.sh"
 seg_foam_check_version() {
     # ESI versions are vYYMM (v1912, v2006 ...); Foundation ones are plain
     # integers (8, 9, 10 ...), which this library does not support.
@@ -24,8 +27,7 @@ seg_foam_check_version() {
             return 1 ;;
     esac
 }
-if [ -n "${WM_PROJECT_DIR:-}" ] && command -v wmake >/dev/null 2>&1 \
-   && [ "${WM_PROJECT_DIR}" != "$SEG_TOP/.cache/openfoam/OpenFOAM-v1912" ]; then
+if seg_user_foam "$SEG_TOP"; then
     seg_foam_check_version || return 1
     SEG_FOAM_SOURCE="user environment $WM_PROJECT_DIR"
 else

@@ -21,10 +21,16 @@ SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 version=$(dpkg-query -W -f='${Version}' openfoam)   # e.g. 1912.200626-1+b1
 upstream=${version%%-*}                              # 1912.200626
-tarball=$(ls "$cache"/openfoam_"$upstream".orig.tar.* 2>/dev/null | head -n1 || true)
+cached_tarball() {
+    local f
+    for f in "$cache"/openfoam_"$upstream".orig.tar.*; do
+        [ -f "$f" ] && { echo "$f"; return 0; }
+    done
+    return 0
+}
+tarball=$(cached_tarball)
 if [ -z "$tarball" ]; then
-    if ! apt-get source --download-only --print-uris openfoam >/dev/null 2>&1 \
-       || [ -z "$(apt-get source --download-only --print-uris openfoam 2>/dev/null | grep orig)" ]; then
+    if ! apt-get source --download-only --print-uris openfoam 2>/dev/null | grep -q orig; then
         echo "openfoam: enabling Debian source packages (deb-src)"
         src=/etc/apt/sources.list.d/debian.sources
         if [ -f "$src" ]; then
@@ -35,18 +41,23 @@ if [ -z "$tarball" ]; then
         $SUDO apt-get update -qq
     fi
     echo "openfoam: downloading Debian source package openfoam=$version"
-    (cd "$cache" && apt-get source --download-only "openfoam=$version" >/dev/null 2>&1 \
-        || apt-get source --download-only openfoam >/dev/null)
-    tarball=$(ls "$cache"/openfoam_"$upstream".orig.tar.* | head -n1)
+    (
+        cd "$cache"
+        if ! apt-get source --download-only "openfoam=$version" >/dev/null 2>&1; then
+            apt-get source --download-only openfoam >/dev/null
+        fi
+    )
+    tarball=$(cached_tarball)
+    [ -n "$tarball" ] || { echo "openfoam: no source tarball in $cache after apt-get source" >&2; exit 1; }
 fi
 echo "openfoam: unpacking headers and wmake from $(basename "$tarball")"
 rm -rf "$tree.tmp"; mkdir -p "$tree.tmp"
 members="wmake etc bin META-INFO"
 for d in $srcdirs; do members="$members src/$d"; done
 top_in_tar=$(set +o pipefail; tar -tf "$tarball" | head -n1 | cut -d/ -f1)
-list=""
-for m in $members; do list="$list $top_in_tar/$m"; done
-tar -xf "$tarball" -C "$tree.tmp" --strip-components=1 $list
+list=()
+for m in $members; do list+=("$top_in_tar/$m"); done
+tar -xf "$tarball" -C "$tree.tmp" --strip-components=1 "${list[@]}"
 rm -rf "$tree"; mv "$tree.tmp" "$tree"
 echo "openfoam: building wmake helpers and lnInclude folders"
 (
@@ -57,6 +68,7 @@ echo "openfoam: building wmake helpers and lnInclude folders"
     set -e
     cd "$tree/wmake/src" && ./Allmake >/dev/null
     cd "$tree/src"
+    # shellcheck disable=SC2086  # one word per source folder
     "$tree/wmake/wmakeLnIncludeAll" $srcdirs >/dev/null
 )
 echo "$srcdirs" > "$stamp"

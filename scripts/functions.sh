@@ -1,0 +1,65 @@
+# shellcheck shell=bash
+# Shell functions shared by Allwmake, Allrun, Alltest, the cases' Allrun
+# and scripts/foam-env.sh (source it; bash). Sets nothing but functions.
+#
+#   seg_help FILE            print FILE's leading comment block (its usage)
+#   seg_positive_int OPT V   V is an integer >= 1, or exit 2 naming OPT
+#   seg_step NAME LOG CMD..  run CMD with its output in LOG, print
+#                            'ok (Ns)', or the log's tail and exit 1
+#   seg_user_foam TOP        true when an OpenFOAM environment of the user's
+#                            own is sourced (not the prepared tree in TOP)
+#   seg_foam_env TOP         source TOP/scripts/foam-env.sh (exit 1 if it fails)
+#   seg_app_failed LOG       after a failed application: its log's tail, exit 1
+# Messages start with $seg_prog (default: the script's name).
+
+seg_prog=${seg_prog:-$(basename -- "$0")}
+
+seg_help()
+{
+    awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$1"
+}
+
+seg_positive_int()
+{
+    case "$2" in
+        ''|*[!0-9]*|0) echo "$seg_prog: $1 needs a positive integer, got '$2'" >&2; exit 2 ;;
+    esac
+}
+
+seg_step()
+{
+    local name=$1 log=$2 t0=$SECONDS
+    shift 2
+    printf '==> %-34s' "$name"
+    if "$@" >"$log" 2>&1; then
+        printf 'ok (%ds)\n' $((SECONDS - t0))
+    else
+        printf 'FAILED\n'
+        echo "---- last lines of $log:" >&2
+        tail -n 25 "$log" >&2
+        echo "$seg_prog: step '$name' failed; full log: $log" >&2
+        exit 1
+    fi
+}
+
+seg_user_foam()
+{
+    [ -n "${WM_PROJECT_DIR:-}" ] && command -v wmake >/dev/null 2>&1 \
+        && [ "$WM_PROJECT_DIR" != "$1/.cache/openfoam/OpenFOAM-v1912" ]
+}
+
+seg_foam_env()
+{
+    local u=
+    case $- in *u*) u=yes; set +u ;; esac
+    # shellcheck source=scripts/foam-env.sh
+    . "$1/scripts/foam-env.sh" || exit 1
+    [ -z "$u" ] || set -u
+}
+
+seg_app_failed()
+{
+    echo "$seg_prog: $PWD/$1 ends:" >&2
+    tail -n 15 "$1" >&2
+    exit 1
+}
