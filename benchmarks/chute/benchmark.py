@@ -132,12 +132,14 @@ def main():
     load0, t0 = os.getloadavg()[0], time.time()
     for name, ranks, edits, segregation in VARIANTS:
         if segregation and not has_fo:
-            rows.append((name, "-", "-", "-", "-", "-", "not run: the library has no dqmomSegregation"))
+            rows.append((name, "-", "-", "-", "-", "-",
+                         "not run: the library has no dqmomSegregation"))
             csv_rows.append((name, "", "", "", "", ""))
             continue
         case = prepare(src, args.time, args.work, name, ranks, edits, segregation,
                        args.steps, args.dt)
-        cmd = ["interFoam"] if ranks == 1 else ["mpirun", "-np", str(ranks), "interFoam", "-parallel"]
+        cmd = ["interFoam"] if ranks == 1 \
+            else ["mpirun", "-np", str(ranks), "interFoam", "-parallel"]
         start = time.time()
         run(cmd, case, "log.interFoam")
         per_step, cpu_step = cost(case, ranks, args.steps)

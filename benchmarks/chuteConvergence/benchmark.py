@@ -301,7 +301,7 @@ def run_finished(work, end):
     """The run in work reached end: log.interFoam ends with End and
     layers.dat has the end time."""
     log = os.path.join(work, "log.interFoam")
-    lines = [l.strip() for l in tail_text(log, 4096).splitlines() if l.strip()]
+    lines = [line.strip() for line in tail_text(log, 4096).splitlines() if line.strip()]
     if "End" not in lines[-3:]:
         return False
     dat = os.path.join(work, "postProcessing", "segregation", "0", "layers.dat")
@@ -309,7 +309,7 @@ def run_finished(work, end):
         return False
     rows = read_layers(dat)
     return bool(rows) and max(rows) >= end - TIME_TOL \
-        and all(l in rows[max(rows)] for l in LAYERS)
+        and all(layer in rows[max(rows)] for layer in LAYERS)
 
 
 def run_cost(work):
@@ -579,8 +579,8 @@ def run_all(todo, end, jobs, workroot):
                     t = last_sim_time(os.path.join(workroot, name, "log.interFoam"))
                     parts.append("%s t = %s of %g s (%.0f s)" % (
                         name, "-" if t is None else "%.4g" % t, end, time.time() - t0))
-                print("[%s]   running: %s" % (fmt_s(time.time() - t_start),
-                                             "; ".join(parts)), flush=True)
+                print("[%s]   running: %s" % (fmt_s(time.time() - t_start), "; ".join(parts)),
+                      flush=True)
     except KeyboardInterrupt:
         for name, (v, p, t0, slots, err) in running.items():
             try:
@@ -624,7 +624,7 @@ def error_table(runs, ref_name, end):
     for name, r in runs.items():
         v = r["variant"]
         t_end = max(r["rows"])
-        moments = dict((l, layer_moments(r["rows"][t_end][l])) for l in LAYERS)
+        moments = dict((layer, layer_moments(r["rows"][t_end][layer])) for layer in LAYERS)
         row = {"variant": name, "mesh": v.mesh, "scheme": v.scheme,
                "method": v.method, "nodes": v.nodes, "interval": v.interval,
                "cells": r["cells"],
@@ -633,18 +633,19 @@ def error_table(runs, ref_name, end):
                "w_min": r["w_min"], "w_max": r["w_max"], "wall_s": r["wall_s"],
                "nodes_outside_max": r["nodes_outside_max"],
                "end_s": t_end}
-        for l in LAYERS:
-            row["M1_%s_mm" % l] = moments[l][1]/moments[l][0] if moments[l][0] > 0 else None
+        for layer in LAYERS:
+            M = moments[layer]
+            row["M1_%s_mm" % layer] = M[1]/M[0] if M[0] > 0 else None
         if ref is not None:
-            rmom = dict((l, layer_moments(ref["rows"][max(ref["rows"])][l]))
-                        for l in LAYERS)
+            rmom = dict((layer, layer_moments(ref["rows"][max(ref["rows"])][layer]))
+                        for layer in LAYERS)
             row.update(layer_errors(moments, rmom, v.quadrature_comparable()))
             for t in comparison_times(ref["rows"], end):
                 if t not in r["rows"]:
                     continue
                 e = layer_errors(
-                    dict((l, layer_moments(r["rows"][t][l])) for l in LAYERS),
-                    dict((l, layer_moments(ref["rows"][t][l])) for l in LAYERS),
+                    dict((layer, layer_moments(r["rows"][t][layer])) for layer in LAYERS),
+                    dict((layer, layer_moments(ref["rows"][t][layer])) for layer in LAYERS),
                     v.quadrature_comparable())
                 history.append(dict(e, variant=name, t_s=t))
         results.append(row)
@@ -833,8 +834,9 @@ def recommendation(results, ref_name, second, end):
             continue
         text = "%s %s (%.0f s" % (label, pct(r["err_M1_max"]), r["clock_s"])
         if same is not None and name != same_name:
-            d = max([abs(r["M1_%s_mm" % l] - same["M1_%s_mm" % l])/same["M1_%s_mm" % l]
-                     for l in LAYERS if r["M1_%s_mm" % l] and same["M1_%s_mm" % l]] or [0.0])
+            key = "M1_%s_mm"
+            d = max([abs(r[key % layer] - same[key % layer])/same[key % layer]
+                     for layer in LAYERS if r[key % layer] and same[key % layer]] or [0.0])
             text += "; %s from the classes run of the same mesh" % pct(d)
         parts.append(text + ")")
     if parts:
@@ -979,7 +981,8 @@ def main():
                  ",".join(CSV_COLUMNS) + "\n" + "".join(
                      ",".join(fmt_csv(r.get(c)) for c in CSV_COLUMNS) + "\n" for r in results))
     write_atomic(os.path.join(out, "errors_vs_time.csv"),
-                 "variant,t_s,err_M1_max,err_M1_bottom,err_M1_middle,err_M1_top,err_xi_max,err_w_max\n"
+                 "variant,t_s,err_M1_max,err_M1_bottom,err_M1_middle,err_M1_top,err_xi_max,"
+                 "err_w_max\n"
                  + "".join(",".join(fmt_csv(h.get(c)) for c in (
                      "variant", "t_s", "err_M1_max", "err_M1_bottom", "err_M1_middle",
                      "err_M1_top", "err_xi_max", "err_w_max")) + "\n" for h in history))

@@ -149,8 +149,10 @@ def main():
     # interFoam's own loop, apart from its work
     variants = [("none", None, 0, 1), ("fieldMinMax only", "fieldMinMax", 0, 1)]
     for interval in args.intervals:
-        variants += [("dqmom 1 node", "dqmom", 1, interval), ("dqmom 2 nodes", "dqmom", 2, interval),
-                     ("dqmom 3 nodes", "dqmom", 3, interval), ("classes (10)", "classes", 2, interval)]
+        variants += [("dqmom 1 node", "dqmom", 1, interval),
+                     ("dqmom 2 nodes", "dqmom", 2, interval),
+                     ("dqmom 3 nodes", "dqmom", 3, interval),
+                     ("classes (10)", "classes", 2, interval)]
     rows = []
     for label, method, nodes, interval in variants:
         dqmom = method in ("dqmom", "classes")
@@ -181,9 +183,9 @@ def main():
              % (cells, args.steps, args.warmup))
     print(title)
     print("N = transportInterval (flow time steps per population-balance step)")
-    print("%-24s %12s %14s %16s %18s %22s" % ("variant", "s per step", "us/cell/step",
-                                               "added to 'none'", "loop ms (prof.)",
-                                               "FO/step (profiling)"))
+    print("%-24s %12s %14s %16s %18s %22s" % (
+        "variant", "s per step", "us/cell/step", "added to 'none'", "loop ms (prof.)",
+        "FO/step (profiling)"))
     table = []
     for label, t, n, loop, share in rows:
         print("%-24s %12.4g %14.3g %15.1f%% %18.2f %21.1f%%"

@@ -79,7 +79,8 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     load0, t0 = os.getloadavg()[0], time.time()
     print("%d steps of %g s, one core, fastest of %d runs" % (STEPS, DELTA_T, args.repeats))
-    print("%-10s %-8s %7s %14s %18s" % ("viscosity", "fvOption", "cells", "s/step", "us/(cell step)"))
+    print("%-10s %-8s %7s %14s %18s"
+          % ("viscosity", "fvOption", "cells", "s/step", "us/(cell step)"))
     rows = []
     for cellsX in (1, args.cellsX):
         for viscosity, force in (("muI", True), ("Newtonian", True),

@@ -91,14 +91,16 @@ def main():
         print("sensitivity: matplotlib missing (apt-get install python3-matplotlib): no figure")
         return
     fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
-    for row, pname, label in ((0, "D_m2_s", "D = %.1e m$^2$/s"), (1, "c_1_s2", "c = %.2g s$^{-2}$")):
+    for row, pname, label in ((0, "D_m2_s", "D = %.1e m$^2$/s"),
+                              (1, "c_1_s2", "c = %.2g s$^{-2}$")):
         for name, value, rows in results:
             if name != pname:
                 continue
             t = [r["t_s"] for r in rows]
             l1, = axes[row, 0].plot(t, [r["w1"] for r in rows], label=label % value)
             axes[row, 0].plot(t, [r["w2"] for r in rows], "--", color=l1.get_color())
-            axes[row, 1].plot(t, [r["w1"] * r["xi1_mm"] for r in rows], color=l1.get_color(), label=label % value)
+            axes[row, 1].plot(t, [r["w1"] * r["xi1_mm"] for r in rows], color=l1.get_color(),
+                              label=label % value)
             axes[row, 1].plot(t, [r["w2"] * r["xi2_mm"] for r in rows], "--", color=l1.get_color())
         axes[row, 0].set_ylabel("bottom layer weights w1 (-), w2 (--)")
         axes[row, 1].set_ylabel("weighted nodes w1 xi1 (-), w2 xi2 (--) [mm]")

@@ -484,8 +484,8 @@ def section_accuracy(rep, run):
                  "in the steady state; the depth differs by 7 %% at 1 cm and 0.3 %% at 5 cm "
                  "from the outlet. A literal p = 100 Pa along the sloping top would let the "
                  "air fall freely down the chute (g sin(theta) t)."
-                 % ("the paper's p = 100 Pa" if p.get("outletCondition") == "paper"
-                    else "a free outflow (zero-gradient velocity) instead of the paper's p = 100 Pa"))
+                 % ("the paper's p = 100 Pa" if p.get("outletCondition") == "paper" else
+                    "a free outflow (zero-gradient velocity) instead of the paper's p = 100 Pa"))
     for n in notes:
         rep.add("- " + n)
     rep.add()

@@ -63,7 +63,7 @@ def main(case):
     foamcase.write_internal_field(os.path.join(case, "0", "U"), "vector", U)
     foamcase.write_internal_field(os.path.join(case, "0", "p_rgh"), "scalar", p_rgh)
     print("Bagnold state: theta %g deg, I_theta %.6g, H %g m, d %g m, surface speed %.6g m/s"
-          % (params["theta"], flow.I, flow.H, flow.d, flow.surface_velocity()))
+          % (params["theta"], flow.I_theta, flow.H, flow.d, flow.surface_velocity()))
 
 
 if __name__ == "__main__":

@@ -23,17 +23,17 @@ class FlowError(ValueError):
     """Parameters without a steady flow (or a law not implemented here)."""
 
 
-def jop_mu(muS, mu2, I0, I):
-    """Jop et al. (2006) friction law, paper Eq. 40."""
-    return muS + (mu2 - muS) / (I0 / I + 1.0)
+def jop_mu(muS, mu2, I0, inertial):
+    """Jop et al. (2006) friction law at the inertial number I, paper Eq. 40."""
+    return muS + (mu2 - muS) / (I0 / inertial + 1.0)
 
 
 def jop_lower_well_posed_limit(muS, mu2, I0):
     """Lower end of the I range where the Jop law is well-posed (Barker et
     al. 2015, 2D): 4 n^2 - 4 n + mu^2 (1 - n/2)^2 < 0, n = I mu'(I) / mu."""
-    def well_posed(I):
-        mu = jop_mu(muS, mu2, I0, I)
-        n = I * (mu2 - muS) * I0 / (I0 + I) ** 2 / mu
+    def well_posed(inertial):
+        mu = jop_mu(muS, mu2, I0, inertial)
+        n = inertial * (mu2 - muS) * I0 / (I0 + inertial) ** 2 / mu
         return 4 * n * n - 4 * n + mu * mu * (1 - n / 2) ** 2 < 0
     # ill-posed at 1e-12, well-posed at I0 for any sensible coefficients
     low, high = 1e-12, I0
@@ -66,14 +66,14 @@ class Bagnold(object):
         if not muS < t < mu2:
             raise FlowError("tan(theta) = %g outside (mu_s, mu_2) = (%g, %g): "
                             "no steady flow" % (t, muS, mu2))
-        self.I = I0 * (t - muS) / (mu2 - t)
+        self.I_theta = I0 * (t - muS) / (mu2 - t)
         if law == "barkerGray2017Partial":
             # Its regularised branch acts only below the Jop law's lower
             # well-posedness limit I_N, where it is not implemented here
             IN = jop_lower_well_posed_limit(muS, mu2, I0)
-            if not self.I > IN:
+            if not self.I_theta > IN:
                 raise FlowError("I_theta = %g below I_N = %g of barkerGray2017Partial: "
-                                "not implemented" % (self.I, IN))
+                                "not implemented" % (self.I_theta, IN))
         elif law != "jop2006":
             raise FlowError("unknown law '%s' (expected jop2006 or barkerGray2017Partial)"
                             % law)
@@ -97,10 +97,10 @@ class Bagnold(object):
         if hasattr(z, "__len__"):
             import numpy as np
             zz = np.clip(z, 0.0, self.H)
-            return (2.0 / 3.0) * (self.I / self.d) * math.sqrt(self.phi * self.gc) \
+            return (2.0 / 3.0) * (self.I_theta / self.d) * math.sqrt(self.phi * self.gc) \
                 * (self.H ** 1.5 - (self.H - zz) ** 1.5)
         z = min(max(z, 0.0), self.H)
-        return (2.0 / 3.0) * (self.I / self.d) * math.sqrt(self.phi * self.gc) \
+        return (2.0 / 3.0) * (self.I_theta / self.d) * math.sqrt(self.phi * self.gc) \
             * (self.H ** 1.5 - (self.H - z) ** 1.5)
 
     def surface_velocity(self):
@@ -120,4 +120,4 @@ class Bagnold(object):
             t = a + k * h
             weight = 1 if k in (0, intervals) else (4 if k % 2 else 2)
             total += weight * 2.0 * t * t / diameter(self.H - t * t)
-        return self.I * math.sqrt(self.phi * self.gc) * total * h / 3.0
+        return self.I_theta * math.sqrt(self.phi * self.gc) * total * h / 3.0

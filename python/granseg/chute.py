@@ -70,6 +70,7 @@ def read_profile(folder, set_name):
         return None
     # a line through cell faces or corners repeats points: one per cell
     z, index = np.unique(np.round(u[:, 0], 7), return_inverse=True)
+
     def per_cell(values):
         return np.bincount(index, weights=values) / np.bincount(index)
     return {"z": z, "ux": per_cell(u[:, 1]), "uz": per_cell(u[:, 3]),

@@ -204,7 +204,7 @@ def set_entry(path, key, value, add=False):
         if rc != 0:
             raise DictionaryError("%s: no entry '%s' to set" % (path, key))
     rc, _, log = _foam_dictionary(["-disableFunctionEntries", "-precision", PRECISION,
-                                 "-entry", key, "-set", str(value)], path)
+                                   "-entry", key, "-set", str(value)], path)
     if rc != 0:
         raise DictionaryError("%s: setting '%s' to '%s' failed:\n%s"
                               % (path, key, value, log[-2000:]))
@@ -216,6 +216,6 @@ def remove_entry(path, key):
     if rc != 0:
         raise DictionaryError("%s: no entry '%s' to remove" % (path, key))
     rc, _, log = _foam_dictionary(["-disableFunctionEntries", "-precision", PRECISION,
-                                 "-entry", key, "-remove"], path)
+                                   "-entry", key, "-remove"], path)
     if rc != 0:
         raise DictionaryError("%s: removing '%s' failed:\n%s" % (path, key, log[-2000:]))

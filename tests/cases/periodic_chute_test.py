@@ -166,8 +166,8 @@ def steady(args):
         gammaDot = (bed[i + 1][1] - bed[i - 1][1]) / (bed[i + 1][0] - bed[i - 1][0])
         pg = pi - P["pRef"]
         muModel = P["rhoBulk"] * nui * gammaDot / pg
-        I = local_diameter(zi) * gammaDot / math.sqrt(pg / P["rhoP"])
-        muLaw = bagnold.jop_mu(P["muS"], P["mu2"], P["I0"], I)
+        inertial = local_diameter(zi) * gammaDot / math.sqrt(pg / P["rhoP"])
+        muLaw = bagnold.jop_mu(P["muS"], P["mu2"], P["I0"], inertial)
         worstModel = max(worstModel, abs(muModel / tanTheta - 1))
         worstLaw = max(worstLaw, abs(muLaw / tanTheta - 1))
         worstAgreement = max(worstAgreement, abs(muModel - muLaw) / tanTheta)
@@ -251,8 +251,8 @@ def run_with_mean_diameter(work, flow):
     foamcase.write_internal_field(dMean, "scalar", [diameter(zi) for zi in z])
     surface = flow.velocity_with_diameter(flow.H, diameter)
     foamcase.write_internal_field(os.path.join(work, "0", "U"), "vector",
-                           [(flow.velocity_with_diameter(zi, diameter) if zi < flow.H
-                             else surface, 0.0, 0.0) for zi in z])
+                                  [(flow.velocity_with_diameter(zi, diameter) if zi < flow.H
+                                    else surface, 0.0, 0.0) for zi in z])
     run_app(work, ["interFoam"])
     return diameter
 

@@ -97,7 +97,8 @@ class Layers(unittest.TestCase):
         self.assertEqual(layers.as_dict(rows[(0.1, "top")])["w2"], 0.6)
 
     def test_restarts(self):
-        for start, text in (("0", ROWS), ("0.15", layers.HEADER + "\n0.2,bottom,1,9,9,9,9,9,9,9\n")):
+        later = layers.HEADER + "\n0.2,bottom,1,9,9,9,9,9,9,9\n"
+        for start, text in (("0", ROWS), ("0.15", later)):
             os.makedirs(os.path.join(self.dir, "postProcessing", "segregation", start))
             write(os.path.join(self.dir, "postProcessing", "segregation", start, "layers.dat"),
                   text)
@@ -201,7 +202,7 @@ class Bagnold(unittest.TestCase):
 
     def test_friction_balances_the_slope(self):
         f = self.flow
-        self.assertAlmostEqual(bagnold.jop_mu(0.176, 0.643, 0.279, f.I), math.tan(f.theta),
+        self.assertAlmostEqual(bagnold.jop_mu(0.176, 0.643, 0.279, f.I_theta), math.tan(f.theta),
                                delta=1e-14)
 
     def test_eq41_with_constant_diameter(self):

@@ -164,7 +164,7 @@ def check_flow(args):
                       "%s/%s: non-finite values" % (folder, f))
                 bound = params["inletVelocity"] + g * t
                 expect(speed.max() <= bound, "%s/%s: |u| = %.3g m/s above the free-fall bound %.3g"
-                      % (folder, f, speed.max(), bound))
+                       % (folder, f, speed.max(), bound))
                 n += 1
     check(n > 0, "no sampled profiles in postProcessing/windowProfiles, chuteProfiles")
     print("  %d sampled profiles finite and below the free-fall bound" % n)
@@ -172,11 +172,13 @@ def check_flow(args):
     hist, last = chute.read_window_history(case)
     check(last is not None, "no window profiles")
     t_last, profiles = last
-    check(abs(t_last - args.end) < 1e-6, "last window sample at t = %g, expected %g" % (t_last, args.end))
+    check(abs(t_last - args.end) < 1e-6,
+          "last window sample at t = %g, expected %g" % (t_last, args.end))
     H = float(hist["H"][-1])
-    print("  window at t = %g s: depth %.2f mm, surface speed %.3f m/s" % (t_last, 1e3 * H, hist["us"][-1]))
+    print("  window at t = %g s: depth %.2f mm, surface speed %.3f m/s"
+          % (t_last, 1e3 * H, hist["us"][-1]))
     expect(H < params["bedDepth"], "window bed depth %.4g m not below the initial %.4g m"
-          % (H, params["bedDepth"]))
+           % (H, params["bedDepth"]))
     for p in profiles:
         bed = p["alpha"] > chute.SOLID
         expect(bed.any() and np.all(p["ux"][bed] > 0), "window: bed cells not moving downslope")
@@ -197,7 +199,7 @@ def check_segregation(args):
                        r"range (\d+)", log, flags=re.M)
     print("  dqmomSegregation executed %d times in %d time steps" % (len(execs), len(dts)))
     expect(len(execs) == len(dts), "dqmomSegregation executed %d times in %d time steps"
-          % (len(execs), len(dts)))
+           % (len(execs), len(dts)))
     sum_err = max(float(e[2]) for e in execs)
     w_min = min(float(e[3]) for e in execs)
     w_max = max(float(e[4]) for e in execs)
@@ -233,31 +235,33 @@ def check_segregation(args):
         if os.path.isfile(os.path.join(folder, "layers.dat")):
             path = os.path.join(folder, "layers.dat")
     check(path, "postProcessing/segregation/*/layers.dat missing")
-    header = [l for l in open(path) if l.strip() and not l.startswith("#")][0].strip()
+    header = [line for line in open(path) if line.strip() and not line.startswith("#")][0].strip()
     expect(header == layers.HEADER, "%s: header '%s', expected '%s'"
            % (path, header, layers.HEADER))
     L_all = layers.by_layer(layers.read_function_object(case))
     lo, hi = 1e3 * 0.999 * min(d_psd) * 1e-3, 1e3 * 1.001 * max(d_psd) * 1e-3
     times = None
-    for l in layers.LAYERS:
-        L = L_all[l]
-        check(len(L["t_s"]) > 0, "layers.dat: no %s rows" % l)
+    for layer in layers.LAYERS:
+        L = L_all[layer]
+        check(len(L["t_s"]) > 0, "layers.dat: no %s rows" % layer)
         times = L["t_s"] if times is None else times
         check(len(L["t_s"]) == len(times) and np.allclose(L["t_s"], times),
               "layers.dat: the layers have different output times")
         for k, v in L.items():
-            expect(np.all(np.isfinite(v)), "layers.dat: non-finite %s in the %s layer" % (k, l))
+            expect(np.all(np.isfinite(v)), "layers.dat: non-finite %s in the %s layer" % (k, layer))
         expect(np.all(np.abs(L["M0"] - 1) <= 1e-6), "layers.dat: %s M0 off 1 by %.3g"
-              % (l, np.max(np.abs(L["M0"] - 1))))
+               % (layer, np.max(np.abs(L["M0"] - 1))))
         for k in ("xi1_mm", "xi2_mm"):
             expect(np.all((L[k] >= lo) & (L[k] <= hi)), "layers.dat: %s %s outside the PSD range"
-                  % (l, k))
+                   % (layer, k))
         expect(np.all((L["M1_mm"] >= L["xi1_mm"] - 1e-9) & (L["M1_mm"] <= L["xi2_mm"] + 1e-9)),
-              "layers.dat: %s M1 not between the nodes" % l)
-        expect(np.all((L["w1"] >= 0) & (L["w2"] >= 0) & (np.abs(L["w1"] + L["w2"] - L["M0"]) <= 1e-9)),
-              "layers.dat: %s weights negative or not summing to M0" % l)
-    m1 = [L_all[l]["M1_mm"][-1] for l in layers.LAYERS]
-    print("  layers at t = %g s: M1 bottom %.4f, middle %.4f, top %.4f mm" % (times[-1], m1[0], m1[1], m1[2]))
+               "layers.dat: %s M1 not between the nodes" % layer)
+        expect(np.all((L["w1"] >= 0) & (L["w2"] >= 0)
+                      & (np.abs(L["w1"] + L["w2"] - L["M0"]) <= 1e-9)),
+               "layers.dat: %s weights negative or not summing to M0" % layer)
+    m1 = [L_all[layer]["M1_mm"][-1] for layer in layers.LAYERS]
+    print("  layers at t = %g s: M1 bottom %.4f, middle %.4f, top %.4f mm"
+          % (times[-1], m1[0], m1[1], m1[2]))
     expect(m1[0] < m1[1] < m1[2], "no inverse grading at the end: M1 %s" % m1)
 
     depth = chute.read_depth_file(case)
@@ -267,7 +271,7 @@ def check_segregation(args):
     print("  window depth: function object %.3f mm, sampled columns %.3f mm"
           % (1e3 * depth[1][-1], 1e3 * H_sets))
     expect(abs(depth[1][-1] - H_sets) <= 0.02 * H_sets, "depth.dat %.4g m, sampled columns %.4g m"
-          % (depth[1][-1], H_sets))
+           % (depth[1][-1], H_sets))
 
 
 def main():

@@ -422,7 +422,8 @@ def test_deferred(args):
         check(np.abs(w.sum(axis=0) - 1).max() <= 1e-10, "%s: weights do not sum to 1" % name)
         for a in (1, 2):
             xi = read_field(case, "0.1", "node%d" % a)
-            check(xi.min() >= PSD_RANGE_M[0] * (1 - 1e-9) and xi.max() <= PSD_RANGE_M[1] * (1 + 1e-9),
+            check(xi.min() >= PSD_RANGE_M[0] * (1 - 1e-9)
+                  and xi.max() <= PSD_RANGE_M[1] * (1 + 1e-9),
                   "%s: node%d outside the PSD range" % (name, a))
         dmean = read_field(case, "0.1", "dMean").reshape(40, 20)
         results[name] = dmean[:30, -1]
@@ -552,7 +553,7 @@ def stratified_psd(args, z):
     """Class fractions of a bed that is fine at the bottom and coarse on top:
     f(z) = (1 - b) F_fine + b F_coarse, b = (1 + tanh((z - 7.5 mm)/2 mm))/2,
     F_fine / F_coarse the seed PSD restricted to d <= / > 1.25 mm."""
-    rows = [l.split(",") for l in open(os.path.join(args.top, "data", "seed_psd_10class.csv"))
+    rows = [line.split(",") for line in open(os.path.join(args.top, "data", "seed_psd_10class.csv"))
             .read().split()[1:]]
     d = np.array([float(r[0]) for r in rows]) * 1e-3
     f = np.array([float(r[1]) for r in rows])
@@ -689,7 +690,8 @@ def test_channel(args):
     bed = alpha > 1e-3
     w = np.array([read_field(case, "0.1", "weight%d" % a) for a in (1, 2)])
     check(w[:, bed].min() >= -1e-12 and w[:, bed].max() <= 1 + 1e-12,
-          "channel: weights outside [0, 1] in the bed: [%g, %g]" % (w[:, bed].min(), w[:, bed].max()))
+          "channel: weights outside [0, 1] in the bed: [%g, %g]"
+          % (w[:, bed].min(), w[:, bed].max()))
     check(w.min() >= -1e-9 and w.max() <= 1 + 1e-9,
           "channel: weights outside [0, 1] above the bed: [%g, %g]" % (w.min(), w.max()))
     sum_error = np.abs(w.sum(axis=0) - 1).max()
@@ -773,8 +775,8 @@ def test_unshared(args):
         interfoam(case)
         fused = "fusedGaussSeidel:  Solving for sigma2" in log_text(case)
         check(fused == (share == "true"),
-              "%s: fusedGaussSeidel %s, expected %s" % (name, "used" if fused else "not used",
-                                                      "used" if share == "true" else "not"))
+              "%s: fusedGaussSeidel %s, expected %s"
+              % (name, "used" if fused else "not used", "used" if share == "true" else "not"))
         check_log(case, 1000)
         results[name] = read_layers(layers_file(case))
     worst = 0.0
