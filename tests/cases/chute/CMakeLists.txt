@@ -22,3 +22,11 @@ set_tests_properties(case.chute.coarse.flow PROPERTIES
 add_test(NAME case.chute.coarse.segregation COMMAND ${chute_cmd} segregation)
 set_tests_properties(case.chute.coarse.segregation PROPERTIES
     TIMEOUT 60 LABELS case FIXTURES_REQUIRED chuteCoarse)
+
+# The case copied out of the repository ('cp -r cases/chute $FOAM_RUN/')
+# runs with scripts/foam-env.sh alone: bare blockMesh, makeReport.py's
+# imports, a few steps of Allrun -coarse
+add_test(NAME case.chute.copied COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+    "${CMAKE_CURRENT_SOURCE_DIR}/chute_test.py" --top "${SEG_TOP}"
+    --work "${CMAKE_CURRENT_BINARY_DIR}/copied" copied)
+set_tests_properties(case.chute.copied PROPERTIES TIMEOUT 300 LABELS case)

@@ -38,12 +38,17 @@ interFoam: a coarse run (Allrun -coarse: 250 x 16 cells of 4 x 1.875 mm,
                  (M1 bottom < middle < top);
                - depth.dat agrees with the bed depth of the sampled
                  columns (stock 'sets') within 2 %.
+  copied       cases/chute copied out of the repository (as 'cp -r
+               cases/chute $FOAM_RUN/'), with only scripts/foam-env.sh
+               sourced: a bare 'blockMesh' meshes it (500 x 30 cells), its
+               makeReport.py finds granseg, and './Allrun -coarse -end 0.002
+               -np 1 -no-report' runs to the end (250 x 16 cells).
 
 Readers: python/granseg (chute.py, layers.py), on PYTHONPATH through
 scripts/foam-env.sh.
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
-  chute_test.py --top REPO --work DIR [--np N] [--end T] run|flow|segregation
+  chute_test.py --top REPO --work DIR [--np N] [--end T] run|flow|segregation|copied
 Exit status 0 when every check passes, 1 otherwise (one line per failure).
 """
 
@@ -99,6 +104,41 @@ def run_case(args):
     r = subprocess.run(cmd, cwd=case, env=env)
     check(r.returncode == 0, "Allrun failed (exit %d): see %s/log.*" % (r.returncode, case))
     check(os.path.isfile(os.path.join(case, "log.interFoam")), "no log.interFoam")
+
+
+def run_copied(args):
+    """The case copied out of the repository runs with foam-env.sh alone."""
+    copy = os.path.join(args.work, "copied", "chute")
+    if os.path.exists(os.path.dirname(copy)):
+        shutil.rmtree(os.path.dirname(copy))
+    shutil.copytree(os.path.join(args.top, "cases", "chute"), copy, ignore=shutil.ignore_patterns(
+        "0", "[1-9]*", "0.[0-9]*", "processor*", "log.*", "polyMesh", "postProcessing",
+        "runVariant"))
+    check(not os.path.isfile(os.path.join(copy, "..", "..", "scripts", "foam-env.sh")),
+          "the copy is not outside a repository")
+    check(os.environ.get("SEG_TOP") == args.top, "scripts/foam-env.sh of %s not sourced" % args.top)
+    env = dict(os.environ, PWD=copy)
+    with open(os.path.join(copy, "log.blockMesh"), "w") as f:
+        r = subprocess.run(["blockMesh"], cwd=copy, env=env, stdout=f, stderr=subprocess.STDOUT)
+    log = open(os.path.join(copy, "log.blockMesh")).read()
+    check(r.returncode == 0, "bare blockMesh failed in the copy: see %s/log.blockMesh" % copy)
+    m = re.search(r"nCells: (\d+)", log)
+    check(m and int(m.group(1)) == 15000, "bare blockMesh: %s cells, expected 500 x 30 = 15000"
+          % (m.group(1) if m else "no"))
+    print("  bare blockMesh in the copy: %s cells" % m.group(1))
+    r = subprocess.run(["/usr/bin/python3", "makeReport.py", "--help"], cwd=copy, env=env,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    check(r.returncode == 0, "makeReport.py --help in the copy failed:\n%s" % r.stdout[-1500:])
+    cmd = ["./Allrun", "-coarse", "-end", "0.002", "-np", "1", "-no-report"]
+    r = subprocess.run(cmd, cwd=copy, env=env)
+    check(r.returncode == 0, "%s failed in the copy (exit %d): see %s/log.*"
+          % (" ".join(cmd), r.returncode, copy))
+    log = open(os.path.join(copy, "log.interFoam"), errors="replace").read()
+    check(re.search(r"^End\s*$", log, flags=re.M), "log.interFoam of the copy: no End")
+    cells = re.search(r"nCells: (\d+)", open(os.path.join(copy, "log.blockMesh")).read())
+    check(cells and int(cells.group(1)) == 4000, "Allrun -coarse: %s cells, expected 4000"
+          % (cells.group(1) if cells else "no"))
+    print("  Allrun -coarse in the copy: %d steps to 0.002 s" % len(time_steps(log)))
 
 
 def time_steps(log):
@@ -280,7 +320,7 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--end", type=float, default=1.0)
-    ap.add_argument("test", choices=("run", "flow", "segregation"))
+    ap.add_argument("test", choices=("run", "flow", "segregation", "copied"))
     args = ap.parse_args()
     args.top = os.path.abspath(args.top)
     args.work = os.path.abspath(args.work)
@@ -289,6 +329,8 @@ def main():
     try:
         if args.test == "run":
             run_case(args)
+        elif args.test == "copied":
+            run_copied(args)
         elif args.test == "flow":
             check(os.path.isfile(os.path.join(case_dir(args), "log.interFoam")),
                   "no run in %s (test 'run' first)" % case_dir(args))
