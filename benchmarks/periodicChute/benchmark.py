@@ -106,7 +106,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except (runcase.RunError, foamdict.DictionaryError, ValueError) as e:
-        sys.exit("benchmark: error: %s" % e)
+    bench.run_main(main)

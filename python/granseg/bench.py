@@ -72,3 +72,13 @@ def write_result(out, title, header, rows, csv_rows=None, notes=(), load_before=
     text = "\n".join(md)
     write_atomic(os.path.join(out, "result.md"), text)
     return text
+
+
+def run_main(main):
+    """sys.exit(main()), a failed command, a missing dictionary entry or a
+    bad value becoming one line 'benchmark: error: ...' and exit status 1."""
+    from granseg import foamdict, runcase
+    try:
+        sys.exit(main())
+    except (runcase.RunError, foamdict.DictionaryError, ValueError) as e:
+        sys.exit("benchmark: error: %s" % e)
