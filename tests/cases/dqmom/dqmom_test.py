@@ -336,6 +336,17 @@ def compare_fields(case_a, time_a, case_b, time_b, names, tolerance):
     return worst
 
 
+def compare_layer_rows(name, reference, other, tolerance, skip_zero=False):
+    """Every layer row of other within tolerance (relative, per value) of
+    reference's; at least 30 rows, the same number."""
+    check(len(other) == len(reference) and len(reference) >= 30,
+          "%s: %d layer rows against %d" % (name, len(other), len(reference)))
+    for key, value in reference.items():
+        e = max(abs(x - y) / max(abs(x), 1e-300) for x, y in zip(value, other[key])
+                if not math.isnan(x) and not (skip_zero and x == 0))
+        check(e <= tolerance, "%s: layer row %s differs by %.3g" % (name, key, e))
+
+
 def test_restart(args, prefix="restart", entry=None):
     names = ["weight1", "weight2", "sigma1", "sigma2"]
     full = prepare(args, prefix + "Full", 2.0)
@@ -382,13 +393,7 @@ def test_parallel(args):
     worst = compare_fields(serial, "1", par, "1",
                            ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
     rows_s = read_layers(layers_file(serial))
-    rows_p = read_layers(layers_file(par))
-    check(len(rows_p) == len(rows_s) and len(rows_s) >= 30,
-          "parallel: %d layer rows against %d serial" % (len(rows_p), len(rows_s)))
-    for key, value in rows_s.items():
-        e = max(abs(x - y) / max(abs(x), 1e-300)
-                for x, y in zip(value, rows_p[key]) if not math.isnan(x))
-        check(e <= 1e-6, "parallel: layer row %s differs by %.3g" % (key, e))
+    compare_layer_rows("parallel", rows_s, read_layers(layers_file(par)), 1e-6)
     print("  parallel: fields agree to %.3g, %d layer rows" % (worst, len(rows_s)))
 
 
@@ -459,14 +464,8 @@ def test_fused(args):
           and "fusedGaussSeidel" not in log_text(reference),
           "fused: the reference run did not solve with PBiCGStab")
     worst = compare_fields(reference, "1", fused, "1", names, 1e-9)
-    rows_f = read_layers(layers_file(fused))
-    rows_r = read_layers(layers_file(reference))
-    check(len(rows_f) == len(rows_r) and len(rows_r) >= 30,
-          "fused: %d layer rows against %d" % (len(rows_f), len(rows_r)))
-    for key, value in rows_r.items():
-        e = max(abs(x - y) / max(abs(x), 1e-300)
-                for x, y in zip(value, rows_f[key]) if not math.isnan(x) and x != 0)
-        check(e <= 1e-9, "fused: layer row %s differs by %.3g" % (key, e))
+    compare_layer_rows("fused", read_layers(layers_file(reference)),
+                       read_layers(layers_file(fused)), 1e-9, skip_zero=True)
     check_conservation_and_bounds(fused, 2, True)
     print("  fused against PBiCGStab: fields agree to %.3g" % worst)
     print("PASS fused")
