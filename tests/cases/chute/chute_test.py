@@ -38,14 +38,21 @@ interFoam: a coarse run (Allrun -coarse: 250 x 16 cells of 4 x 1.875 mm,
                  (M1 bottom < middle < top);
                - depth.dat agrees with the bed depth of the sampled
                  columns (stock 'sets') within 2 %.
+  copied       cases/chute copied out of the repository (as 'cp -r
+               cases/chute $FOAM_RUN/'), with only scripts/foam-env.sh
+               sourced: a bare 'blockMesh' meshes it (500 x 30 cells), its
+               makeReport.py finds granseg, and './Allrun -coarse -end 0.002
+               -np 1 -no-report' runs to the end (250 x 16 cells).
+
+Readers: python/granseg (chute.py, layers.py), on PYTHONPATH through
+scripts/foam-env.sh.
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
-  chute_test.py --top REPO --work DIR [--np N] [--end T] run|flow|segregation
+  chute_test.py --top REPO --work DIR [--np N] [--end T] run|flow|segregation|copied
 Exit status 0 when every check passes, 1 otherwise (one line per failure).
 """
 
 import argparse
-import math
 import os
 import re
 import shutil
@@ -53,6 +60,9 @@ import subprocess
 import sys
 
 import numpy as np
+
+from granseg import chute
+from granseg import layers, quadrature
 
 OPEN_PATCHES = ("inlet", "outlet", "top", "inletAbove")
 
@@ -77,12 +87,6 @@ def expect(condition, message):
     return bool(condition)
 
 
-def report_module(top):
-    sys.path.insert(0, os.path.join(top, "cases", "chute"))
-    import makeReport
-    return makeReport
-
-
 def case_dir(args):
     return os.path.join(args.work, "case")
 
@@ -102,19 +106,54 @@ def run_case(args):
     check(os.path.isfile(os.path.join(case, "log.interFoam")), "no log.interFoam")
 
 
+def run_copied(args):
+    """The case copied out of the repository runs with foam-env.sh alone."""
+    copy = os.path.join(args.work, "copied", "chute")
+    if os.path.exists(os.path.dirname(copy)):
+        shutil.rmtree(os.path.dirname(copy))
+    shutil.copytree(os.path.join(args.top, "cases", "chute"), copy, ignore=shutil.ignore_patterns(
+        "0", "[1-9]*", "0.[0-9]*", "processor*", "log.*", "polyMesh", "postProcessing",
+        "runVariant"))
+    check(not os.path.isfile(os.path.join(copy, "..", "..", "scripts", "foam-env.sh")),
+          "the copy is not outside a repository")
+    check(os.environ.get("SEG_TOP") == args.top, "scripts/foam-env.sh of %s not sourced" % args.top)
+    env = dict(os.environ, PWD=copy)
+    with open(os.path.join(copy, "log.blockMesh"), "w") as f:
+        r = subprocess.run(["blockMesh"], cwd=copy, env=env, stdout=f, stderr=subprocess.STDOUT)
+    log = open(os.path.join(copy, "log.blockMesh")).read()
+    check(r.returncode == 0, "bare blockMesh failed in the copy: see %s/log.blockMesh" % copy)
+    m = re.search(r"nCells: (\d+)", log)
+    check(m and int(m.group(1)) == 15000, "bare blockMesh: %s cells, expected 500 x 30 = 15000"
+          % (m.group(1) if m else "no"))
+    print("  bare blockMesh in the copy: %s cells" % m.group(1))
+    r = subprocess.run(["/usr/bin/python3", "makeReport.py", "--help"], cwd=copy, env=env,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    check(r.returncode == 0, "makeReport.py --help in the copy failed:\n%s" % r.stdout[-1500:])
+    cmd = ["./Allrun", "-coarse", "-end", "0.002", "-np", "1", "-no-report"]
+    r = subprocess.run(cmd, cwd=copy, env=env)
+    check(r.returncode == 0, "%s failed in the copy (exit %d): see %s/log.*"
+          % (" ".join(cmd), r.returncode, copy))
+    log = open(os.path.join(copy, "log.interFoam"), errors="replace").read()
+    check(re.search(r"^End\s*$", log, flags=re.M), "log.interFoam of the copy: no End")
+    cells = re.search(r"nCells: (\d+)", open(os.path.join(copy, "log.blockMesh")).read())
+    check(cells and int(cells.group(1)) == 4000, "Allrun -coarse: %s cells, expected 4000"
+          % (cells.group(1) if cells else "no"))
+    print("  Allrun -coarse in the copy: %d steps to 0.002 s" % len(time_steps(log)))
+
+
 def time_steps(log):
     """deltaT of each completed step, in order."""
     return np.array([float(v) for v in re.findall(r"^deltaT = (\S+)", log, flags=re.M)])
 
 
-def balance(mr, case, dts, volume_name, volume_column, flux_prefix, flux_column, V0):
+def balance(case, dts, volume_name, volume_column, flux_prefix, flux_column, V0):
     """Residual series of V(t) - V0 + sum dt F for one field."""
-    series = mr.read_patch_series_columns(case, volume_name)
+    series = chute.read_patch_series_columns(case, volume_name)
     check(series is not None, "postProcessing/%s missing" % volume_name)
     t, V = series[0], series[1][:, volume_column]
     F = np.zeros_like(V)
     for patch in OPEN_PATCHES:
-        s = mr.read_patch_series_columns(case, flux_prefix + patch)
+        s = chute.read_patch_series_columns(case, flux_prefix + patch)
         check(s is not None, "postProcessing/%s%s missing" % (flux_prefix, patch))
         check(len(s[0]) == len(t), "%s%s: %d rows, %s: %d" % (flux_prefix, patch, len(s[0]),
                                                               volume_name, len(t)))
@@ -124,10 +163,10 @@ def balance(mr, case, dts, volume_name, volume_column, flux_prefix, flux_column,
     return V - V0 + np.cumsum(dt * F), V, np.sum(dt * np.maximum(-F, 0))
 
 
-def check_flow(args, mr):
+def check_flow(args):
     case = case_dir(args)
     log = open(os.path.join(case, "log.interFoam"), errors="replace").read()
-    params = mr.read_parameters(case)
+    params = chute.read_parameters(case)
     check("Selecting viscosityModel muI" in log, "log.interFoam: mu(I) (muI) was not selected")
     check(re.search(r"^End\s*$", log, flags=re.M), "log.interFoam: the run did not end")
     dts = time_steps(log)
@@ -135,7 +174,7 @@ def check_flow(args, mr):
 
     # volume balance: the bed initially fills z < bedDepth over the whole chute
     V0 = params["bedDepth"] * 1.0 * 0.002
-    res, V, inflow = balance(mr, case, dts, "solidVolume", 0, "solidFlux_", 0, V0)
+    res, V, inflow = balance(case, dts, "solidVolume", 0, "solidFlux_", 0, V0)
     worst = float(np.max(np.abs(res)) / V[-1])
     print("  solid volume balance: worst residual %.3g of the solid volume "
           "(net inflow %.3g m^3, volume %.3g m^3)" % (worst, inflow, V[-1]))
@@ -153,11 +192,11 @@ def check_flow(args, mr):
     g = params["gMag"]
     n = 0
     for folder_name in ("windowProfiles", "chuteProfiles"):
-        for t, folder in mr.time_dirs(os.path.join(case, "postProcessing", folder_name)):
+        for t, folder in chute.time_dirs(os.path.join(case, "postProcessing", folder_name)):
             for f in os.listdir(folder):
                 if not f.endswith("_U.xy"):
                     continue
-                p = mr.read_profile(folder, f[:-len("_U.xy")])
+                p = chute.read_profile(folder, f[:-len("_U.xy")])
                 check(p is not None, "%s/%s unreadable" % (folder, f))
                 speed = np.hypot(p["ux"], p["uz"])
                 check(np.all(np.isfinite(speed)) and np.all(np.isfinite(p["alpha"]))
@@ -165,28 +204,30 @@ def check_flow(args, mr):
                       "%s/%s: non-finite values" % (folder, f))
                 bound = params["inletVelocity"] + g * t
                 expect(speed.max() <= bound, "%s/%s: |u| = %.3g m/s above the free-fall bound %.3g"
-                      % (folder, f, speed.max(), bound))
+                       % (folder, f, speed.max(), bound))
                 n += 1
     check(n > 0, "no sampled profiles in postProcessing/windowProfiles, chuteProfiles")
     print("  %d sampled profiles finite and below the free-fall bound" % n)
 
-    hist, last = mr.read_window_history(case)
+    hist, last = chute.read_window_history(case)
     check(last is not None, "no window profiles")
     t_last, profiles = last
-    check(abs(t_last - args.end) < 1e-6, "last window sample at t = %g, expected %g" % (t_last, args.end))
+    check(abs(t_last - args.end) < 1e-6,
+          "last window sample at t = %g, expected %g" % (t_last, args.end))
     H = float(hist["H"][-1])
-    print("  window at t = %g s: depth %.2f mm, surface speed %.3f m/s" % (t_last, 1e3 * H, hist["us"][-1]))
+    print("  window at t = %g s: depth %.2f mm, surface speed %.3f m/s"
+          % (t_last, 1e3 * H, hist["us"][-1]))
     expect(H < params["bedDepth"], "window bed depth %.4g m not below the initial %.4g m"
-          % (H, params["bedDepth"]))
+           % (H, params["bedDepth"]))
     for p in profiles:
-        bed = p["alpha"] > mr.SOLID
+        bed = p["alpha"] > chute.SOLID
         expect(bed.any() and np.all(p["ux"][bed] > 0), "window: bed cells not moving downslope")
 
 
-def check_segregation(args, mr):
+def check_segregation(args):
     case = case_dir(args)
     log = open(os.path.join(case, "log.interFoam"), errors="replace").read()
-    params = mr.read_parameters(case)
+    params = chute.read_parameters(case)
     check(str(params.get("segregation")) == "true",
           "the run had segregation %s (constant/runVariant): the library has no "
           "dqmomSegregation function object" % params.get("segregation"))
@@ -198,7 +239,7 @@ def check_segregation(args, mr):
                        r"range (\d+)", log, flags=re.M)
     print("  dqmomSegregation executed %d times in %d time steps" % (len(execs), len(dts)))
     expect(len(execs) == len(dts), "dqmomSegregation executed %d times in %d time steps"
-          % (len(execs), len(dts)))
+           % (len(execs), len(dts)))
     sum_err = max(float(e[2]) for e in execs)
     w_min = min(float(e[3]) for e in execs)
     w_max = max(float(e[4]) for e in execs)
@@ -212,17 +253,17 @@ def check_segregation(args, mr):
     # class volume balance (each node's and their sum)
     V0 = params["bedDepth"] * 1.0 * 0.002
     n_nodes = int(params.get("nodes", 2))
-    d_psd, f_psd = mr.read_psd(case)
+    d_psd, f_psd = chute.read_psd(case)
     total = None
     for a in range(n_nodes):
-        q = mr.two_node([np.sum(f_psd * d_psd ** k) for k in range(4)])
-        w0 = (q[1], q[3])[a] if n_nodes == 2 else None
-        res, V, _ = balance(mr, case, dts, "classVolume", a, "classFlux_", a, V0 * w0)
+        _, w = quadrature.two_node(*quadrature.moments(d_psd, f_psd))
+        w0 = w[a] if n_nodes == 2 else None
+        res, V, _ = balance(case, dts, "classVolume", a, "classFlux_", a, V0 * w0)
         worst = float(np.max(np.abs(res)) / V[-1])
         print("  node %d: volume balance residual %.3g of its volume (DQMOM sources included)"
               % (a + 1, worst))
         total = res if total is None else total + res
-    series = mr.read_patch_series_columns(case, "classVolume")
+    series = chute.read_patch_series_columns(case, "classVolume")
     V_all = np.sum(series[1], axis=1)
     worst = float(np.max(np.abs(total)) / V_all[-1])
     print("  class volumes: sum over the nodes balanced to %.3g of the solid volume" % worst)
@@ -230,45 +271,47 @@ def check_segregation(args, mr):
 
     # layers.dat
     path = None
-    for _, folder in mr.time_dirs(os.path.join(case, "postProcessing", "segregation")):
+    for _, folder in chute.time_dirs(os.path.join(case, "postProcessing", "segregation")):
         if os.path.isfile(os.path.join(folder, "layers.dat")):
             path = os.path.join(folder, "layers.dat")
     check(path, "postProcessing/segregation/*/layers.dat missing")
-    header = [l for l in open(path) if l.strip() and not l.startswith("#")][0].strip()
-    expect(header == ",".join(mr.LAYER_COLUMNS), "%s: header '%s', expected '%s'"
-          % (path, header, ",".join(mr.LAYER_COLUMNS)))
-    layers = mr.read_layers(case)
+    header = [line for line in open(path) if line.strip() and not line.startswith("#")][0].strip()
+    expect(header == layers.HEADER, "%s: header '%s', expected '%s'"
+           % (path, header, layers.HEADER))
+    L_all = layers.by_layer(layers.read_function_object(case))
     lo, hi = 1e3 * 0.999 * min(d_psd) * 1e-3, 1e3 * 1.001 * max(d_psd) * 1e-3
     times = None
-    for l in mr.LAYERS:
-        L = layers[l]
-        check(len(L["t_s"]) > 0, "layers.dat: no %s rows" % l)
+    for layer in layers.LAYERS:
+        L = L_all[layer]
+        check(len(L["t_s"]) > 0, "layers.dat: no %s rows" % layer)
         times = L["t_s"] if times is None else times
         check(len(L["t_s"]) == len(times) and np.allclose(L["t_s"], times),
               "layers.dat: the layers have different output times")
         for k, v in L.items():
-            expect(np.all(np.isfinite(v)), "layers.dat: non-finite %s in the %s layer" % (k, l))
+            expect(np.all(np.isfinite(v)), "layers.dat: non-finite %s in the %s layer" % (k, layer))
         expect(np.all(np.abs(L["M0"] - 1) <= 1e-6), "layers.dat: %s M0 off 1 by %.3g"
-              % (l, np.max(np.abs(L["M0"] - 1))))
+               % (layer, np.max(np.abs(L["M0"] - 1))))
         for k in ("xi1_mm", "xi2_mm"):
             expect(np.all((L[k] >= lo) & (L[k] <= hi)), "layers.dat: %s %s outside the PSD range"
-                  % (l, k))
+                   % (layer, k))
         expect(np.all((L["M1_mm"] >= L["xi1_mm"] - 1e-9) & (L["M1_mm"] <= L["xi2_mm"] + 1e-9)),
-              "layers.dat: %s M1 not between the nodes" % l)
-        expect(np.all((L["w1"] >= 0) & (L["w2"] >= 0) & (np.abs(L["w1"] + L["w2"] - L["M0"]) <= 1e-9)),
-              "layers.dat: %s weights negative or not summing to M0" % l)
-    m1 = [layers[l]["M1_mm"][-1] for l in mr.LAYERS]
-    print("  layers at t = %g s: M1 bottom %.4f, middle %.4f, top %.4f mm" % (times[-1], m1[0], m1[1], m1[2]))
+               "layers.dat: %s M1 not between the nodes" % layer)
+        expect(np.all((L["w1"] >= 0) & (L["w2"] >= 0)
+                      & (np.abs(L["w1"] + L["w2"] - L["M0"]) <= 1e-9)),
+               "layers.dat: %s weights negative or not summing to M0" % layer)
+    m1 = [L_all[layer]["M1_mm"][-1] for layer in layers.LAYERS]
+    print("  layers at t = %g s: M1 bottom %.4f, middle %.4f, top %.4f mm"
+          % (times[-1], m1[0], m1[1], m1[2]))
     expect(m1[0] < m1[1] < m1[2], "no inverse grading at the end: M1 %s" % m1)
 
-    depth = mr.read_depth_file(case)
+    depth = chute.read_depth_file(case)
     check(depth is not None, "postProcessing/segregation/*/depth.dat missing")
-    hist, _ = mr.read_window_history(case)
+    hist, _ = chute.read_window_history(case)
     H_sets = float(np.interp(depth[0][-1], hist["t"], hist["H"]))
     print("  window depth: function object %.3f mm, sampled columns %.3f mm"
           % (1e3 * depth[1][-1], 1e3 * H_sets))
     expect(abs(depth[1][-1] - H_sets) <= 0.02 * H_sets, "depth.dat %.4g m, sampled columns %.4g m"
-          % (depth[1][-1], H_sets))
+           % (depth[1][-1], H_sets))
 
 
 def main():
@@ -277,24 +320,26 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--end", type=float, default=1.0)
-    ap.add_argument("test", choices=("run", "flow", "segregation"))
+    ap.add_argument("test", choices=("run", "flow", "segregation", "copied"))
     args = ap.parse_args()
     args.top = os.path.abspath(args.top)
     args.work = os.path.abspath(args.work)
     os.makedirs(args.work, exist_ok=True)
-    mr = report_module(args.top)
+    errors = (Failure, layers.LayersError, ValueError)
     try:
         if args.test == "run":
             run_case(args)
+        elif args.test == "copied":
+            run_copied(args)
         elif args.test == "flow":
             check(os.path.isfile(os.path.join(case_dir(args), "log.interFoam")),
                   "no run in %s (test 'run' first)" % case_dir(args))
-            check_flow(args, mr)
+            check_flow(args)
         else:
             check(os.path.isfile(os.path.join(case_dir(args), "log.interFoam")),
                   "no run in %s (test 'run' first)" % case_dir(args))
-            check_segregation(args, mr)
-    except Failure as e:
+            check_segregation(args)
+    except errors as e:
         FAILURES.append(str(e))
     for f in FAILURES:
         print("FAIL: %s" % f)
