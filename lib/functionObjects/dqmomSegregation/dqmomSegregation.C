@@ -27,11 +27,16 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "dqmomSegregation.H"
+#include "chuteAxes.H"
+#include "granularFaces.H"
+#include "segregationFluxScheme.H"
+#include "dqmomSourceTerms.H"
+#include "phaseWeightedTransport.H"
+#include "layerStatistics.H"
 #include "fvc.H"
 #include "OFstream.H"
+#include "profiling.H"
 #include "addToRunTimeSelectionTable.H"
-
-#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -44,264 +49,179 @@ namespace functionObjects
 }
 }
 
-const Foam::Enum
-<
-    Foam::functionObjects::dqmomSegregation::methodType
->
-Foam::functionObjects::dqmomSegregation::methodTypeNames
-({
-    { methodType::dqmom, "dqmom" },
-    { methodType::classes, "classes" },
-});
 
-const Foam::Enum
-<
-    Foam::functionObjects::dqmomSegregation::segregationSchemeType
->
-Foam::functionObjects::dqmomSegregation::segregationSchemeTypeNames
-({
-    { segregationSchemeType::upwind, "upwind" },
-    { segregationSchemeType::vanLeer, "vanLeer" },
-    { segregationSchemeType::Minmod, "Minmod" },
-});
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::functionObjects::dqmomSegregation::updateDerivedFields()
+void Foam::functionObjects::dqmomSegregation::advance
+(
+    const volScalarField& alphaOld,
+    const surfaceScalarField& alphaPhi,
+    const scalar deltaT
+)
 {
-    // Node of a weight that has (nearly) vanished: the inflow node, so that
-    // the derived state depends on the transported state only (restart)
-    const scalar weightSmall = 1e-12;
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_);
+    const volScalarField::Internal& alpha0 = alphaOld();
+    stepStartTime_ = mesh_.time().value() - deltaT;
 
-    auto nodeValue = [&](label a, scalar w, scalar s)
-    {
-        return w > weightSmall ? s/w : inflowNodes_[a];
-    };
-
-    // Cells and non-coupled patch faces; coupled ones are evaluated after
+    sizeDistributionFields& fields = *fields_;
+    const label n = fields.size();
     const label nCells = mesh_.nCells();
+    const bool withSigma = fields.withSigma();
+    const bool segregating = (n > 1);
+    const bool diffusing = !diffusivity_->isZero();
+    const bool sources = withSigma && segregating && diffusing;
 
-    if (method_ == methodType::dqmom)
+    // Sections of OpenFOAM's profiling (controlDict profiling): where
+    // the function object's time goes
+    addProfiling(prepare, "dqmomSegregation::prepare");
+
+    // Start-of-step state, for the non-finite check
+    const sizeDistributionFields::state start(fields.store());
+
+    // The shear rate drives the segregation and a diffusivity field
+    const bool diffusivityField = diffusing && !diffusivity_->uniform();
+    const volScalarField* gammaDotPtr =
+        (segregating || diffusivityField)
+      ? &gammaDot_.update(mesh_.lookupObject<volVectorField>(UName_))
+      : nullptr;
+
+    tmp<volScalarField> tD;
+    if (diffusivityField)
     {
-        for (label a = 0; a < n_; ++a)
+        tD = diffusivity_->field(*gammaDotPtr, fields.dMean());
+    }
+    const volScalarField* DPtr = tD.valid() ? &tD() : nullptr;
+
+    // Face phase fraction and node gradients of the start-of-step state,
+    // shared by the sources and the first segregation sub-cycle
+    tmp<surfaceScalarField> talphaFace0;
+    if (segregating || sources || transport_->deferredCorrection())
+    {
+        talphaFace0 = granular_->facePhaseFraction(alphaOld);
+    }
+
+    PtrList<volVectorField> nodeGradients;
+    if (sources || (segregating && segregationFlux_->limited() && withSigma))
+    {
+        granular_->gradients(fields.nodes(), talphaFace0(), nodeGradients);
+    }
+
+    endProfiling(prepare);
+
+    // DQMOM sources from the start-of-step state (Eq. 18)
+    addProfiling(sourcesSection, "dqmomSegregation::sources");
+    List<scalarField> cPhi(n, scalarField(nCells, Zero));
+    List<scalarField> cSigma(withSigma ? n : 0, scalarField(nCells, Zero));
+    if (sources)
+    {
+        sources_->compute
+        (
+            alphaOld, DPtr, diffusivity_->value(), fields.weights(),
+            fields.nodes(), nodeGradients, cPhi, cSigma
+        );
+    }
+    endProfiling(sourcesSection);
+
+    // Explicit segregation at the old phase fraction
+    addProfiling(segregation, "dqmomSegregation::segregation");
+    label nSub = 0;
+    if (segregating)
+    {
+        const tmp<surfaceScalarField> tkappa
+        (
+            segregationFlux_->faceCoefficient
+            (
+                talphaFace0(),
+                *gammaDotPtr,
+                drag_->faceValues(*gammaDotPtr, fields.dMean())(),
+                axes_->segregationAreaFlux()
+            )
+        );
+        nSub = segregationFlux_->segregate
+        (
+            alpha0, talphaFace0(), tkappa(), deltaT, velocity_(), fields,
+            nodeGradients
+        );
+    }
+    endProfiling(segregation);
+
+    // Implicit bulk transport with the solver's phase flux, and diffusion
+    addProfiling(transportSection, "dqmomSegregation::transport");
+    UPtrList<volScalarField> transported(withSigma ? 2*n : n);
+    List<const scalarField*> transportedSources(transported.size());
+    for (label a = 0; a < n; ++a)
+    {
+        const label i = withSigma ? 2*a : a;
+        transported.set(i, &fields.weights()[a]);
+        transportedSources[i] = &cPhi[a];
+        if (withSigma)
         {
-            scalarField& xi = nodes_[a].primitiveFieldRef();
-            const scalarField& w = weights_[a];
-            const scalarField& s = sigmas_[a];
-            for (label celli = 0; celli < nCells; ++celli)
-            {
-                xi[celli] = nodeValue(a, w[celli], s[celli]);
-            }
-
-            forAll(mesh_.boundary(), patchi)
-            {
-                if (mesh_.boundary()[patchi].coupled()) continue;
-
-                const scalarField& wp = weights_[a].boundaryField()[patchi];
-                const scalarField& sp = sigmas_[a].boundaryField()[patchi];
-                scalarField xip(wp.size());
-                forAll(xip, facei)
-                {
-                    xip[facei] = nodeValue(a, wp[facei], sp[facei]);
-                }
-                nodes_[a].boundaryFieldRef()[patchi] == xip;
-            }
-            nodes_[a].correctBoundaryConditions();
+            transported.set(i + 1, &fields.sigmas()[a]);
+            transportedSources[i + 1] = &cSigma[a];
         }
     }
+    transport_->solve
+    (
+        transported, transportedSources, alpha0, alpha, alphaPhi,
+        talphaFace0.valid() ? &talphaFace0() : nullptr,
+        diffusing, DPtr, diffusivity_->value(), deltaT
+    );
+    endProfiling(transportSection);
 
-    // Moments M_k = sum_a phi_a xi_a^k (Eq. 17), k = 0..3, by repeated
-    // multiplication
-    auto addMoments = [](scalar w, scalar xi, scalar m[4])
-    {
-        scalar p = w;
-        for (label k = 0; k < 4; ++k)
-        {
-            m[k] += p;
-            p *= xi;
-        }
-    };
+    addProfiling(finish, "dqmomSegregation::finish");
 
+    scalar granularCorrection = 0;
+    scalar emptyCellCorrection = 0;
+    fields.normalise
+    (
+        alpha.primitiveField(), granular_->alphaMin(),
+        granularCorrection, emptyCellCorrection
+    );
     {
-        scalarField& m0 = moments_[0].primitiveFieldRef();
-        scalarField& m1 = moments_[1].primitiveFieldRef();
-        scalarField& m2 = moments_[2].primitiveFieldRef();
-        scalarField& m3 = moments_[3].primitiveFieldRef();
-        for (label celli = 0; celli < nCells; ++celli)
-        {
-            scalar m[4] = {0, 0, 0, 0};
-            for (label a = 0; a < n_; ++a)
-            {
-                addMoments(weights_[a][celli], nodes_[a][celli], m);
-            }
-            m0[celli] = m[0];
-            m1[celli] = m[1];
-            m2[celli] = m[2];
-            m3[celli] = m[3];
-        }
+        addProfiling(derived, "dqmomSegregation::finish::derivedFields");
+        fields.updateDerived();
     }
+    fields.checkFinite(start, stepStartTime_);
 
-    forAll(mesh_.boundary(), patchi)
-    {
-        if (mesh_.boundary()[patchi].coupled()) continue;
-
-        const label nFaces = mesh_.boundary()[patchi].size();
-        List<scalarField> mp(4, scalarField(nFaces, Zero));
-        for (label a = 0; a < n_; ++a)
-        {
-            const scalarField& wp = weights_[a].boundaryField()[patchi];
-            const scalarField& xip = nodes_[a].boundaryField()[patchi];
-            for (label facei = 0; facei < nFaces; ++facei)
-            {
-                scalar m[4] = {0, 0, 0, 0};
-                addMoments(wp[facei], xip[facei], m);
-                for (label k = 0; k < 4; ++k)
-                {
-                    mp[k][facei] += m[k];
-                }
-            }
-        }
-        for (label k = 0; k < 4; ++k)
-        {
-            moments_[k].boundaryFieldRef()[patchi] == mp[k];
-        }
-    }
-
-    for (label k = 0; k < 4; ++k)
-    {
-        moments_[k].correctBoundaryConditions();
-    }
-
-    // Mean diameter M1/M0 (Eq. 42)
-    scalar dInflow = 0;
-    scalar wInflow = 0;
-    forAll(inflowWeights_, a)
-    {
-        dInflow += inflowWeights_[a]*inflowNodes_[a];
-        wInflow += inflowWeights_[a];
-    }
-    dInflow /= wInflow;
-
-    const volScalarField& M0 = moments_[0];
-    const volScalarField& M1 = moments_[1];
-    volScalarField& d = *dMean_;
-
-    auto meanDiameter = [&](scalar m0, scalar m1)
-    {
-        return m0 > SMALL ? m1/m0 : dInflow;
-    };
-
-    scalarField& dc = d.primitiveFieldRef();
-    for (label celli = 0; celli < nCells; ++celli)
-    {
-        dc[celli] = meanDiameter(M0[celli], M1[celli]);
-    }
-    forAll(mesh_.boundary(), patchi)
-    {
-        if (mesh_.boundary()[patchi].coupled()) continue;
-
-        const scalarField& m0 = M0.boundaryField()[patchi];
-        const scalarField& m1 = M1.boundaryField()[patchi];
-        scalarField dp(m0.size());
-        forAll(dp, facei)
-        {
-            dp[facei] = meanDiameter(m0[facei], m1[facei]);
-        }
-        d.boundaryFieldRef()[patchi] == dp;
-    }
-    d.correctBoundaryConditions();
+    const sizeDistributionFields::bounds b(fields.check());
+    Info<< type() << ' ' << name() << ": segregation Co "
+        << segregationFlux_->courantNumber() << ", sub-cycles " << nSub
+        << ", max|sum w - 1| " << b.sumError << ", w in [" << b.wMin
+        << ", " << b.wMax << "], nodes outside the PSD range "
+        << b.nodesOutside << ", renormalised granular cells by "
+        << granularCorrection << ", near-empty cells by "
+        << emptyCellCorrection << endl;
 }
 
 
-void Foam::functionObjects::dqmomSegregation::checkFinite
-(
-    const List<scalarField>& weights0,
-    const List<scalarField>& sigmas0
-)
+void Foam::functionObjects::dqmomSegregation::advancePending()
 {
-    label badCell = -1;
-    word badField;
-
-    auto scan = [&](const PtrList<volScalarField>& fields)
-    {
-        for (const volScalarField& f : fields)
-        {
-            forAll(f, celli)
-            {
-                if (badCell < 0 && !std::isfinite(f[celli]))
-                {
-                    badCell = celli;
-                    badField = f.name();
-                }
-            }
-        }
-    };
-    scan(weights_);
-    scan(sigmas_);
-    scan(nodes_);
-    scan(moments_);
-
-    if (!returnReduce(badCell >= 0, orOp<bool>()))
+    if (interval_.steps() == 0)
     {
         return;
     }
 
-    // Restore and write the last good state under the previous time
-    const Time& runTime = mesh_.time();
-    const word lastGood(runTime.timeName(stepStartTime_));
+    Info<< type() << ' ' << name() << ": population-balance step of "
+        << interval_.steps() << " time step(s), " << interval_.time() << " s"
+        << endl;
 
-    for (label a = 0; a < n_; ++a)
-    {
-        weights_[a].primitiveFieldRef() = weights0[a];
-        weights_[a].correctBoundaryConditions();
-        if (method_ == methodType::dqmom)
-        {
-            sigmas_[a].primitiveFieldRef() = sigmas0[a];
-            sigmas_[a].correctBoundaryConditions();
-        }
-    }
-    updateDerivedFields();
-
-    // Written by hand: regIOobject::write() would use the current time
-    const fileName dir(runTime.path()/lastGood);
-    mkDir(dir);
-    auto writeAt = [&](const volScalarField& f)
-    {
-        OFstream os(dir/f.name());
-        f.writeHeader(os);
-        os << f;
-        IOobject::writeEndDivider(os);
-    };
-    for (const volScalarField& f : weights_) writeAt(f);
-    for (const volScalarField& f : sigmas_) writeAt(f);
-    for (const volScalarField& f : nodes_) writeAt(f);
-    for (const volScalarField& f : moments_) writeAt(f);
-    writeAt(*dMean_);
-
-    if (badCell >= 0)
-    {
-        FatalErrorInFunction
-            << "Non-finite " << badField << " in cell " << badCell
-            << " (centre " << mesh_.C()[badCell] << ", processor "
-            << Pstream::myProcNo() << ") at time " << runTime.timeName()
-            << "; the last good state (time " << lastGood
-            << ") was written" << exit(FatalError);
-    }
-    FatalErrorInFunction
-        << "Non-finite weights on another processor at time "
-        << runTime.timeName() << "; the last good state (time " << lastGood
-        << ") was written" << exit(FatalError);
+    advance(interval_.alphaStart(), interval_.meanPhaseFlux(), interval_.time());
+    interval_.clear();
 }
 
 
-void Foam::functionObjects::dqmomSegregation::writeFields() const
+void Foam::functionObjects::dqmomSegregation::createLayerFiles()
 {
-    for (const volScalarField& f : weights_) f.write();
-    for (const volScalarField& f : sigmas_) f.write();
-    for (const volScalarField& f : nodes_) f.write();
-    for (const volScalarField& f : moments_) f.write();
-    dMean_->write();
+    resetFile("layers");
+    if (Pstream::master())
+    {
+        file()
+            << "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2"
+            << endl;
+        depthFilePtr_ = createFile("depth");
+        depthFilePtr_() << "t_s,depth_mm" << endl;
+    }
 }
 
 
@@ -316,30 +236,7 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
 :
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(obr_, name),
-    alphaName_(),
-    UName_(),
-    alphaPhiName_(),
-    method_(methodType::dqmom),
-    n_(0),
-    c_(0),
-    gravity_(Zero),
-    normal_(Zero),
-    flowDirection_(Zero),
-    segregationAcceleration_(Zero),
-    dMin_(0),
-    dMax_(0),
-    segregationScheme_(segregationSchemeType::upwind),
-    segregationCo_(0),
-    maxSegregationCo_(0.5),
-    alphaMin_(1e-3),
-    alphaRegularisation_(1e-10),
-    collapseTolerance_(seg::defaultCollapseTolerance),
     transportInterval_(1),
-    deferredCorrection_(false),
-    shareOperator_(true),
-    intervalSteps_(0),
-    intervalTime_(0),
-    stepDeltaT_(0),
     stepStartTime_(0)
 {
     read(dict);
@@ -356,7 +253,7 @@ Foam::functionObjects::dqmomSegregation::~dqmomSegregation()
 
 bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
 {
-    if (!weights_.empty())
+    if (fields_)
     {
         // The model is fixed at start-up: its state lives in the fields
         Info<< type() << ' ' << name() << ": settings are read at start-up"
@@ -369,36 +266,42 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
 
     Info<< type() << ' ' << name() << ':' << nl;
 
-    alphaName_ = dict.get<word>("alpha");
-    if (!mesh_.foundObject<volScalarField>(alphaName_))
+    // The solver's fields
+    auto requireField = [&](const word& entry, const word& fieldName,
+                            bool found, const char* what)
     {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'alpha': no phase-fraction field '" << alphaName_
-            << "' in the mesh database" << exit(FatalIOError);
-    }
+        if (!found)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << entry << "': no " << what << " '"
+                << fieldName << "' in the mesh database" << exit(FatalIOError);
+        }
+    };
+    alphaName_ = dict.get<word>("alpha");
+    requireField
+    (
+        "alpha", alphaName_,
+        mesh_.foundObject<volScalarField>(alphaName_), "phase-fraction field"
+    );
     const volScalarField& alpha =
         mesh_.lookupObject<volScalarField>(alphaName_);
-
     UName_ = dict.getOrDefault<word>("U", "U");
-    if (!mesh_.foundObject<volVectorField>(UName_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'U': no velocity field '" << UName_
-            << "' in the mesh database" << exit(FatalIOError);
-    }
-
+    requireField
+    (
+        "U", UName_, mesh_.foundObject<volVectorField>(UName_),
+        "velocity field"
+    );
     alphaPhiName_ = dict.getOrDefault<word>
     (
         "alphaPhi",
         IOobject::groupName("alphaPhi0", alpha.group())
     );
-    if (!mesh_.foundObject<surfaceScalarField>(alphaPhiName_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'alphaPhi': no phase flux '" << alphaPhiName_
-            << "' in the mesh database (interFoam registers"
-            << " alphaPhi0.<phase>)" << exit(FatalIOError);
-    }
+    requireField
+    (
+        "alphaPhi", alphaPhiName_,
+        mesh_.foundObject<surfaceScalarField>(alphaPhiName_),
+        "phase flux (interFoam registers alphaPhi0.<phase>)"
+    );
 
     const label nAlphaSubCycles =
         mesh_.solverDict(alphaName_).getOrDefault<label>("nAlphaSubCycles", 1);
@@ -410,142 +313,76 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
             << " time step)" << exit(FatalIOError);
     }
 
-    {
-        const word methodName(dict.get<word>("method"));
-        if (!methodTypeNames.found(methodName))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'method' " << methodName << ": expected one of "
-                << methodTypeNames << exit(FatalIOError);
-        }
-        method_ = methodTypeNames[methodName];
-    }
-
-    n_ = dict.getOrDefault<label>("nodes", 2);
-    if (method_ == methodType::dqmom && (n_ < 1 || n_ > 5))
+    // The population balance
+    typedef sizeDistributionFields::methodType methodType;
+    const word methodName(dict.get<word>("method"));
+    if (!sizeDistributionFields::methodTypeNames.found(methodName))
     {
         FatalIOErrorInFunction(dict)
-            << "Entry 'nodes' " << n_ << ": expected 1 to 5"
+            << "Entry 'method' " << methodName << ": expected one of "
+            << sizeDistributionFields::methodTypeNames << exit(FatalIOError);
+    }
+    const methodType method = sizeDistributionFields::methodTypeNames[methodName];
+    const bool dqmom = (method == methodType::dqmom);
+
+    const label nodes = dict.getOrDefault<label>("nodes", 2);
+    if (dqmom && (nodes < 1 || nodes > 5))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'nodes' " << nodes << ": expected 1 to 5"
             << exit(FatalIOError);
     }
 
-    c_ = dict.get<scalar>("c");
-    if (!(c_ > 0) || !std::isfinite(c_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'c' " << c_ << ": the drag coefficient must be > 0"
-            << " [s^-2]" << exit(FatalIOError);
-    }
-
-    readDiffusivity(dict);
-    readPsd(dict);
-    setInflowQuadrature(dict);
-    readGravity(dict);
-
-    // The explicit segregation flux: 'Gauss <upwind|vanLeer|Minmod>' as
-    // the divSchemes entry div(segregation,dqmom)
-    {
-        const word schemeName("div(segregation,dqmom)");
-        ITstream& is = mesh_.divScheme(schemeName);
-        const word gauss(is);
-        const word limiterName(is);
-        if
-        (
-            gauss != "Gauss"
-         || !segregationSchemeTypeNames.found(limiterName)
-        )
-        {
-            FatalIOErrorInFunction(mesh_.schemesDict())
-                << "Entry divSchemes/" << schemeName << ": expected Gauss "
-                << segregationSchemeTypeNames << ", found '" << gauss << ' '
-                << limiterName << "'" << exit(FatalIOError);
-        }
-        segregationScheme_ = segregationSchemeTypeNames[limiterName];
-    }
-
-    maxSegregationCo_ = dict.getOrDefault<scalar>("maxSegregationCo", 0.5);
-    alphaMin_ = dict.getOrDefault<scalar>("alphaMin", 1e-3);
-    alphaRegularisation_ =
-        dict.getOrDefault<scalar>("alphaRegularisation", 1e-10);
-    collapseTolerance_ = dict.getOrDefault<scalar>
-    (
-        "collapseTolerance",
-        seg::defaultCollapseTolerance
-    );
-
-    if (!(maxSegregationCo_ > 0 && maxSegregationCo_ <= 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'maxSegregationCo' " << maxSegregationCo_
-            << ": expected 0 < maxSegregationCo <= 1" << exit(FatalIOError);
-    }
-    if (!(alphaMin_ > 0 && alphaMin_ < 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'alphaMin' " << alphaMin_ << ": expected 0 < alphaMin < 1"
-            << exit(FatalIOError);
-    }
-    if (!(alphaRegularisation_ >= 0 && alphaRegularisation_ < 1e-3))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'alphaRegularisation' " << alphaRegularisation_
-            << ": expected 0 <= alphaRegularisation < 1e-3"
-            << exit(FatalIOError);
-    }
     transportInterval_ = dict.getOrDefault<label>("transportInterval", 1);
-    shareOperator_ = dict.getOrDefault<bool>("shareOperator", true);
-    {
-        // Bulk convection other than 'Gauss upwind': deferred correction
-        ITstream& is = mesh_.divScheme("div(" + alphaPhiName_ + ",dqmom)");
-        deferredCorrection_ =
-            !(
-                is.size() == 2
-             && is[0].isWord() && is[0].wordToken() == "Gauss"
-             && is[1].isWord() && is[1].wordToken() == "upwind"
-            );
-        is.rewind();
-    }
     if (transportInterval_ < 1)
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'transportInterval' " << transportInterval_
             << ": expected a number of time steps >= 1" << exit(FatalIOError);
     }
-    if (!(collapseTolerance_ > 0 && collapseTolerance_ < 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'collapseTolerance' " << collapseTolerance_
-            << ": expected 0 < collapseTolerance < 1" << exit(FatalIOError);
-    }
 
-    Info<< "    method " << methodTypeNames[method_] << ", " << n_
-        << (method_ == methodType::dqmom ? " nodes" : " classes")
-        << ", c = " << c_ << " s^-2" << nl
-        << "    inflow weights " << inflowWeights_ << nl
-        << "    inflow nodes [m] " << inflowNodes_ << nl
-        << "    PSD range [" << dMin_ << ", " << dMax_ << "] m" << nl
+    // Closures, each reading its own entries
+    velocity_ = segregationVelocity::New(dict);
+    drag_ = dragCoefficient::New(dict, mesh_);
+    diffusivity_ = diffusivityModel::New(dict);
+
+    inflow_.reset(new inflowDistribution(dict, dqmom ? nodes : 0));
+    axes_.reset(new chuteAxes(mesh_, dict));
+
+    // Numerics, each reading its own controls
+    granular_.reset(new granularFaces(mesh_, dict));
+    segregationFlux_.reset(new segregationFluxScheme(mesh_, dict, *granular_));
+    sources_.reset
+    (
+        new dqmomSourceTerms
+        (
+            dict, dqmom ? inflow_->size() : 0, granular_->alphaMin()
+        )
+    );
+    transport_.reset
+    (
+        new phaseWeightedTransport(mesh_, dict, alphaPhiName_, *granular_)
+    );
+
+    Info<< "    method " << methodName << ", " << inflow_->size()
+        << (dqmom ? " nodes" : " classes") << nl
+        << "    inflow weights " << inflow_->weights() << nl
+        << "    inflow nodes [m] " << inflow_->nodes() << nl
+        << "    PSD range [" << inflow_->dMin() << ", " << inflow_->dMax()
+        << "] m" << nl
         << "    phase " << alphaName_ << ", flux " << alphaPhiName_
         << ", velocity " << UName_ << nl
-        << "    numerics: segregation flux "
-        << segregationSchemeTypeNames[segregationScheme_]
-        << ", maxSegregationCo " << maxSegregationCo_
-        << ", alphaMin " << alphaMin_ << ", alphaRegularisation "
-        << alphaRegularisation_ << ", collapseTolerance "
-        << collapseTolerance_ << ", transportInterval "
+        << "    numerics: segregation flux " << segregationFlux_->limiterName()
+        << ", maxSegregationCo " << segregationFlux_->maxCo()
+        << ", alphaMin " << granular_->alphaMin() << ", alphaRegularisation "
+        << transport_->alphaRegularisation() << ", collapseTolerance "
+        << sources_->collapseTolerance() << ", transportInterval "
         << transportInterval_ << " time step(s), bulk convection "
-        << (deferredCorrection_ ? "upwind + deferred correction" : "upwind")
-        << ", shareOperator " << shareOperator_ << nl
-        << "    schemes: div(" << alphaPhiName_ << ",dqmom),"
+        << (transport_->deferredCorrection() ? "upwind + deferred correction" : "upwind")
+        << ", shareOperator " << transport_->shareOperator() << nl
+        << "    schemes: " << transport_->bulkSchemeName() << ","
         << " div(segregation,dqmom),"
         << " laplacian(Dalpha,dqmom); solvers for weight*, sigma*" << endl;
-
-    if (method_ == methodType::dqmom && n_ > 2)
-    {
-        sourceSolver_.reset
-        (
-            new seg::DqmomSourceSolver(n_, collapseTolerance_)
-        );
-    }
 
     if (dict.found("layers"))
     {
@@ -553,31 +390,58 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
         (
             new layerStatistics
             (
-                mesh_,
-                dict.subDict("layers"),
-                normal_,
-                flowDirection_
+                mesh_, dict.subDict("layers"), axes_->normal(),
+                axes_->flowDirection()
             )
         );
-
-        resetFile("layers");
-        if (Pstream::master())
-        {
-            file()
-                << "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2"
-                << endl;
-            depthFilePtr_ = createFile("depth");
-            depthFilePtr_() << "t_s,depth_mm" << endl;
-        }
+        createLayerFiles();
     }
     else
     {
         Info<< "    no 'layers' dictionary: no layer statistics" << endl;
     }
 
-    createFields();
+    fields_.reset(new sizeDistributionFields(mesh_, alpha, method, *inflow_));
 
     Info<< endl;
+
+    return true;
+}
+
+
+bool Foam::functionObjects::dqmomSegregation::execute()
+{
+    const Time& runTime = mesh_.time();
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_);
+    const surfaceScalarField& alphaPhi =
+        mesh_.lookupObject<surfaceScalarField>(alphaPhiName_);
+    const scalar deltaT = runTime.deltaTValue();
+
+    if (transportInterval_ == 1)
+    {
+        advance(alpha.oldTime(), alphaPhi, deltaT);
+    }
+    else
+    {
+        interval_.add(alpha.oldTime(), alphaPhi, runTime.deltaT());
+
+        // Written fields and the end state are those of the current time
+        if
+        (
+            interval_.steps() >= transportInterval_
+         || runTime.writeTime()
+         || runTime.value() >= runTime.endTime().value() - 0.5*deltaT
+        )
+        {
+            advancePending();
+        }
+    }
+
+    if (runTime.writeTime())
+    {
+        fields_->write();
+    }
 
     return true;
 }
@@ -601,7 +465,7 @@ bool Foam::functionObjects::dqmomSegregation::write()
     UPtrList<const volScalarField> moments(4);
     for (label k = 0; k < 4; ++k)
     {
-        moments.set(k, &moments_[k]);
+        moments.set(k, &fields_->moments()[k]);
     }
 
     const FixedList<layerStatistics::layer, 3> result =

@@ -1,0 +1,199 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularSegregation authors
+-------------------------------------------------------------------------------
+License
+    This file is part of granularSegregation, an add-on library for
+    OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "chuteAxes.H"
+#include "uniformDimensionedFields.H"
+#include "fvOptions.H"
+#include "chuteSlopeForce.H"
+#include "unitConversion.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const dictionary& dict)
+:
+    mesh_(mesh),
+    gravity_(Zero),
+    normal_(Zero),
+    flowDirection_(Zero),
+    segregationAcceleration_(Zero)
+{
+    // Constant/g as interFoam registered it, else read it
+    vector g0(Zero);
+    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        g0 = mesh_.lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    else if (!dict.found("gravity"))
+    {
+        const uniformDimensionedVectorField g
+        (
+            IOobject
+            (
+                "g",
+                mesh_.time().constant(),
+                mesh_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        g0 = g.value();
+    }
+
+    // Downslope acceleration of a chuteSlopeForce fvOption
+    const fv::chuteSlopeForce* slope = nullptr;
+    if (mesh_.foundObject<fv::options>(fv::options::typeName))
+    {
+        const fv::optionList& options =
+            mesh_.lookupObject<fv::options>(fv::options::typeName);
+        forAll(options, i)
+        {
+            const fv::chuteSlopeForce* s =
+                dynamic_cast<const fv::chuteSlopeForce*>(&options[i]);
+            if (s)
+            {
+                slope = s;
+                break;
+            }
+        }
+    }
+
+    if (dict.found("gravity"))
+    {
+        gravity_ = dict.get<vector>("gravity");
+        Info<< "    gravity " << gravity_ << " (entry 'gravity')" << endl;
+    }
+    else
+    {
+        gravity_ = g0;
+        if (slope)
+        {
+            gravity_ += slope->acceleration();
+            Info<< "    gravity " << gravity_ << " = g " << g0
+                << " + chuteSlopeForce '" << slope->name() << "' "
+                << slope->acceleration() << endl;
+        }
+        else
+        {
+            Info<< "    gravity " << gravity_ << " (constant/g)" << endl;
+        }
+    }
+
+    if (dict.found("normal"))
+    {
+        normal_ = dict.get<vector>("normal");
+    }
+    else if (slope && mag(g0) > VSMALL)
+    {
+        // With a chute slope force constant/g is normal to the base
+        normal_ = -g0;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'normal' (base normal, pointing up) is required"
+            << " without a chuteSlopeForce fvOption" << exit(FatalIOError);
+    }
+
+    if (mag(normal_) < VSMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'normal' " << normal_ << " must be non-zero"
+            << exit(FatalIOError);
+    }
+    normal_ /= mag(normal_);
+
+    const scalar gNormal = -(gravity_ & normal_);
+    if (!(gNormal > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries 'normal' " << normal_ << " and 'gravity' "
+            << gravity_ << ": gravity must point into the base"
+            << " (g & normal < 0)" << exit(FatalIOError);
+    }
+
+    const vector gTangential = gravity_ + gNormal*normal_;
+    if (dict.found("flowDirection"))
+    {
+        flowDirection_ = dict.get<vector>("flowDirection");
+        flowDirection_ -= (flowDirection_ & normal_)*normal_;
+        if (mag(flowDirection_) < VSMALL)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'flowDirection' must not be parallel to the normal"
+                << exit(FatalIOError);
+        }
+        flowDirection_ /= mag(flowDirection_);
+    }
+    else if (mag(gTangential) > SMALL*mag(gravity_))
+    {
+        flowDirection_ = gTangential/mag(gTangential);
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'flowDirection' is required: gravity " << gravity_
+            << " has no downslope component" << exit(FatalIOError);
+    }
+
+    // |g| (sin(theta) e_f + cos(theta) e_n): gravity reflected in the base
+    segregationAcceleration_ = gTangential + gNormal*normal_;
+
+    Info<< "    chute: normal " << normal_ << ", flow direction "
+        << flowDirection_ << ", theta "
+        << radToDeg(std::atan2(mag(gTangential), gNormal)) << " deg" << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::surfaceScalarField& Foam::chuteAxes::segregationAreaFlux() const
+{
+    // a_s & S_f [m^3/s^2]: geometry, recomputed only if the mesh moves
+    if (!areaFlux_ || mesh_.moving())
+    {
+        areaFlux_.reset
+        (
+            new surfaceScalarField
+            (
+                "dqmomSegregationAreaFlux",
+                dimensionedVector
+                (
+                    "as",
+                    dimAcceleration,
+                    segregationAcceleration_
+                )
+              & mesh_.Sf()
+            )
+        );
+    }
+    return *areaFlux_;
+}
+
+
+// ************************************************************************* //

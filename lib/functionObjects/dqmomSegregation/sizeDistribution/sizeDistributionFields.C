@@ -1,0 +1,559 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularSegregation authors
+-------------------------------------------------------------------------------
+License
+    This file is part of granularSegregation, an add-on library for
+    OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sizeDistributionFields.H"
+#include "fixedValueFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "calculatedFvPatchFields.H"
+#include "OFstream.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::sizeDistributionFields::methodType>
+Foam::sizeDistributionFields::methodTypeNames
+({
+    { methodType::dqmom, "dqmom" },
+    { methodType::classes, "classes" },
+});
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::wordList Foam::sizeDistributionFields::transportedPatchTypes() const
+{
+    wordList types(mesh_.boundary().size());
+
+    forAll(types, patchi)
+    {
+        const fvPatchScalarField& pf = alpha_.boundaryField()[patchi];
+
+        if (polyPatch::constraintType(mesh_.boundary()[patchi].type()))
+        {
+            types[patchi] = mesh_.boundary()[patchi].type();
+        }
+        else if (isA<fixedValueFvPatchScalarField>(pf))
+        {
+            // Inflow (alpha of the fixedValue family): the PSD's weights
+            // and nodes. Mixed types (inletOutlet at outlets and the
+            // atmosphere) fix a value only on backflow: zero gradient.
+            types[patchi] = fixedValueFvPatchScalarField::typeName;
+        }
+        else
+        {
+            types[patchi] = zeroGradientFvPatchScalarField::typeName;
+        }
+    }
+
+    return types;
+}
+
+Foam::volScalarField*
+Foam::sizeDistributionFields::newTransportedField
+(
+    const word& name,
+    const dimensionSet& dims,
+    const scalar inflowValue
+) const
+{
+    IOobject io
+    (
+        name,
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+
+    if (io.typeHeaderOk<volScalarField>(true))
+    {
+        Info<< "    reading " << name << " from time "
+            << mesh_.time().timeName() << endl;
+        return new volScalarField(io, mesh_);
+    }
+
+    io.readOpt() = IOobject::NO_READ;
+    volScalarField* fieldPtr = new volScalarField
+    (
+        io,
+        mesh_,
+        dimensionedScalar(name, dims, inflowValue),
+        transportedPatchTypes()
+    );
+    *fieldPtr == dimensionedScalar(name, dims, inflowValue);
+
+    Info<< "    " << name << " initialised uniform " << inflowValue
+        << " (the PSD's)" << endl;
+
+    return fieldPtr;
+}
+
+
+void Foam::sizeDistributionFields::createFields()
+{
+    const label n = inflow_.size();
+    const scalarList& inflowWeights = inflow_.weights();
+    const scalarList& inflowNodes = inflow_.nodes();
+
+    weights_.setSize(n);
+    nodes_.setSize(n);
+    if (withSigma())
+    {
+        sigmas_.setSize(n);
+    }
+
+    // Derived fields: calculated, coupled on constraint patches
+    wordList derivedTypes(mesh_.boundary().size());
+    forAll(derivedTypes, patchi)
+    {
+        const word& type = mesh_.boundary()[patchi].type();
+        derivedTypes[patchi] =
+            polyPatch::constraintType(type)
+          ? type
+          : calculatedFvPatchScalarField::typeName;
+    }
+
+    auto derivedField = [&](const word& name, const dimensionSet& dims)
+    {
+        return new volScalarField
+        (
+            IOobject
+            (
+                name,
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh_,
+            dimensionedScalar(dims, Zero),
+            derivedTypes
+        );
+    };
+
+    for (label a = 0; a < n; ++a)
+    {
+        const word index(Foam::name(a + 1));
+
+        weights_.set
+        (
+            a,
+            newTransportedField("weight" + index, dimless, inflowWeights[a])
+        );
+
+        if (withSigma())
+        {
+            sigmas_.set
+            (
+                a,
+                newTransportedField
+                (
+                    "sigma" + index,
+                    dimLength,
+                    inflowWeights[a]*inflowNodes[a]
+                )
+            );
+        }
+
+        nodes_.set(a, derivedField("node" + index, dimLength));
+        if (!withSigma())
+        {
+            // Fixed class diameters
+            nodes_[a] == dimensionedScalar("node", dimLength, inflowNodes[a]);
+        }
+    }
+
+    moments_.setSize(4);
+    for (label k = 0; k < 4; ++k)
+    {
+        moments_.set
+        (
+            k,
+            derivedField("M" + Foam::name(k), pow(dimLength, k))
+        );
+    }
+
+    dMean_.reset(derivedField("dMean", dimLength));
+
+    updateDerived();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sizeDistributionFields::sizeDistributionFields
+(
+    const fvMesh& mesh,
+    const volScalarField& alpha,
+    const methodType method,
+    const inflowDistribution& inflow
+)
+:
+    mesh_(mesh),
+    alpha_(alpha),
+    method_(method),
+    inflow_(inflow)
+{
+    createFields();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sizeDistributionFields::updateDerived()
+{
+    // Node of a weight that has (nearly) vanished: the inflow node, so that
+    // the derived state depends on the transported state only (restart)
+    const scalar weightSmall = 1e-12;
+
+    auto nodeValue = [&](label a, scalar w, scalar s)
+    {
+        return w > weightSmall ? s/w : inflow_.nodes()[a];
+    };
+
+    // Cells and non-coupled patch faces; coupled ones are evaluated after
+    const label nCells = mesh_.nCells();
+
+    if (withSigma())
+    {
+        for (label a = 0; a < size(); ++a)
+        {
+            scalarField& xi = nodes_[a].primitiveFieldRef();
+            const scalarField& w = weights_[a];
+            const scalarField& s = sigmas_[a];
+            for (label celli = 0; celli < nCells; ++celli)
+            {
+                xi[celli] = nodeValue(a, w[celli], s[celli]);
+            }
+
+            forAll(mesh_.boundary(), patchi)
+            {
+                if (mesh_.boundary()[patchi].coupled()) continue;
+
+                const scalarField& wp = weights_[a].boundaryField()[patchi];
+                const scalarField& sp = sigmas_[a].boundaryField()[patchi];
+                scalarField xip(wp.size());
+                forAll(xip, facei)
+                {
+                    xip[facei] = nodeValue(a, wp[facei], sp[facei]);
+                }
+                nodes_[a].boundaryFieldRef()[patchi] == xip;
+            }
+            nodes_[a].correctBoundaryConditions();
+        }
+    }
+
+    // Moments M_k = sum_a phi_a xi_a^k (Eq. 17), k = 0..3, by repeated
+    // multiplication
+    auto addMoments = [](scalar w, scalar xi, scalar m[4])
+    {
+        scalar p = w;
+        for (label k = 0; k < 4; ++k)
+        {
+            m[k] += p;
+            p *= xi;
+        }
+    };
+
+    {
+        scalarField& m0 = moments_[0].primitiveFieldRef();
+        scalarField& m1 = moments_[1].primitiveFieldRef();
+        scalarField& m2 = moments_[2].primitiveFieldRef();
+        scalarField& m3 = moments_[3].primitiveFieldRef();
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            scalar m[4] = {0, 0, 0, 0};
+            for (label a = 0; a < size(); ++a)
+            {
+                addMoments(weights_[a][celli], nodes_[a][celli], m);
+            }
+            m0[celli] = m[0];
+            m1[celli] = m[1];
+            m2[celli] = m[2];
+            m3[celli] = m[3];
+        }
+    }
+
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (mesh_.boundary()[patchi].coupled()) continue;
+
+        const label nFaces = mesh_.boundary()[patchi].size();
+        List<scalarField> mp(4, scalarField(nFaces, Zero));
+        for (label a = 0; a < size(); ++a)
+        {
+            const scalarField& wp = weights_[a].boundaryField()[patchi];
+            const scalarField& xip = nodes_[a].boundaryField()[patchi];
+            for (label facei = 0; facei < nFaces; ++facei)
+            {
+                scalar m[4] = {0, 0, 0, 0};
+                addMoments(wp[facei], xip[facei], m);
+                for (label k = 0; k < 4; ++k)
+                {
+                    mp[k][facei] += m[k];
+                }
+            }
+        }
+        for (label k = 0; k < 4; ++k)
+        {
+            moments_[k].boundaryFieldRef()[patchi] == mp[k];
+        }
+    }
+
+    for (label k = 0; k < 4; ++k)
+    {
+        moments_[k].correctBoundaryConditions();
+    }
+
+    // Mean diameter M1/M0 (Eq. 42)
+    const scalar dInflow = inflow_.meanDiameter();
+
+    const volScalarField& M0 = moments_[0];
+    const volScalarField& M1 = moments_[1];
+    volScalarField& d = *dMean_;
+
+    auto meanDiameter = [&](scalar m0, scalar m1)
+    {
+        return m0 > SMALL ? m1/m0 : dInflow;
+    };
+
+    scalarField& dc = d.primitiveFieldRef();
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        dc[celli] = meanDiameter(M0[celli], M1[celli]);
+    }
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (mesh_.boundary()[patchi].coupled()) continue;
+
+        const scalarField& m0 = M0.boundaryField()[patchi];
+        const scalarField& m1 = M1.boundaryField()[patchi];
+        scalarField dp(m0.size());
+        forAll(dp, facei)
+        {
+            dp[facei] = meanDiameter(m0[facei], m1[facei]);
+        }
+        d.boundaryFieldRef()[patchi] == dp;
+    }
+    d.correctBoundaryConditions();
+}
+
+
+void Foam::sizeDistributionFields::correctTransported()
+{
+    for (label a = 0; a < size(); ++a)
+    {
+        weights_[a].correctBoundaryConditions();
+        if (withSigma()) sigmas_[a].correctBoundaryConditions();
+    }
+}
+
+
+Foam::sizeDistributionFields::state
+Foam::sizeDistributionFields::store() const
+{
+    state s;
+    s.weights.setSize(size());
+    s.sigmas.setSize(withSigma() ? size() : 0);
+    for (label a = 0; a < size(); ++a)
+    {
+        s.weights[a] = weights_[a].primitiveField();
+        if (withSigma()) s.sigmas[a] = sigmas_[a].primitiveField();
+    }
+    return s;
+}
+
+
+void Foam::sizeDistributionFields::normalise
+(
+    const scalarField& alpha,
+    const scalar alphaMin,
+    scalar& granularCorrection,
+    scalar& emptyCellCorrection
+)
+{
+    // The exact solution has sum_a phi_a = 1 (the summed equations hold
+    // for 1); the solved one misses it by the linear solver's tolerance in
+    // the bed and by the round-off relative to alpha in nearly empty cells
+    // (alpha < alphaMin): project onto the sum, keeping the nodes (a change
+    // of class volume of at most |sum - 1|, reported per step)
+    const label n = size();
+    granularCorrection = 0;
+    emptyCellCorrection = 0;
+    forAll(alpha, celli)
+    {
+        scalar sum = 0;
+        for (label a = 0; a < n; ++a)
+        {
+            sum += weights_[a][celli];
+        }
+        if (sum > 0)
+        {
+            scalar& correction =
+                alpha[celli] < alphaMin
+              ? emptyCellCorrection
+              : granularCorrection;
+            correction = max(correction, mag(sum - 1));
+            for (label a = 0; a < n; ++a)
+            {
+                weights_[a][celli] /= sum;
+                if (withSigma()) sigmas_[a][celli] /= sum;
+            }
+        }
+    }
+    reduce(granularCorrection, maxOp<scalar>());
+    reduce(emptyCellCorrection, maxOp<scalar>());
+    correctTransported();
+}
+
+
+Foam::sizeDistributionFields::bounds
+Foam::sizeDistributionFields::check() const
+{
+    const scalar dMin = inflow_.dMin();
+    const scalar dMax = inflow_.dMax();
+
+    bounds b{0, GREAT, -GREAT, 0};
+    for (label celli = 0; celli < mesh_.nCells(); ++celli)
+    {
+        scalar s = 0;
+        for (label a = 0; a < size(); ++a)
+        {
+            const scalar w = weights_[a][celli];
+            s += w;
+            b.wMin = min(b.wMin, w);
+            b.wMax = max(b.wMax, w);
+            const scalar xi = nodes_[a][celli];
+            if
+            (
+                withSigma()
+             && (xi < dMin*(1 - 1e-10) || xi > dMax*(1 + 1e-10))
+            )
+            {
+                ++b.nodesOutside;
+            }
+        }
+        b.sumError = max(b.sumError, mag(s - 1));
+    }
+    reduce(b.sumError, maxOp<scalar>());
+    reduce(b.wMin, minOp<scalar>());
+    reduce(b.wMax, maxOp<scalar>());
+    reduce(b.nodesOutside, sumOp<label>());
+    return b;
+}
+
+
+void Foam::sizeDistributionFields::checkFinite
+(
+    const state& good,
+    const scalar lastGoodTime
+)
+{
+    label badCell = -1;
+    word badField;
+
+    auto scan = [&](const PtrList<volScalarField>& fields)
+    {
+        for (const volScalarField& f : fields)
+        {
+            forAll(f, celli)
+            {
+                if (badCell < 0 && !std::isfinite(f[celli]))
+                {
+                    badCell = celli;
+                    badField = f.name();
+                }
+            }
+        }
+    };
+    scan(weights_);
+    scan(sigmas_);
+    scan(nodes_);
+    scan(moments_);
+
+    if (!returnReduce(badCell >= 0, orOp<bool>()))
+    {
+        return;
+    }
+
+    // Restore and write the last good state under the previous time
+    const Time& runTime = mesh_.time();
+    const word lastGood(runTime.timeName(lastGoodTime));
+
+    for (label a = 0; a < size(); ++a)
+    {
+        weights_[a].primitiveFieldRef() = good.weights[a];
+        if (withSigma()) sigmas_[a].primitiveFieldRef() = good.sigmas[a];
+    }
+    correctTransported();
+    updateDerived();
+
+    // Written by hand: regIOobject::write() would use the current time
+    const fileName dir(runTime.path()/lastGood);
+    mkDir(dir);
+    auto writeAt = [&](const volScalarField& f)
+    {
+        OFstream os(dir/f.name());
+        f.writeHeader(os);
+        os << f;
+        IOobject::writeEndDivider(os);
+    };
+    for (const volScalarField& f : weights_) writeAt(f);
+    for (const volScalarField& f : sigmas_) writeAt(f);
+    for (const volScalarField& f : nodes_) writeAt(f);
+    for (const volScalarField& f : moments_) writeAt(f);
+    writeAt(*dMean_);
+
+    if (badCell >= 0)
+    {
+        FatalErrorInFunction
+            << "Non-finite " << badField << " in cell " << badCell
+            << " (centre " << mesh_.C()[badCell] << ", processor "
+            << Pstream::myProcNo() << ") at time " << runTime.timeName()
+            << "; the last good state (time " << lastGood
+            << ") was written" << exit(FatalError);
+    }
+    FatalErrorInFunction
+        << "Non-finite weights on another processor at time "
+        << runTime.timeName() << "; the last good state (time " << lastGood
+        << ") was written" << exit(FatalError);
+}
+
+
+void Foam::sizeDistributionFields::write() const
+{
+    for (const volScalarField& f : weights_) f.write();
+    for (const volScalarField& f : sigmas_) f.write();
+    for (const volScalarField& f : nodes_) f.write();
+    for (const volScalarField& f : moments_) f.write();
+    dMean_->write();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,200 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularSegregation authors
+-------------------------------------------------------------------------------
+License
+    This file is part of granularSegregation, an add-on library for
+    OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "powerDragCoefficient.H"
+#include "addToRunTimeSelectionTable.H"
+#include "linear.H"
+
+#include "seg/muI.hpp"
+#include "seg/errors.hpp"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace dragCoefficients
+{
+    defineTypeNameAndDebug(power, 0);
+    addToRunTimeSelectionTable(dragCoefficient, power, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::dragCoefficients::power::power
+(
+    const dictionary& dict,
+    const fvMesh& mesh
+)
+:
+    dragCoefficient(mesh),
+    model_(),
+    rhoP_(0),
+    pName_(dict.getOrDefault<word>("p", "p")),
+    pRef_(dict.getOrDefault<scalar>("pRef", 0))
+{
+    const seg::PowerDragParameters defaults(1, 1, 0, 1, 0);
+    const seg::PowerDragParameters parameters
+    (
+        dict.get<scalar>("c0"),
+        dict.get<scalar>("p0"),
+        dict.getOrDefault<scalar>("betaP", 0),
+        dict.get<scalar>("Ir"),
+        dict.getOrDefault<scalar>("betaI", 0),
+        dict.getOrDefault<scalar>("pMin", defaults.pMin),
+        dict.getOrDefault<scalar>("IMin", defaults.IMin)
+    );
+    try
+    {
+        model_.reset(new seg::PowerDragCoefficient(parameters));
+    }
+    catch (const seg::InputError& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'dragCoefficient': " << err.what() << exit(FatalIOError);
+    }
+
+    if (parameters.betaI != 0)
+    {
+        rhoP_ = dict.get<scalar>("rhoP");
+        if (!(rhoP_ > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'rhoP' " << rhoP_ << ": the grain density must be"
+                << " > 0 [kg/m^3]" << exit(FatalIOError);
+        }
+    }
+
+    Info<< "    drag coefficient power c = " << parameters.c0 << " (p/"
+        << parameters.p0 << " Pa)^" << parameters.betaP << " (I/"
+        << parameters.Ir << ")^" << parameters.betaI << ", p = " << pName_
+        << " - " << pRef_ << " Pa >= " << parameters.pMin << " Pa, I >= "
+        << parameters.IMin << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::dragCoefficients::power::faceValues
+(
+    const volScalarField& gammaDot,
+    const volScalarField& dMean
+) const
+{
+    const volScalarField* pPtr = mesh_.findObject<volScalarField>(pName_);
+    if (!pPtr)
+    {
+        FatalErrorInFunction
+            << "dragCoefficient power: no pressure field '" << pName_
+            << "' in the mesh database" << exit(FatalError);
+    }
+    const seg::PowerDragParameters& par = model_->parameters();
+
+    // Granular pressure p - pRef and inertial number of the cells (and
+    // patch faces), bounded below as the core bounds them
+    volScalarField pg
+    (
+        "dqmomGranularPressure",
+        *pPtr - dimensionedScalar("pRef", pPtr->dimensions(), pRef_)
+    );
+    volScalarField I("dqmomInertialNumber", gammaDot);
+    I.dimensions().reset(dimless);
+
+    auto inertialNumber = [&](scalar d, scalar g, scalar p)
+    {
+        return
+            rhoP_ > 0
+          ? seg::inertialNumber(d, g, max(p, par.pMin), rhoP_)
+          : par.IMin;
+    };
+
+    forAll(I, celli)
+    {
+        I[celli] = inertialNumber(dMean[celli], gammaDot[celli], pg[celli]);
+    }
+    forAll(I.boundaryField(), patchi)
+    {
+        if (mesh_.boundary()[patchi].coupled()) continue;
+
+        const scalarField& dp = dMean.boundaryField()[patchi];
+        const scalarField& gp = gammaDot.boundaryField()[patchi];
+        const scalarField& pp = pg.boundaryField()[patchi];
+        scalarField Ip(pp.size());
+        forAll(Ip, facei)
+        {
+            Ip[facei] = inertialNumber(dp[facei], gp[facei], pp[facei]);
+        }
+        I.boundaryFieldRef()[patchi] == Ip;
+    }
+    I.correctBoundaryConditions();
+
+    const tmp<surfaceScalarField> tpf(linearInterpolate(pg));
+    const tmp<surfaceScalarField> tIf(linearInterpolate(I));
+
+    tmp<surfaceScalarField> tc
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "dqmomDragCoefficient",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(inv(sqr(dimTime)), Zero)
+        )
+    );
+    surfaceScalarField& c = tc.ref();
+
+    const seg::PowerDragCoefficient& model = *model_;
+    forAll(c, facei)
+    {
+        c[facei] = model(tpf()[facei], tIf()[facei]);
+    }
+    forAll(c.boundaryField(), patchi)
+    {
+        scalarField& cp = c.boundaryFieldRef()[patchi];
+        const scalarField& pp = tpf().boundaryField()[patchi];
+        const scalarField& Ip = tIf().boundaryField()[patchi];
+        forAll(cp, facei)
+        {
+            cp[facei] = model(pp[facei], Ip[facei]);
+        }
+    }
+
+    return tc;
+}
+
+
+// ************************************************************************* //

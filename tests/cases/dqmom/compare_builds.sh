@@ -1,0 +1,163 @@
+#!/usr/bin/env bash
+# Results must not change: run fixed short cases with the library of a
+# reference commit (built from a scratch clone) and with this tree's
+# build/lib/libgranularSegregation.so, and compare layers.dat, depth.dat and
+# every field written by the two runs byte for byte (a differing file is
+# then compared number by number and its largest relative difference
+# printed).
+#
+# Cases: the periodic column of tests/cases/dqmom/column (2 nodes, vanLeer
+# segregation flux: the shipped setting), its variants (method classes,
+# 3 nodes, upwind and Minmod segregation flux, shearScaled diffusivity,
+# transportInterval 5) and the open channel of tests/cases/dqmom/channel with
+# a vanLeer bulk scheme (deferred correction, inlet and outlet patches).
+#
+# Usage: tests/cases/dqmom/compare_builds.sh [--ref COMMIT] [--work DIR]
+#            [--end SECONDS] [--only CASE]
+#   --ref   reference commit (default 5d86316, before the function object
+#           was split into classes)
+#   --work  scratch folder (default build/compare-builds)
+#   --end   simulated time of the column cases (default 0.2; the channel
+#           runs 0.02)
+#   --only  run one case of the list below
+# Needs ./Allwmake to have built this tree. Exit 0 when every compared file
+# is identical, 1 otherwise.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../../.." && pwd)
+here="$top/tests/cases/dqmom"
+ref=5d86316
+work="$top/build/compare-builds"
+end=0.2
+only=""
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --ref) ref=${2:?--ref needs a commit}; shift 2 ;;
+        --work) work=${2:?--work needs a folder}; shift 2 ;;
+        --end) end=${2:?--end needs a time}; shift 2 ;;
+        --only) only=${2:?--only needs a case name}; shift 2 ;;
+        -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        *) echo "compare_builds.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+    esac
+done
+
+set +u
+# shellcheck disable=SC1091
+. "$top/scripts/foam-env.sh" || exit 1
+set -u
+newlib="$top/build/lib/libgranularSegregation.so"
+[ -f "$newlib" ] || { echo "compare_builds.sh: $newlib not built (run ./Allwmake)" >&2; exit 1; }
+refsha=$(git -C "$top" rev-parse --verify "$ref^{commit}") \
+    || { echo "compare_builds.sh: unknown commit '$ref'" >&2; exit 2; }
+mkdir -p "$work"
+
+# The reference library, from a clone at the reference commit (kept and
+# reused while the commit is the same)
+reflibdir="$work/ref-lib"
+if [ "$(cat "$reflibdir/COMMIT" 2>/dev/null)" != "$refsha" ]; then
+    echo "building the library of ${refsha:0:7} (log $work/ref-wmake.log)"
+    rm -rf "$work/ref-src" "$reflibdir"
+    git clone -q --no-checkout "$top" "$work/ref-src"
+    git -C "$work/ref-src" checkout -q "$refsha"
+    mkdir -p "$reflibdir" "$work/ref-src/build/wmake"
+    ln -sfn "$work/ref-src/build/wmake" "$work/ref-src/Make/$WM_OPTIONS"
+    if ! (cd "$work/ref-src" && FOAM_USER_LIBBIN="$reflibdir" \
+          WM_NCOMPPROCS=2 wmake -j 2 libso) >"$work/ref-wmake.log" 2>&1; then
+        echo "compare_builds.sh: the reference build failed, see $work/ref-wmake.log" >&2
+        exit 1
+    fi
+    echo "$refsha" >"$reflibdir/COMMIT"
+fi
+
+set_entry() {   # set_entry FILE ENTRY VALUE
+    foamDictionary -entry "$2" -set "$3" "$1" >/dev/null
+}
+add_entry() {   # add_entry FILE ENTRY VALUE
+    foamDictionary -entry "$2" -add "$3" "$1" >/dev/null
+}
+
+# edit_case CASE DIR: the variant's dictionary edits
+edit_case() {
+    local f="$2/system/functions" s="$2/system/fvSchemes"
+    case "$1" in
+        dqmom2|channelVanLeer) ;;
+        classes) set_entry "$f" segregation/method classes ;;
+        dqmom3) set_entry "$f" segregation/nodes 3 ;;
+        upwindFlux) set_entry "$s" "divSchemes/div(segregation,dqmom)" "Gauss upwind" ;;
+        minmodFlux) set_entry "$s" "divSchemes/div(segregation,dqmom)" "Gauss Minmod" ;;
+        shearScaled)
+            foamDictionary -entry segregation/D -remove "$f" >/dev/null
+            add_entry "$f" segregation/diffusivityModel shearScaled
+            add_entry "$f" segregation/a 0.04 ;;
+        interval5) add_entry "$f" segregation/transportInterval 5 ;;
+        *) echo "compare_builds.sh: unknown case '$1'" >&2; exit 2 ;;
+    esac
+    if [ "$1" = channelVanLeer ]; then
+        set_entry "$s" "divSchemes/div(alphaPhi0.solid,dqmom)" "Gauss vanLeer"
+    fi
+}
+
+# run_case CASE LIBDIR DIR: copy, edit, mesh, initialise and run
+run_case() {
+    local name=$1 libdir=$2 dir=$3 template=column t=$end
+    if [ "$name" = channelVanLeer ]; then template=channel; t=0.02; fi
+    rm -rf "$dir"
+    cp -r "$here/$template" "$dir"
+    cp "$top/data/seed_psd_10class.csv" "$dir/constant/psd.csv"
+    cp -r "$dir/0.orig" "$dir/0"
+    set_entry "$dir/system/controlDict" endTime "$t"
+    set_entry "$dir/system/controlDict" writeInterval "$(awk -v t="$t" 'BEGIN { print t/2 }')"
+    set_entry "$dir/system/functions" segregation/writeInterval "$(awk -v t="$t" 'BEGIN { print t/4 }')"
+    edit_case "$name" "$dir"
+    (
+        cd "$dir"
+        blockMesh >log.blockMesh 2>&1
+        postProcess -func writeCellCentres -time 0 >log.writeCellCentres 2>&1
+        setFields >log.setFields 2>&1
+        /usr/bin/python3 "$top/cases/periodicChute/initBagnold.py" . >log.initBagnold 2>&1
+        FOAM_USER_LIBBIN="$libdir" interFoam >log.interFoam 2>&1
+    ) || { echo "compare_builds.sh: $name failed in $dir (see its logs)" >&2; return 1; }
+    grep -q "^dqmomSegregation segregation: segregation Co" "$dir/log.interFoam" \
+        || { echo "compare_builds.sh: $name: the function object did not run ($dir/log.interFoam)" >&2; return 1; }
+}
+
+# max_relative_difference A B: largest |a - b| / max(|a|, |b|, 1e-300) over
+# the numbers of two text files of the same shape ('shape' if not)
+max_relative_difference() {
+    /usr/bin/python3 - "$1" "$2" <<'EOF'
+import re, sys
+num = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+a, b = (num.findall(open(p).read()) for p in sys.argv[1:3])
+if len(a) != len(b):
+    print("shape")
+else:
+    print("%.3g" % max([abs(float(x) - float(y)) / max(abs(float(x)), abs(float(y)), 1e-300)
+                        for x, y in zip(a, b)] + [0.0]))
+EOF
+}
+
+cases="dqmom2 classes dqmom3 upwindFlux minmodFlux shearScaled interval5 channelVanLeer"
+[ -n "$only" ] && cases=$only
+status=0
+printf '%-15s %6s %6s %9s %s\n' case steps files identical "largest relative difference"
+for name in $cases; do
+    run_case "$name" "$reflibdir" "$work/ref/$name" || { status=1; continue; }
+    run_case "$name" "$(dirname "$newlib")" "$work/new/$name" || { status=1; continue; }
+    steps=$(grep -c "^dqmomSegregation segregation: segregation Co" "$work/new/$name/log.interFoam")
+    files=0; same=0; worst=0
+    while IFS= read -r rel; do
+        files=$((files + 1))
+        if cmp -s "$work/ref/$name/$rel" "$work/new/$name/$rel"; then
+            same=$((same + 1))
+        else
+            d=$(max_relative_difference "$work/ref/$name/$rel" "$work/new/$name/$rel")
+            echo "    differs: $rel (largest relative difference $d)"
+            worst=$d
+        fi
+    done < <(cd "$work/ref/$name" && find postProcessing [0-9]* -type f \
+                 ! -path '*/uniform/*' ! -name 'log.*' 2>/dev/null | sort)
+    [ -f "$work/new/$name/postProcessing/segregation/0/layers.dat" ] || { echo "    no layers.dat"; status=1; }
+    printf '%-15s %6s %6s %9s %s\n' "$name" "$steps" "$files" "$same/$files" "$worst"
+    [ "$same" -eq "$files" ] || status=1
+done
+echo "reference ${refsha:0:7} ($reflibdir), new $(git -C "$top" rev-parse --short HEAD)$(git -C "$top" diff --quiet HEAD -- lib core Make || echo '+changes') ($newlib)"
+exit $status
