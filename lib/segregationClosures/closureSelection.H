@@ -40,6 +40,7 @@ Description
 #define closureSelection_H
 
 #include "dictionary.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -70,10 +71,14 @@ typename ConstructorTable::mapped_type selectClosure
     auto cstrIter = table.cfind(modelType);
     if (!cstrIter.found())
     {
+        OStringStream valid;
+        for (const word& name : table.sortedToc())
+        {
+            valid << (valid.str().empty() ? "" : ", ") << name;
+        }
         FatalIOErrorInFunction(dict)
             << "Entry '" << entry << "': unknown type '" << modelType
-            << "'; valid types: " << flatOutput(table.sortedToc())
-            << exit(FatalIOError);
+            << "'; valid types: " << valid.str().c_str() << exit(FatalIOError);
     }
     return cstrIter();
 }

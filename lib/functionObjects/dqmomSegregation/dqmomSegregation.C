@@ -33,6 +33,7 @@ License
 #include "dqmomSourceTerms.H"
 #include "phaseWeightedTransport.H"
 #include "layerStatistics.H"
+#include "mallocTuning.H"
 #include "fvc.H"
 #include "OFstream.H"
 #include "profiling.H"
@@ -216,9 +217,7 @@ void Foam::functionObjects::dqmomSegregation::createLayerFiles()
     resetFile("layers");
     if (Pstream::master())
     {
-        file()
-            << "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2"
-            << endl;
+        file() << layerStatistics::csvHeader << endl;
         depthFilePtr_ = createFile("depth");
         depthFilePtr_() << "t_s,depth_mm" << endl;
     }
@@ -265,6 +264,9 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
     writeFile::read(dict);
 
     Info<< type() << ' ' << name() << ':' << nl;
+
+    // The heap policy before the time loop's allocations
+    mallocTuning::apply(dict);
 
     // The solver's fields
     auto requireField = [&](const word& entry, const word& fieldName,
@@ -484,18 +486,7 @@ bool Foam::functionObjects::dqmomSegregation::write()
         OFstream& os = file();
         os.precision(writePrecision_);
 
-        forAll(result, layeri)
-        {
-            const layerStatistics::layer& L = result[layeri];
-            os  << t << ',' << layerStatistics::layerNames[layeri]
-                << ',' << L.moments[0]
-                << ',' << 1e3*L.moments[1]
-                << ',' << 1e6*L.moments[2]
-                << ',' << 1e9*L.moments[3]
-                << ',' << 1e3*L.nodes[0] << ',' << L.weights[0]
-                << ',' << 1e3*L.nodes[1] << ',' << L.weights[1]
-                << nl;
-        }
+        layerStatistics::writeRows(os, t, result);
         os.flush();
 
         depthFilePtr_().precision(writePrecision_);

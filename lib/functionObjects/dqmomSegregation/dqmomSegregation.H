@@ -117,13 +117,14 @@ Usage
         collapseTolerance | node collapse in the sources    | scalar | no    | 1e-6
         transportInterval | flow time steps per population-balance step | label | no | 1
         shareOperator | one transport matrix for all fields when possible | bool | no | true
+        mallocTuning | keep glibc from trimming the heap every step | bool | no | true
     \endtable
 
     The closures' own entries: segregationVelocity.H, dragCoefficient.H
     (constantDragCoefficient.H, powerDragCoefficient.H), diffusivityModel.H
     (constantDiffusivity.H, shearScaledDiffusivity.H); the numerics':
     segregationFluxScheme.H, phaseWeightedTransport.H, granularFaces.H,
-    dqmomSourceTerms.H, chuteAxes.H, inflowDistribution.H.
+    dqmomSourceTerms.H, chuteAxes.H, inflowDistribution.H, mallocTuning.H.
 
     The inherited entries are elaborated in:
      - \link functionObject.H \endlink

@@ -45,3 +45,12 @@ foreach(variant missingC negativeC tooManyNodes zeroNodes unknownPhase
         badTransportInterval)
     dqmom_case_test(bad.${variant} bad --variant ${variant})
 endforeach()
+
+# The run-time selectable closures (closures_test.py)
+foreach(test unknownTypes harmonic logRatio powerZero)
+    add_test(NAME case.dqmom.closures.${test}
+        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+            "${CMAKE_CURRENT_SOURCE_DIR}/closures_test.py"
+            --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/closures" ${test})
+    set_tests_properties(case.dqmom.closures.${test} PROPERTIES TIMEOUT 300 LABELS case)
+endforeach()

@@ -68,11 +68,12 @@ if [ "$(cat "$reflibdir/COMMIT" 2>/dev/null)" != "$refsha" ]; then
     echo "$refsha" >"$reflibdir/COMMIT"
 fi
 
+# (-disableFunctionEntries: controlDict keeps its #includeIfPresent "functions")
 set_entry() {   # set_entry FILE ENTRY VALUE
-    foamDictionary -entry "$2" -set "$3" "$1" >/dev/null
+    foamDictionary -disableFunctionEntries -entry "$2" -set "$3" "$1" >/dev/null
 }
 add_entry() {   # add_entry FILE ENTRY VALUE
-    foamDictionary -entry "$2" -add "$3" "$1" >/dev/null
+    foamDictionary -disableFunctionEntries -entry "$2" -add "$3" "$1" >/dev/null
 }
 
 # edit_case CASE DIR: the variant's dictionary edits
@@ -85,7 +86,7 @@ edit_case() {
         upwindFlux) set_entry "$s" "divSchemes/div(segregation,dqmom)" "Gauss upwind" ;;
         minmodFlux) set_entry "$s" "divSchemes/div(segregation,dqmom)" "Gauss Minmod" ;;
         shearScaled)
-            foamDictionary -entry segregation/D -remove "$f" >/dev/null
+            foamDictionary -disableFunctionEntries -entry segregation/D -remove "$f" >/dev/null
             add_entry "$f" segregation/diffusivityModel shearScaled
             add_entry "$f" segregation/a 0.04 ;;
         interval5) add_entry "$f" segregation/transportInterval 5 ;;
@@ -96,11 +97,26 @@ edit_case() {
     fi
 }
 
+# proof_line CASE: a start-up line of the log that shows the variant took effect
+proof_line() {
+    case "$1" in
+        dqmom2) echo "method dqmom, 2 nodes" ;;
+        classes) echo "method classes, 10 classes" ;;
+        dqmom3) echo "method dqmom, 3 nodes" ;;
+        upwindFlux) echo "segregation flux upwind," ;;
+        minmodFlux) echo "segregation flux Minmod," ;;
+        shearScaled) echo "diffusivity shearScaled" ;;
+        interval5) echo "transportInterval 5 time step" ;;
+        channelVanLeer) echo "upwind + deferred correction" ;;
+    esac
+}
+
 # run_case CASE LIBDIR DIR: copy, edit, mesh, initialise and run
 run_case() {
     local name=$1 libdir=$2 dir=$3 template=column t=$end
     if [ "$name" = channelVanLeer ]; then template=channel; t=0.02; fi
     rm -rf "$dir"
+    mkdir -p "$(dirname "$dir")"
     cp -r "$here/$template" "$dir"
     cp "$top/data/seed_psd_10class.csv" "$dir/constant/psd.csv"
     cp -r "$dir/0.orig" "$dir/0"
@@ -118,6 +134,8 @@ run_case() {
     ) || { echo "compare_builds.sh: $name failed in $dir (see its logs)" >&2; return 1; }
     grep -q "^dqmomSegregation segregation: segregation Co" "$dir/log.interFoam" \
         || { echo "compare_builds.sh: $name: the function object did not run ($dir/log.interFoam)" >&2; return 1; }
+    grep -qF "$(proof_line "$name")" "$dir/log.interFoam" \
+        || { echo "compare_builds.sh: $name: no '$(proof_line "$name")' in $dir/log.interFoam" >&2; return 1; }
 }
 
 # max_relative_difference A B: largest |a - b| / max(|a|, |b|, 1e-300) over

@@ -39,6 +39,9 @@ License
 const Foam::scalar
 Foam::functionObjects::layerStatistics::distinctNodesTolerance = 1e-9;
 
+const char* const Foam::functionObjects::layerStatistics::csvHeader =
+    "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2";
+
 const Foam::FixedList<Foam::word, 3>
 Foam::functionObjects::layerStatistics::layerNames
 ({"bottom", "middle", "top"});
@@ -266,6 +269,28 @@ Foam::functionObjects::layerStatistics::compute
     }
 
     return result;
+}
+
+
+void Foam::functionObjects::layerStatistics::writeRows
+(
+    Ostream& os,
+    const scalar t,
+    const FixedList<layer, 3>& layers
+)
+{
+    forAll(layers, layeri)
+    {
+        const layer& L = layers[layeri];
+        os  << t << ',' << layerNames[layeri]
+            << ',' << L.moments[0]
+            << ',' << 1e3*L.moments[1]
+            << ',' << 1e6*L.moments[2]
+            << ',' << 1e9*L.moments[3]
+            << ',' << 1e3*L.nodes[0] << ',' << L.weights[0]
+            << ',' << 1e3*L.nodes[1] << ',' << L.weights[1]
+            << nl;
+    }
 }
 
 

@@ -110,6 +110,9 @@ public:
 
     static const FixedList<word, 3> layerNames;
 
+    //- Header of the rows written by writeRows
+    static const char* const csvHeader;
+
     //- Relative separation below which two nodes are one
     static const scalar distinctNodesTolerance;
 
@@ -155,6 +158,15 @@ public:
 
         //- Local bed depth [m]
         scalar depth(const volScalarField& alpha) const;
+
+        //- One CSV row per layer at time t: t_s,layer,M0,M1_mm,M2_mm2,
+        //  M3_mm3,xi1_mm,w1,xi2_mm,w2
+        static void writeRows
+        (
+            Ostream& os,
+            const scalar t,
+            const FixedList<layer, 3>& layers
+        );
 
         //- Bottom, middle and top layers for the given moments M0..M3
         FixedList<layer, 3> compute
