@@ -70,10 +70,12 @@ fi
 
 # (-disableFunctionEntries: controlDict keeps its #includeIfPresent "functions")
 set_entry() {   # set_entry FILE ENTRY VALUE
-    foamDictionary -disableFunctionEntries -entry "$2" -set "$3" "$1" >/dev/null
+    foamDictionary -disableFunctionEntries -entry "$2" -set "$3" "$1" 2>&1 >/dev/null \
+        | { grep -v "^Not expanding" >&2 || true; }
 }
 add_entry() {   # add_entry FILE ENTRY VALUE
-    foamDictionary -disableFunctionEntries -entry "$2" -add "$3" "$1" >/dev/null
+    foamDictionary -disableFunctionEntries -entry "$2" -add "$3" "$1" 2>&1 >/dev/null \
+        | { grep -v "^Not expanding" >&2 || true; }
 }
 
 # edit_case CASE DIR: the variant's dictionary edits
@@ -86,7 +88,7 @@ edit_case() {
         upwindFlux) set_entry "$s" "divSchemes/div(segregation,dqmom)" "Gauss upwind" ;;
         minmodFlux) set_entry "$s" "divSchemes/div(segregation,dqmom)" "Gauss Minmod" ;;
         shearScaled)
-            foamDictionary -disableFunctionEntries -entry segregation/D -remove "$f" >/dev/null
+            foamDictionary -disableFunctionEntries -entry segregation/D -remove "$f" 2>/dev/null >/dev/null
             add_entry "$f" segregation/diffusivityModel shearScaled
             add_entry "$f" segregation/a 0.04 ;;
         interval5) add_entry "$f" segregation/transportInterval 5 ;;
