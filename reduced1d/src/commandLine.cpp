@@ -3,10 +3,13 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <sstream>
 
 #include "seg/errors.hpp"
+#include "r1d/kinematics.hpp"
 #include "seg/psd.hpp"
+#include "seg/segregationVelocity.hpp"
 
 namespace r1d
 {
@@ -79,8 +82,9 @@ std::string helpText(const std::string& defaultPsd)
 {
     std::ostringstream os;
     os << "Usage: reduced1d [options]\n"
-          "Steady uniform flow of a polydisperse granular bed down an incline (mu(I) / Bagnold\n"
-          "shear) with Marks et al. (2012) size segregation and diffusive remixing, solved in\n"
+          "Uniform flow of a polydisperse granular bed down an incline (steady mu(I) / Bagnold\n"
+          "shear, the flow from rest, or measured kinematics) with size segregation (Marks et\n"
+          "al. 2012, or another closure) and diffusive remixing, solved in\n"
           "the bed-normal coordinate z (base z = 0, free surface z = H). Predicts the depth\n"
           "profile and the bottom/middle/top 4 mm layer moments and two-node quadratures.\n"
           "\n"
@@ -89,8 +93,34 @@ std::string helpText(const std::string& defaultPsd)
           "                   (default " << defaultPsd << ")\n"
           "  --theta DEG      inclination [degrees], atan(mu_s) < theta < atan(mu_2)  (30)\n"
           "  --depth M        flow depth H [m], > 0                             (0.015)\n"
-          "  --c S-2          inter-particle drag coefficient c [s^-2], > 0      (6e4)\n"
-          "  --D M2_S         diffusivity D [m^2/s], >= 0                        (1.2e-5)\n"
+          "\n"
+          "Closures (the function object's dictionary names in brackets):\n"
+          "  --segregation-velocity NAME  [segregationVelocity]                (marks2012)\n"
+          "                   marks2012: v = G (xi/dbar - 1), dbar = M1/M0 (Marks et al. 2012)\n"
+          "                   harmonic:  v = G (1 - dbar_h/xi), dbar_h = M0/M_-1\n"
+          "                   logRatio:  v = G ln(xi/dbar_g), dbar_g the geometric mean\n"
+          "                   (Schlick et al. 2016); G = gammaDot g cos(theta) / c\n"
+          "  --drag TYPE      [dragCoefficient] constant: c; power:\n"
+          "                   c = c0 (p/p0)^betaP (I/Ir)^betaI                  (constant)\n"
+          "  --c S-2          constant drag coefficient c [s^-2], > 0           (6e4)\n"
+          "  --c0 S-2         power: c0 [s^-2], > 0                             (6e4)\n"
+          "  --p0 PA          power: reference pressure p0 [Pa], > 0            (100)\n"
+          "  --beta-p X       power: pressure exponent betaP                    (0)\n"
+          "  --I-r X          power: reference inertial number Ir, > 0          (1)\n"
+          "  --beta-I X       power: inertial-number exponent betaI             (0)\n"
+          "  --diffusivity TYPE  [diffusivityModel] constant: D; shearScaled:\n"
+          "                   D = a gammaDot dbar^2 + D0 (Utter & Behringer 2004) (constant)\n"
+          "  --D M2_S         constant diffusivity D [m^2/s], >= 0              (1.2e-5)\n"
+          "  --D-a A          shearScaled: a [-], >= 0                          (0)\n"
+          "  --D0 M2_S        shearScaled: floor D0 [m^2/s], >= 0               (0)\n"
+          "\n"
+          "Flow (where the shear rate comes from):\n"
+          "  --flow TYPE      bagnold: the steady mu(I) (Bagnold) shear from t = 0;\n"
+          "                   startup: the 1D momentum balance from rest with the partially\n"
+          "                   regularised mu(I) law (Barker & Gray 2017)       (bagnold)\n"
+          "  --kinematics FILE  measured u(z, t): CSV t_s,z_m,u_m_s (e.g. the DEM's\n"
+          "                   velocity.csv), shear rate |du/dz| interpolated in z and t;\n"
+          "                   depth from the file (largest z) unless --depth\n"
           "  --mu-s X         static friction coefficient mu_s [-], > 0          (0.176)\n"
           "  --mu-2 X         limiting friction coefficient mu_2 [-], > mu_s     (0.643)\n"
           "  --I0 X           inertial number scale I_0 [-], > 0                 (0.279)\n"
@@ -127,7 +157,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     CommandLine cl;
     PredictionOptions& o = cl.options;
     double thetaDeg = 30.0;
-    bool steadyGiven = false, tEndGiven = false;
+    bool steadyGiven = false, tEndGiven = false, depthGiven = false, flowGiven = false;
+    std::string cGiven, powerGiven, dGiven, shearGiven, kinematicsPath;
     Arguments a(args);
     while (!a.done())
     {
@@ -149,16 +180,98 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             o.model.chute.depth = a.number(f, "a depth in m");
             require(o.model.chute.depth > 0.0, f, o.model.chute.depth, "a depth > 0 m");
+            depthGiven = true;
         }
-        else if (f == "--c")
+        else if (f == "--c" || f == "--c0")
         {
             o.model.c = a.number(f, "a drag coefficient in s^-2");
             require(o.model.c > 0.0, f, o.model.c, "a drag coefficient > 0 s^-2");
+            (f == "--c" ? cGiven : powerGiven) = f;
+        }
+        else if (f == "--segregation-velocity")
+        {
+            o.model.segregationVelocity = a.value(f, "marks2012, harmonic or logRatio");
+            seg::SegregationVelocityModel::New(o.model.segregationVelocity);   // names the valid types
+        }
+        else if (f == "--drag")
+        {
+            o.model.drag = a.value(f, "constant or power");
+            if (o.model.drag != "constant" && o.model.drag != "power")
+            {
+                throw seg::InputError("--drag " + o.model.drag + ": expected constant or power");
+            }
+        }
+        else if (f == "--p0")
+        {
+            o.model.p0 = a.number(f, "a pressure in Pa");
+            require(o.model.p0 > 0.0, f, o.model.p0, "a reference pressure > 0 Pa");
+            powerGiven = f;
+        }
+        else if (f == "--beta-p")
+        {
+            o.model.betaP = a.number(f, "an exponent");
+            powerGiven = f;
+        }
+        else if (f == "--I-r")
+        {
+            o.model.Ir = a.number(f, "an inertial number");
+            require(o.model.Ir > 0.0, f, o.model.Ir, "a reference inertial number > 0");
+            powerGiven = f;
+        }
+        else if (f == "--beta-I")
+        {
+            o.model.betaI = a.number(f, "an exponent");
+            powerGiven = f;
+        }
+        else if (f == "--diffusivity")
+        {
+            o.model.diffusivityModel = a.value(f, "constant or shearScaled");
+            if (o.model.diffusivityModel != "constant" && o.model.diffusivityModel != "shearScaled")
+            {
+                throw seg::InputError("--diffusivity " + o.model.diffusivityModel
+                                      + ": expected constant or shearScaled");
+            }
         }
         else if (f == "--D")
         {
             o.model.diffusivity = a.number(f, "a diffusivity in m^2/s");
             require(o.model.diffusivity >= 0.0, f, o.model.diffusivity, "a diffusivity >= 0 m^2/s");
+            dGiven = f;
+        }
+        else if (f == "--D-a")
+        {
+            o.model.diffusivityA = a.number(f, "a dimensionless coefficient");
+            require(o.model.diffusivityA >= 0.0, f, o.model.diffusivityA, "a coefficient >= 0");
+            shearGiven = f;
+        }
+        else if (f == "--D0")
+        {
+            o.model.diffusivityFloor = a.number(f, "a diffusivity in m^2/s");
+            require(o.model.diffusivityFloor >= 0.0, f, o.model.diffusivityFloor,
+                    "a diffusivity floor >= 0 m^2/s");
+            shearGiven = f;
+        }
+        else if (f == "--flow")
+        {
+            const std::string m = a.value(f, "bagnold or startup");
+            if (m == "bagnold")
+            {
+                o.model.flow = FlowModel::bagnold;
+            }
+            else if (m == "startup")
+            {
+                o.model.flow = FlowModel::startup;
+            }
+            else
+            {
+                throw seg::InputError("--flow " + m + ": expected bagnold or startup "
+                                      "(or --kinematics FILE for a measured flow)");
+            }
+            flowGiven = true;
+        }
+        else if (f == "--kinematics")
+        {
+            kinematicsPath = a.value(f, "a CSV file with columns t_s,z_m,u_m_s");
         }
         else if (f == "--mu-s")
         {
@@ -271,13 +384,59 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         os << "--mu-2 " << o.model.muI.mu2 << ": expected a value > mu_s = " << o.model.muI.muS;
         throw seg::InputError(os.str());
     }
-    const double lo = std::atan(o.model.muI.muS) / degree;
-    const double hi = std::atan(o.model.muI.mu2) / degree;
+    if (o.model.drag == "power" && !cGiven.empty())
+    {
+        throw seg::InputError("--c: with --drag power the reference drag is --c0, expected --c0");
+    }
+    if (o.model.drag == "constant" && !powerGiven.empty())
+    {
+        throw seg::InputError(powerGiven + ": a parameter of --drag power, expected --drag power "
+                              "(or --c for a constant drag)");
+    }
+    if (o.model.diffusivityModel == "shearScaled" && !dGiven.empty())
+    {
+        throw seg::InputError("--D: with --diffusivity shearScaled D = a gammaDot d^2 + D0, "
+                              "expected --D-a and --D0");
+    }
+    if (o.model.diffusivityModel == "constant" && !shearGiven.empty())
+    {
+        throw seg::InputError(shearGiven + ": a parameter of --diffusivity shearScaled, expected "
+                              "--diffusivity shearScaled (or --D for a constant D)");
+    }
+    if (!kinematicsPath.empty())
+    {
+        if (flowGiven)
+        {
+            throw seg::InputError("--kinematics and --flow exclude each other: the measured "
+                                  "kinematics are the flow");
+        }
+        o.model.flow = FlowModel::kinematics;
+        o.model.kinematics = std::make_shared<Kinematics>(Kinematics::readCsv(kinematicsPath));
+        if (!depthGiven)
+        {
+            o.model.chute.depth = o.model.kinematics->depth();
+        }
+    }
+    if (o.steady && o.model.flow != FlowModel::bagnold)
+    {
+        throw seg::InputError("--steady needs --flow bagnold (the steady flow), expected --t-end "
+                              "with --flow startup or --kinematics");
+    }
+    const double lo = o.model.flow == FlowModel::bagnold ? std::atan(o.model.muI.muS) / degree : 0.0;
+    const double hi = o.model.flow == FlowModel::kinematics ? 90.0 : std::atan(o.model.muI.mu2) / degree;
     if (!(thetaDeg > lo && thetaDeg < hi))
     {
         std::ostringstream os;
-        os << "--theta " << thetaDeg << ": no steady flow, expected an angle strictly between atan(mu_s) = "
-           << lo << " and atan(mu_2) = " << hi << " degrees";
+        if (o.model.flow == FlowModel::bagnold)
+        {
+            os << "--theta " << thetaDeg << ": no steady flow, expected an angle strictly between "
+               << "atan(mu_s) = " << lo << " and atan(mu_2) = " << hi << " degrees";
+        }
+        else
+        {
+            os << "--theta " << thetaDeg << ": the partially regularised law flows only below "
+               << "atan(mu_2) = " << hi << " degrees, expected an angle in (0, " << hi << ")";
+        }
         throw seg::InputError(os.str());
     }
     o.model.chute.theta = thetaDeg * degree;

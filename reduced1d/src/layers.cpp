@@ -20,6 +20,7 @@ LayerStatistics average(const Grid& grid, const Population& s, const char* name,
     L.zLow = std::max(0.0, zLow);
     L.zHigh = std::min(grid.depth(), zHigh);
     const double length = L.zHigh - L.zLow;
+    L.memberFraction.assign(s.members, 0.0);
     for (int i = 0; i < grid.cells(); ++i)
     {
         const double w = grid.overlap(i, L.zLow, L.zHigh) / length;
@@ -30,6 +31,10 @@ LayerStatistics average(const Grid& grid, const Population& s, const char* name,
         for (int k = 0; k < 4; ++k)
         {
             L.M[k] += w * s.moment(i, k);
+        }
+        for (int a = 0; a < s.members; ++a)
+        {
+            L.memberFraction[a] += w * s.w(a, i);
         }
     }
     bool ok = false;

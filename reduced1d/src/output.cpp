@@ -83,6 +83,11 @@ const char* methodName(Method m)
 
 } // namespace
 
+std::string csvNumber(double v)
+{
+    return number(v);
+}
+
 void writeLayersCsv(const Prediction& p, std::ostream& os)
 {
     os << "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2\n";
@@ -138,37 +143,31 @@ void writeProfileCsv(const Prediction& p, std::ostream& os)
     }
 }
 
-void writeOutputs(const Prediction& p, const std::string& dir)
+void writeFilesAtomically(const std::string& dir,
+                          const std::vector<std::pair<std::string, std::string>>& files,
+                          const std::string& flag)
 {
     if (exists(dir) && !isDirectory(dir))
     {
-        throw seg::InputError("--out " + dir + ": exists and is not a folder, expected a folder path");
+        throw seg::InputError(flag + " " + dir + ": exists and is not a folder, expected a folder path");
     }
     const std::string parent = parentOf(dir);
     if (!isDirectory(parent))
     {
-        throw seg::InputError("--out " + dir + ": parent folder " + parent + " does not exist");
+        throw seg::InputError(flag + " " + dir + ": parent folder " + parent + " does not exist");
     }
     std::ostringstream tmpName;
     tmpName << dir << ".tmp-" << ::getpid();
     const std::string tmp = tmpName.str();
     if (::mkdir(tmp.c_str(), 0755) != 0)
     {
-        throw seg::InputError("--out " + dir + ": cannot create " + tmp + " (" + std::strerror(errno) + ")");
+        throw seg::InputError(flag + " " + dir + ": cannot create " + tmp + " (" + std::strerror(errno) + ")");
     }
-    const char* names[] = {"layers.csv", "profile.csv"};
     bool ok = true;
-    for (int k = 0; k < 2 && ok; ++k)
+    for (std::size_t k = 0; k < files.size() && ok; ++k)
     {
-        std::ofstream f((tmp + "/" + names[k]).c_str());
-        if (k == 0)
-        {
-            writeLayersCsv(p, f);
-        }
-        else
-        {
-            writeProfileCsv(p, f);
-        }
+        std::ofstream f((tmp + "/" + files[k].first).c_str());
+        f << files[k].second;
         f.close();
         ok = static_cast<bool>(f);
     }
@@ -180,9 +179,10 @@ void writeOutputs(const Prediction& p, const std::string& dir)
         }
         else
         {
-            for (int k = 0; k < 2 && ok; ++k)
+            for (std::size_t k = 0; k < files.size() && ok; ++k)
             {
-                ok = ::rename((tmp + "/" + names[k]).c_str(), (dir + "/" + names[k]).c_str()) == 0;
+                ok = ::rename((tmp + "/" + files[k].first).c_str(),
+                              (dir + "/" + files[k].first).c_str()) == 0;
             }
             ::rmdir(tmp.c_str());
         }
@@ -190,13 +190,21 @@ void writeOutputs(const Prediction& p, const std::string& dir)
     if (!ok)
     {
         const std::string why = std::strerror(errno);
-        for (int k = 0; k < 2; ++k)
+        for (std::size_t k = 0; k < files.size(); ++k)
         {
-            ::unlink((tmp + "/" + names[k]).c_str());
+            ::unlink((tmp + "/" + files[k].first).c_str());
         }
         ::rmdir(tmp.c_str());
-        throw seg::InputError("--out " + dir + ": writing the CSV files failed (" + why + ")");
+        throw seg::InputError(flag + " " + dir + ": writing the CSV files failed (" + why + ")");
     }
+}
+
+void writeOutputs(const Prediction& p, const std::string& dir)
+{
+    std::ostringstream layers, profile;
+    writeLayersCsv(p, layers);
+    writeProfileCsv(p, profile);
+    writeFilesAtomically(dir, {{"layers.csv", layers.str()}, {"profile.csv", profile.str()}}, "--out");
 }
 
 std::string makeFigures(const std::string& python, const std::string& script, const std::string& dir)

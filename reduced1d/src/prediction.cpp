@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "r1d/flowField.hpp"
 #include "r1d/grid.hpp"
 #include "r1d/steadySolver.hpp"
 #include "r1d/transientSolver.hpp"
@@ -126,7 +127,7 @@ namespace
 {
 
 std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
-                                     const Population& s)
+                                     const Population& s, const FlowField* flow)
 {
     const int N = grid.cells();
     std::vector<double> M1(N);
@@ -144,7 +145,14 @@ std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
     z.push_back(grid.depth());
     const ModelParameters& p = model.parameters();
     std::vector<double> u(z.size(), 0.0);
-    if (p.shear == ShearModel::constantShear)
+    if (flow)
+    {
+        for (std::size_t k = 0; k < z.size(); ++k)
+        {
+            u[k] = flow->velocity(z[k]);
+        }
+    }
+    else if (p.shear == ShearModel::constantShear)
     {
         for (std::size_t k = 0; k < z.size(); ++k)
         {
@@ -167,10 +175,9 @@ std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
         ProfileRow& r = rows[i];
         r.z = grid.centre(i);
         r.u = u[2 * i + 1];
-        r.gammaDot = model.shearRate(r.z, M1[i]);
-        r.p = model.bagnold().pressure(r.z);
-        const double d = p.shear == ShearModel::bagnoldFixedDiameter ? 1e-3 * p.fixedDiameterMm
-                                                                      : 1e-3 * M1[i];
+        r.gammaDot = flow ? flow->shearRate(r.z) : model.shearRate(r.z, M1[i]);
+        r.p = model.pressure(r.z);
+        const double d = 1e-3 * model.inertialDiameter(M1[i]);
         r.I = seg::inertialNumber(d, r.gammaDot, r.p, p.chute.rhoP);
         for (int k = 0; k < 4; ++k)
         {
@@ -271,6 +278,8 @@ Prediction predict(const PredictionOptions& o)
         rec.t = std::numeric_limits<double>::infinity();
         rec.layers = layerStatistics(grid, out.state);
         out.history.push_back(rec);
+        out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.profile = depthProfile(model, grid, out.state, nullptr);
     }
     else
     {
@@ -279,10 +288,36 @@ Prediction predict(const PredictionOptions& o)
         rec.t = 0.0;
         rec.layers = layerStatistics(grid, solver.state());
         out.history.push_back(rec);
-        const long intervals = static_cast<long>(std::ceil(o.tEnd / o.outputInterval - 1e-9));
-        for (long k = 1; k <= intervals; ++k)
+        std::vector<double> times = o.outputTimes;
+        if (times.empty())
         {
-            const double t = std::min(o.tEnd, k * o.outputInterval);
+            double interval = o.outputInterval;
+            if (o.tEnd / interval > maxOutputTimes)
+            {
+                interval = o.tEnd / maxOutputTimes;
+                std::ostringstream os;
+                os << "layer output every " << interval << " s (at most " << maxOutputTimes
+                   << " records)";
+                out.notes.push_back(os.str());
+            }
+            const long intervals = static_cast<long>(std::ceil(o.tEnd / interval - 1e-9));
+            for (long k = 1; k <= intervals; ++k)
+            {
+                times.push_back(std::min(o.tEnd, k * interval));
+            }
+        }
+        for (std::size_t k = 0; k < times.size(); ++k)
+        {
+            if (!(times[k] > (k > 0 ? times[k - 1] : 0.0)) || !(times[k] <= o.tEnd))
+            {
+                std::ostringstream os;
+                os << "output time " << times[k] << " s: expected ascending times in (0, "
+                   << o.tEnd << "] s";
+                throw seg::InputError(os.str());
+            }
+        }
+        for (double t : times)
+        {
             solver.advance(t - solver.time(), o.maxStep);
             rec.t = t;
             rec.layers = layerStatistics(grid, solver.state());
@@ -290,8 +325,9 @@ Prediction predict(const PredictionOptions& o)
         }
         out.state = solver.state();
         out.steps = solver.steps();
+        out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.profile = depthProfile(model, grid, out.state, solver.flow());
     }
-    out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     for (int a = 0; a < out.members; ++a)
     {
@@ -305,7 +341,6 @@ Prediction predict(const PredictionOptions& o)
     {
         out.maxM0Error = std::max(out.maxM0Error, std::fabs(out.state.moment(i, 0) - 1.0));
     }
-    out.profile = depthProfile(model, grid, out.state);
     return out;
 }
 

@@ -118,6 +118,17 @@ SteadyResult SteadySolver::solve(const std::vector<double>& sizes,
                                  const std::vector<double>& fractions,
                                  double tolerance, int maxIterations) const
 {
+    if (model_.potential() != SizePotential::linear || !model_.diffusivityUniform()
+        || model_.timeDependentFlow())
+    {
+        const ModelParameters& p = model_.parameters();
+        throw seg::InputError("--steady: the direct steady solver supports --segregation-velocity "
+                              "marks2012 with --diffusivity constant under --flow bagnold (given "
+                              + p.segregationVelocity + ", " + p.diffusivityModel + ", "
+                              + (p.flow == FlowModel::bagnold ? "bagnold"
+                                 : (p.flow == FlowModel::startup ? "startup" : "kinematics"))
+                              + "); expected a transient run (--t-end) for the others");
+    }
     const double D = model_.diffusivity();
     if (!(D > 0.0))
     {

@@ -1,10 +1,12 @@
 #include "r1d/transientSolver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "r1d/faceFlux.hpp"
+#include "r1d/flowField.hpp"
 #include "seg/dqmomSources.hpp"
 #include "seg/errors.hpp"
 
@@ -63,9 +65,17 @@ TransientSolver::TransientSolver(const ChuteModel& model, const Grid& grid,
             state_.w(a, i) /= M0;
         }
     }
-    for (int j = 1; j < N_; ++j)
+    flow_ = FlowField::New(model_, grid_);
+    if (flow_)
     {
-        faceK_[j] = model_.driftCoefficient(grid_.face(j));
+        faceShear_.assign(N_ + 1, 0.0);
+    }
+    else
+    {
+        for (int j = 1; j < N_; ++j)
+        {
+            faceK_[j] = model_.driftCoefficient(grid_.face(j));
+        }
     }
     expectedTotal_.assign(n_, 0.0);
     for (int a = 0; a < n_; ++a)
@@ -86,29 +96,65 @@ TransientSolver::~TransientSolver() {}
 void TransientSolver::computeFaces()
 {
     const double dz = grid_.dz();
-    const double D = model_.diffusivity();
-    double* xiF = &work_[0];
+    const double Dconst = model_.diffusivity();
+    const bool uniformD = model_.diffusivityUniform();
+    const bool reciprocal = model_.potential() == SizePotential::reciprocal;
+    const bool linear = model_.potential() == SizePotential::linear;
+    double* xiF = &work_[0];   // the size potential f(xi) at the face
     double* phiL = xiF + n_;
     double* phiR = phiL + n_;
     double* A = phiR + n_;
     double* Bc = A + n_;
     for (int j = 1; j < N_; ++j)
     {
-        double M1L = 0.0, M1R = 0.0;
+        double M1L = 0.0, M1R = 0.0, MmL = 0.0, MmR = 0.0, fL = 0.0, fR = 0.0;
         for (int a = 0; a < n_; ++a)
         {
             phiL[a] = state_.w(a, j - 1);
             phiR[a] = state_.w(a, j);
             M1L += phiL[a] * state_.xi(a, j - 1);
             M1R += phiR[a] * state_.xi(a, j);
-            xiF[a] = 0.5 * (state_.xi(a, j - 1) + state_.xi(a, j));
+            const double x = 0.5 * (state_.xi(a, j - 1) + state_.xi(a, j));
+            xiF[a] = linear ? x : model_.potentialOf(x);
+            if (reciprocal)
+            {
+                MmL += phiL[a] / state_.xi(a, j - 1);
+                MmR += phiR[a] / state_.xi(a, j);
+            }
+            if (!linear)
+            {
+                fL += phiL[a] * xiF[a];
+                fR += phiR[a] * xiF[a];
+            }
         }
         const double M1f = 0.5 * (M1L + M1R);
-        const double g = separatedDrift(faceK_[j], driftExponent_, M1f).g;
+        const double Mmf = 0.5 * (MmL + MmR);
+        double g, gammaDot = 0.0;
+        if (flow_)
+        {
+            // time-dependent shear: G = gammaDot g cos(theta) / c(p, I) here
+            gammaDot = faceShear_[j];
+            const double G = gammaDot * model_.normalGravity()
+                             / model_.dragAt(grid_.face(j), gammaDot, model_.inertialDiameter(M1f));
+            g = model_.driftFactor(G, M1f, Mmf);
+        }
+        else
+        {
+            g = separatedDrift(faceK_[j], driftExponent_, M1f).g;
+            if (reciprocal)
+            {
+                g /= Mmf;
+            }
+            if (!uniformD)
+            {
+                gammaDot = model_.shearRate(grid_.face(j), M1f);
+            }
+        }
+        const double D = uniformD ? Dconst : model_.diffusivityAt(gammaDot, M1f);
         double& U = faceU_[j];
         if (std::isnan(U))
         {
-            U = g * M1f;   // the continuous model's value
+            U = linear ? g * M1f : g * 0.5 * (fL + fR);   // the continuous model's value
         }
         faceMixtureCoefficients(n_, g, xiF, phiL, phiR, D, dz, faceIterations,
                                 faceTolerance, U, A, Bc, Bc + n_);
@@ -120,12 +166,23 @@ void TransientSolver::computeFaces()
     }
 }
 
+double TransientSolver::cellDiffusivity(int i) const
+{
+    if (model_.diffusivityUniform())
+    {
+        return model_.diffusivity();
+    }
+    const double M1 = state_.moment(i, 1) / state_.moment(i, 0);
+    const double z = grid_.centre(i);
+    const double gammaDot = flow_ ? flow_->shearRate(z) : model_.shearRate(z, M1);
+    return model_.diffusivityAt(gammaDot, M1);
+}
+
 void TransientSolver::computeSources()
 {
     lastCollapsed_ = 0;
     lastLimited_ = 0;
-    const double D = model_.diffusivity();
-    if (closure_ != Closure::dqmom || n_ < 2 || D == 0.0)
+    if (closure_ != Closure::dqmom || n_ < 2 || model_.diffusivityZero())
     {
         return;
     }
@@ -136,6 +193,9 @@ void TransientSolver::computeSources()
     double* cS = cP + n_;
     for (int i = 0; i < N_; ++i)
     {
+        // the local D: a size-independent D(z) keeps Eq. 18's form
+        // (transientSolver.hpp)
+        const double D = cellDiffusivity(i);
         for (int a = 0; a < n_; ++a)
         {
             // zero node gradient across the base and the free surface
@@ -318,6 +378,16 @@ void TransientSolver::step(double dt)
     {
         throw seg::InputError("transient solver: time step must be finite and > 0");
     }
+    if (flow_)
+    {
+        // the shear of the end of the step (backward Euler), frozen over
+        // any substeps
+        flow_->advanceTo(time_ + dt, state_);
+        for (int j = 1; j < N_; ++j)
+        {
+            faceShear_[j] = flow_->shearRate(grid_.face(j));
+        }
+    }
     stepWithin(dt, 0);
     time_ += dt;
     ++steps_;
@@ -493,7 +563,19 @@ void TransientSolver::advance(double duration, double maxStep)
         return;
     }
     const double t0 = time_;
-    const long n = static_cast<long>(std::ceil(duration / maxStep - 1e-9));
+    // a step longer than the interval is one step; a step count beyond
+    // maxSteps is an input error (not a silent overflow)
+    const double count = std::ceil(duration / maxStep - 1e-9);
+    const double limit = maxSteps;
+    if (!(count <= limit))
+    {
+        std::ostringstream os;
+        os << "transient solver: " << duration << " s in steps of at most " << maxStep
+           << " s needs " << count << " steps, expected at most " << limit
+           << " (a larger --dt or a shorter --t-end)";
+        throw seg::InputError(os.str());
+    }
+    const long n = std::max(1L, static_cast<long>(count));
     const double dt = duration / n;
     for (long k = 0; k < n; ++k)
     {

@@ -27,6 +27,9 @@ struct LayerStatistics
     double xi[2] = {0, 0};        // nodes [mm]
     double w[2] = {0, 0};         // weights
     bool twoNodes = true;
+    // layer average of each member's weight (the class fractions of a
+    // class-resolved run; node weights for DQMOM)
+    std::vector<double> memberFraction;
     double meanDiameter() const { return M[1] / M[0]; }
 };
 

@@ -6,6 +6,8 @@
 
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "r1d/prediction.hpp"
 
@@ -18,6 +20,15 @@ void writeProfileCsv(const Prediction& p, std::ostream& os);
 // Writes both CSVs into dir (created if missing; existing files of the same
 // names replaced). Throws seg::InputError naming the path on failure.
 void writeOutputs(const Prediction& p, const std::string& dir);
+
+// Writes the (name, content) files into dir through a temporary folder
+// beside it (nothing written on failure); flag names the option in errors.
+void writeFilesAtomically(const std::string& dir,
+                          const std::vector<std::pair<std::string, std::string>>& files,
+                          const std::string& flag);
+
+// "%.12g", with inf spelled out.
+std::string csvNumber(double v);
 
 // Runs "python script dir"; returns an empty string on success or the
 // one-line reason why no figures were made.

@@ -34,8 +34,14 @@ struct PredictionOptions
     bool steady = false;
     double tEnd = 6.0;           // [s]
     double maxStep = 0.01;       // [s]
-    double outputInterval = 0.1; // [s]
+    double outputInterval = 0.1; // [s] (grows to tEnd / maxOutputTimes for long runs)
+    // If not empty: record the layers at these times (ascending, > 0,
+    // <= tEnd) instead of every outputInterval (calibration data times).
+    std::vector<double> outputTimes;
 };
+
+// Largest number of layer records of a transient run.
+constexpr long maxOutputTimes = 100000;
 
 struct LayerRecord
 {

@@ -13,6 +13,12 @@
 // each psi_{i+1} is a safeguarded scalar Newton solve) and a line search. Everything
 // is evaluated in log space, so D -> 0 (Peclet numbers of 1e5 and more) is
 // finite. D = 0 has no steady state of this form: InputError.
+// Restricted to the marks2012 closure (linear size potential) with a
+// constant D under the steady Bagnold flow (any drag coefficient: in the
+// steady flow c depends on z only and is part of the tabulated drift); the
+// other closures have a softmax in f(xi_a) psi whose drift depends on other
+// moments than M1, and a shear-scaled D makes dz / D depend on M1: for them
+// solve() throws InputError and a long transient run gives the steady state.
 #ifndef R1D_STEADY_SOLVER_HPP
 #define R1D_STEADY_SOLVER_HPP
 

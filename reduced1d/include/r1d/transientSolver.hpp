@@ -16,7 +16,29 @@
 // removed by rescaling the member to its exact total (the initial one plus,
 // for DQMOM, the integral of its sources). DQMOM sources are explicit and
 // scaled down in a cell if they would more than halve a weight in one step.
-// No allocation per step.
+// No allocation per step (with the steady Bagnold flow).
+//
+// Closures: the face fluxes take the size potential f(xi_a) and the drift
+// factor g_d of the closure (model.hpp); the face D of the diffusivity
+// model. With --flow startup or --kinematics the shear rate at the faces is
+// that of the flow at the end of the step (flowField.hpp).
+//
+// DQMOM with the closures (paper Eqs. 16-18). Nothing changes in the
+// sources when only the segregation velocity changes: phi_a and sigma_a =
+// phi_a xi_a are both carried by the same v_a(z, t), whatever its form, so
+// d xi_a / dt + v_a d xi_a / dz = 0 along the node's path and the
+// advective terms of the moment equations, d/dz(sum_a phi_a v_a xi_a^k),
+// are reproduced exactly by transporting phi_a and sigma_a: no source. A
+// diffusivity that varies in space but not with size, D(z, t) (shearScaled
+// with the local shear rate and mean diameter), keeps the sources' form with
+// the local D: for h = phi g(xi),
+//     d/dz(D dh/dz) = g d/dz(D dphi/dz) + g' [d/dz(D dsigma/dz) - xi d/dz(D dphi/dz)]
+//                     + D phi g'' (dxi/dz)^2,
+// so the moment equations hold when phi_a and sigma_a diffuse with D(z)
+// inside the derivative (as the face fluxes do) and the Eq. 18 right-hand
+// side is k (k - 1) sum_a D phi_a xi_a^(k-2) (dxi_a/dz)^2 with D at the
+// cell: only D times the squared node gradient, no dD/dz term. A D that
+// depended on size would leave dD_a/dz terms that the nodes cannot carry.
 #ifndef R1D_TRANSIENT_SOLVER_HPP
 #define R1D_TRANSIENT_SOLVER_HPP
 
@@ -34,6 +56,8 @@ class DqmomSourceSolver;
 
 namespace r1d
 {
+
+class FlowField;
 
 enum class Closure
 {
@@ -75,7 +99,12 @@ public:
     // so that no weight or weighted node loses more than half in one step.
     int lastLimitedCells() const { return lastLimited_; }
 
+    // The time-dependent flow (null for the steady Bagnold flow).
+    const FlowField* flow() const { return flow_.get(); }
+
     static constexpr double maxM0Defect = 5e-2;
+    // Largest number of steps advance() takes (1e8 steps are hours).
+    static constexpr double maxSteps = 1e8;
 
 private:
     void stepWithin(double dt, int depth);
@@ -85,6 +114,7 @@ private:
     void restoreTotals();
     void updateNodes();
     void computeSources();
+    double cellDiffusivity(int i) const;
 
     const ChuteModel& model_;
     Grid grid_;
@@ -114,6 +144,8 @@ private:
     std::vector<double> lower_, diag_, upper_;   // tridiagonal work (per step)
     std::vector<double> work_;
     std::unique_ptr<seg::DqmomSourceSolver> sources_;
+    std::unique_ptr<FlowField> flow_;   // null: the steady Bagnold flow
+    std::vector<double> faceShear_;     // face shear rates of the time-dependent flow
 };
 
 } // namespace r1d

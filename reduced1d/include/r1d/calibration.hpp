@@ -1,0 +1,155 @@
+// Calibration of reduced1d against measured (or DEM) data by nonlinear
+// least squares (reduced1d-calibrate).
+//
+// Data sets, each with its own angle, depth, PSD and flow (a PredictionOptions):
+//   - layer time series (layers.csv as reduced1d or the DEM case writes it:
+//     t_s,layer,M1_mm and optionally class fractions phi_<d>mm): residuals
+//     (M1_model - M1_data) / sigmaM1 for every time in (0, tMax] and layer
+//     (bottom, middle, top), and with fitFractions (class-resolved runs)
+//     (phi_model - phi_data) / sigmaPhi for every class;
+//   - a steady velocity profile (velocity.csv t_s,z_m,u_m_s, the profiles
+//     at times >= velocityFrom averaged per z): residuals
+//     (u_Bagnold(z) - u_data(z)) / sigmaU with the steady Bagnold profile of
+//     the data set's mu(I) law and the PSD's mean diameter (or --fixed-d).
+// Parameters: any subset of muS mu2 I0 (rheology), c | c0 betaP betaI (drag),
+// D | a D0 (diffusivity), named as in the function object's dictionary.
+// Positive parameters are fitted as ln p, the exponents as p; both within
+// bounds [lo, hi] through the bounded transform y = lo + (hi - lo)(1 + sin x)/2
+// (James & Roos 1975, MINUIT), x unconstrained.
+//
+// Solver: GSL gsl_multifit_nlinear, trust region (Levenberg-Marquardt),
+// Jacobian by forward differences in y (step 1e-3; a failed evaluation
+// there tries the backward difference). A failed model evaluation during the
+// search (e.g. a parameter set without a flowing state) counts as a rejected
+// step (large residuals); at the initial values it is an error.
+//
+// Statistics at the optimum: s^2 = chi^2 / (n - p), covariance
+// C = s^2 (J^T J)^-1 of y (J of the weighted residuals; GSL's covariance with
+// rank detection), standard error of p = sqrt(C_yy) (x p for ln p: the
+// delta method), correlation C_ij / sqrt(C_ii C_jj). A parameter is flagged
+// undetermined when the column-scaled Jacobian is near singular
+// (smallest singular value < 1e-6 of the largest: the parameters with a
+// weight > 0.3 in its singular vector), when it correlates above 0.99 with
+// another, or when its relative standard error exceeds 100 %.
+//
+// Reference: James, F., Roos, M. (1975). Minuit - a system for function
+// minimization and analysis of the parameter errors and correlations.
+// Comput. Phys. Commun. 10, 343-367.
+#ifndef R1D_CALIBRATION_HPP
+#define R1D_CALIBRATION_HPP
+
+#include <string>
+#include <vector>
+
+#include "r1d/prediction.hpp"
+
+namespace r1d
+{
+
+struct LayerSeries
+{
+    std::string path;
+    std::vector<double> t;                  // times in (0, tMax], ascending
+    std::vector<std::vector<double>> M1;    // [time][layer 0..2] (bottom, middle, top) [mm]
+    std::vector<double> classDiameterMm;    // class-fraction columns phi_<d>mm (may be empty)
+    std::vector<std::vector<std::vector<double>>> phi;   // [time][layer][class]
+    double meanDepth = 0.0;                 // mean of a depth_m column, 0 if none
+};
+
+struct VelocityProfile
+{
+    std::string path;
+    std::vector<double> z, u;               // [m], [m/s]
+};
+
+// Read layers.csv (needs t_s, layer, M1_mm); keeps 0 < t <= tMax. Throws
+// seg::InputError naming the file and the missing columns or bad rows.
+LayerSeries readLayerSeries(const std::string& path, double tMax);
+// Read velocity.csv (needs t_s, z_m, u_m_s); averages the profiles at times
+// >= from (default: the last time) per z; keeps 0 < z <= depthMax.
+VelocityProfile readVelocityProfile(const std::string& path, double from, double depthMax);
+
+struct DataSet
+{
+    std::string name;                 // for messages and output
+    PredictionOptions options;        // angle, depth, PSD, flow, closures
+    bool hasLayers = false;
+    LayerSeries layers;
+    bool hasVelocity = false;
+    VelocityProfile velocity;
+};
+
+struct ParameterSpec
+{
+    std::string name;        // dictionary name (c, c0, betaP, betaI, D, a, D0, muS, mu2, I0)
+    std::string flag;        // reduced1d flag
+    bool logScale;           // fitted as ln p (p > 0)
+    double lower, upper;     // bounds of p
+};
+
+// The known parameters; spec() throws seg::InputError naming the valid ones.
+std::vector<std::string> parameterNames();
+ParameterSpec parameterSpec(const std::string& name);
+// p of the model, and setting it; checks that the model's closure has it
+// (e.g. betaP needs --drag power): InputError naming the flag otherwise.
+double parameterValue(const ModelParameters& m, const std::string& name);
+void setParameter(ModelParameters& m, const std::string& name, double value);
+void requireParameterApplies(const ModelParameters& m, const std::string& name);
+
+struct CalibrationOptions
+{
+    std::vector<ParameterSpec> parameters;   // what to fit (bounds may be changed)
+    double sigmaM1 = 0.005;     // [mm] data noise of layer M1
+    double sigmaPhi = 0.01;     // [-] of class fractions
+    double sigmaU = 0.02;       // [m/s] of velocities
+    bool fitFractions = false;
+    int maxIterations = 100;
+    double xtol = 1e-6, gtol = 1e-8, ftol = 1e-10;
+};
+
+struct LayerFit
+{
+    std::string dataSet, layer;
+    double rms = 0.0;     // RMS of M1_model - M1_data [mm]
+    int points = 0;
+};
+
+struct CalibrationResult
+{
+    std::vector<std::string> names;
+    std::vector<double> initial, value, standardError;
+    std::vector<double> lower, upper;
+    std::vector<std::vector<double>> correlation;
+    std::vector<bool> determined;
+    std::vector<std::string> warnings;     // one line each
+    std::vector<LayerFit> layerFits;
+    double chi2 = 0.0;                     // sum of squared weighted residuals
+    double chi2Initial = 0.0;
+    int residuals = 0;
+    int iterations = 0;
+    long modelEvaluations = 0;             // full forward runs (every data set)
+    long failedEvaluations = 0;
+    double seconds = 0.0;
+    std::string stopReason;
+    // the fitted models, one prediction per data set (for output)
+    std::vector<ModelParameters> fittedModels;
+    std::vector<Prediction> fittedPredictions;   // layer data sets (empty otherwise)
+    std::vector<std::vector<double>> fittedVelocity;   // per data set at its z
+};
+
+// Residual vector of the data sets for the model parameters (weighted);
+// throws what the model throws.
+std::vector<double> residuals(const std::vector<DataSet>& data, const CalibrationOptions& o,
+                              std::vector<Prediction>* predictions = nullptr,
+                              std::vector<std::vector<double>>* velocities = nullptr);
+
+// Throws seg::InputError for fewer data than parameters, a parameter that
+// the model does not have, or a failed model evaluation at the initial values.
+CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions& o);
+
+// Steady Bagnold velocity of a data set's model at the heights z.
+std::vector<double> steadyVelocity(const PredictionOptions& o, const std::vector<double>& z);
+
+} // namespace r1d
+
+#endif

@@ -1,0 +1,484 @@
+#include "r1d/calibrateCommand.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+
+#include "r1d/commandLine.hpp"
+#include "r1d/output.hpp"
+#include "seg/errors.hpp"
+
+namespace r1d
+{
+
+namespace
+{
+
+const char* const layerNames[3] = {"bottom", "middle", "top"};
+
+double numberOf(const std::string& flag, const std::string& s, const char* expected)
+{
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    {
+        throw seg::InputError(flag + " " + s + ": not a number, expected " + expected);
+    }
+    return v;
+}
+
+struct PendingSet
+{
+    std::string layers, velocity;
+    double tMax = HUGE_VAL;
+    double velocityFrom = -1.0;
+    std::vector<std::string> args;
+};
+
+bool has(const std::vector<std::string>& a, const std::string& flag)
+{
+    for (const std::string& s : a)
+    {
+        if (s == flag)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+std::string g(double v)
+{
+    std::ostringstream os;
+    os << std::setprecision(6) << v;
+    return os.str();
+}
+
+} // namespace
+
+std::string calibrateHelpText()
+{
+    return
+        "Usage: reduced1d-calibrate [reduced1d model flags] --fit P1,P2,... DATA SETS [options]\n"
+        "Fits reduced1d parameters to layer time series (layers.csv) and steady velocity\n"
+        "profiles (velocity.csv) by nonlinear least squares (GSL trust region), with\n"
+        "standard errors, correlations and a warning for parameters the data do not fix.\n"
+        "\n"
+        "Parameters (--fit, names of the function object's dictionary):\n"
+        "  muS mu2 I0            mu(I) rheology (--mu-s --mu-2 --I0)\n"
+        "  c                     constant drag (--drag constant --c)\n"
+        "  c0 betaP betaI        power drag (--drag power --c0 --beta-p --beta-I)\n"
+        "  D                     constant diffusivity (--diffusivity constant --D)\n"
+        "  a D0                  shear-scaled diffusivity (--diffusivity shearScaled --D-a --D0)\n"
+        "  The start is the model flags' value; positive parameters are fitted in log space.\n"
+        "  --bound NAME LO HI    bounds of a parameter (defaults: wide, physical)\n"
+        "\n"
+        "Data sets (flags after one belong to it, up to the next --data):\n"
+        "  --data FILE           layers.csv: t_s,layer,M1_mm[,phi_<d>mm...][,depth_m] (reduced1d's\n"
+        "                        or the DEM case's); fitted: layer M1 at every 0 < t <= --t-max\n"
+        "  --velocity FILE       velocity.csv: t_s,z_m,u_m_s: the steady profile (times >=\n"
+        "                        --velocity-from, default the last) against the Bagnold profile\n"
+        "  --t-max S             last layer time used                           (all)\n"
+        "  --velocity-from S     first velocity time averaged                   (the last)\n"
+        "  --theta, --depth, --psd, --kinematics, ... any reduced1d model flag for this set\n"
+        "                        (depth: --depth, else the mean depth_m of the layers file,\n"
+        "                        else the kinematics file's)\n"
+        "\n"
+        "Options:\n"
+        "  --sigma-M1 MM         noise of layer M1 [mm] (weights)               (0.005)\n"
+        "  --fractions           also fit the layers' class fractions (--method classes)\n"
+        "  --sigma-phi X         noise of class fractions                       (0.01)\n"
+        "  --sigma-u M_S         noise of velocities [m/s]                      (0.02)\n"
+        "  --max-iterations N    trust-region iterations                        (100)\n"
+        "  --out DIR             fit.csv, fit_layers.csv, fit_velocity.csv, correlation.csv,\n"
+        "                        figures (written through a temporary folder)\n"
+        "  --no-plots            no figures\n"
+        "Exit status 0 on success, 1 with one line on stderr on any error.\n";
+}
+
+CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& args,
+                                               const std::string& defaultPsd)
+{
+    CalibrateCommandLine cl;
+    std::vector<std::string> base;
+    std::vector<PendingSet> sets;
+    std::vector<std::pair<std::string, std::pair<double, double>>> bounds;
+    std::vector<std::string> fit;
+    for (std::size_t k = 0; k < args.size(); ++k)
+    {
+        const std::string& f = args[k];
+        auto value = [&](const char* expected) -> std::string {
+            if (k + 1 >= args.size())
+            {
+                throw seg::InputError(f + ": missing value, expected " + expected);
+            }
+            return args[++k];
+        };
+        if (f == "--help" || f == "-h")
+        {
+            cl.help = true;
+        }
+        else if (f == "--fit")
+        {
+            std::stringstream ss(value("a comma-separated list of parameters, e.g. c,D"));
+            std::string name;
+            while (std::getline(ss, name, ','))
+            {
+                parameterSpec(name);   // names the valid ones
+                fit.push_back(name);
+            }
+        }
+        else if (f == "--bound")
+        {
+            const std::string name = value("NAME LO HI");
+            parameterSpec(name);
+            const double lo = numberOf(f + " " + name, value("a lower bound"), "a lower bound");
+            const double hi = numberOf(f + " " + name, value("an upper bound"), "an upper bound");
+            bounds.push_back({name, {lo, hi}});
+        }
+        else if (f == "--data")
+        {
+            sets.push_back(PendingSet());
+            sets.back().layers = value("a layers.csv file");
+        }
+        else if (f == "--velocity")
+        {
+            if (sets.empty() || !sets.back().velocity.empty())
+            {
+                sets.push_back(PendingSet());
+            }
+            sets.back().velocity = value("a velocity.csv file");
+        }
+        else if (f == "--t-max" || f == "--velocity-from")
+        {
+            if (sets.empty())
+            {
+                throw seg::InputError(f + ": belongs to a data set, expected it after --data or --velocity");
+            }
+            const double v = numberOf(f, value("a time in s"), "a time in s");
+            (f == "--t-max" ? sets.back().tMax : sets.back().velocityFrom) = v;
+        }
+        else if (f == "--sigma-M1" || f == "--sigma-phi" || f == "--sigma-u")
+        {
+            const double v = numberOf(f, value("a noise level > 0"), "a noise level > 0");
+            if (!(v > 0.0))
+            {
+                throw seg::InputError(f + " " + g(v) + ": expected a noise level > 0");
+            }
+            (f == "--sigma-M1" ? cl.options.sigmaM1 : (f == "--sigma-phi" ? cl.options.sigmaPhi : cl.options.sigmaU)) = v;
+        }
+        else if (f == "--max-iterations")
+        {
+            const double v = numberOf(f, value("a number of iterations"), "a number of iterations");
+            if (!(v >= 1.0 && v <= 10000.0 && v == std::floor(v)))
+            {
+                throw seg::InputError(f + " " + g(v) + ": expected an integer 1..10000");
+            }
+            cl.options.maxIterations = static_cast<int>(v);
+        }
+        else if (f == "--fractions")
+        {
+            cl.options.fitFractions = true;
+        }
+        else if (f == "--out")
+        {
+            cl.outDir = value("a folder");
+            while (cl.outDir.size() > 1 && cl.outDir.back() == '/')
+            {
+                cl.outDir.pop_back();
+            }
+        }
+        else if (f == "--no-plots")
+        {
+            cl.plots = false;
+        }
+        else if (f == "--steady" || f == "--t-end")
+        {
+            throw seg::InputError(f + ": the data set the times, expected --t-max per data set");
+        }
+        else
+        {
+            // a reduced1d model flag, with its value if it takes one
+            std::vector<std::string>& target = sets.empty() ? base : sets.back().args;
+            target.push_back(f);
+            const bool bare = f == "--no-plots" || f == "--steady";
+            if (!bare && f.compare(0, 2, "--") == 0 && k + 1 < args.size())
+            {
+                target.push_back(args[++k]);
+            }
+        }
+    }
+    if (cl.help)
+    {
+        return cl;
+    }
+    if (fit.empty())
+    {
+        throw seg::InputError("--fit: missing, expected the parameters to fit, e.g. --fit c,D");
+    }
+    if (sets.empty())
+    {
+        throw seg::InputError("no data set, expected --data layers.csv or --velocity velocity.csv");
+    }
+    for (const std::string& name : fit)
+    {
+        ParameterSpec s = parameterSpec(name);
+        for (const auto& b : bounds)
+        {
+            if (b.first == name)
+            {
+                s.lower = b.second.first;
+                s.upper = b.second.second;
+            }
+        }
+        cl.options.parameters.push_back(s);
+    }
+    for (const auto& b : bounds)
+    {
+        bool fitted = false;
+        for (const std::string& name : fit)
+        {
+            fitted = fitted || name == b.first;
+        }
+        if (!fitted)
+        {
+            throw seg::InputError("--bound " + b.first + ": not in --fit, expected a bound of a fitted parameter");
+        }
+    }
+    int index = 0;
+    for (PendingSet& ps : sets)
+    {
+        ++index;
+        DataSet ds;
+        std::vector<std::string> a = base;
+        a.insert(a.end(), ps.args.begin(), ps.args.end());
+        if (!ps.layers.empty())
+        {
+            ds.layers = readLayerSeries(ps.layers, ps.tMax);
+            ds.hasLayers = true;
+            if (!has(a, "--depth") && ds.layers.meanDepth > 0.0)
+            {
+                a.push_back("--depth");
+                a.push_back(g(ds.layers.meanDepth));
+            }
+        }
+        if (!ps.velocity.empty() && !has(a, "--depth") && !has(a, "--kinematics"))
+        {
+            throw seg::InputError("--velocity " + ps.velocity
+                                  + ": no depth for this data set, expected --depth (or a layers.csv with depth_m)");
+        }
+        const CommandLine parsed = parseCommandLine(a, defaultPsd);
+        if (!parsed.outDir.empty())
+        {
+            throw seg::InputError("--out: give it once for the calibration, not inside a data set");
+        }
+        ds.options = parsed.options;
+        std::ostringstream name;
+        name << "set" << index << ":" << (ps.layers.empty() ? ps.velocity : ps.layers);
+        ds.name = name.str();
+        if (!ps.velocity.empty())
+        {
+            ds.velocity = readVelocityProfile(ps.velocity, ps.velocityFrom, ds.options.model.chute.depth);
+            ds.hasVelocity = true;
+        }
+        cl.data.push_back(ds);
+    }
+    return cl;
+}
+
+std::string reduced1dFlags(const ModelParameters& m)
+{
+    std::ostringstream os;
+    os << std::setprecision(6);
+    os << "--segregation-velocity " << m.segregationVelocity << " --drag " << m.drag;
+    if (m.drag == "power")
+    {
+        os << " --c0 " << m.c << " --p0 " << m.p0 << " --beta-p " << m.betaP << " --I-r " << m.Ir
+           << " --beta-I " << m.betaI;
+    }
+    else
+    {
+        os << " --c " << m.c;
+    }
+    os << " --diffusivity " << m.diffusivityModel;
+    if (m.diffusivityModel == "shearScaled")
+    {
+        os << " --D-a " << m.diffusivityA << " --D0 " << m.diffusivityFloor;
+    }
+    else
+    {
+        os << " --D " << m.diffusivity;
+    }
+    os << " --mu-s " << m.muI.muS << " --mu-2 " << m.muI.mu2 << " --I0 " << m.muI.I0;
+    return os.str();
+}
+
+std::string dictionaryEntries(const ModelParameters& m)
+{
+    std::ostringstream os;
+    os << std::setprecision(6);
+    os << "    segregationVelocity " << m.segregationVelocity << ";\n";
+    if (m.drag == "power")
+    {
+        os << "    dragCoefficient { type power; c0 " << m.c << "; p0 " << m.p0 << "; betaP " << m.betaP
+           << "; Ir " << m.Ir << "; betaI " << m.betaI << "; }\n";
+    }
+    else
+    {
+        os << "    dragCoefficient { type constant; c0 " << m.c << "; }\n";
+    }
+    if (m.diffusivityModel == "shearScaled")
+    {
+        os << "    diffusivityModel { type shearScaled; a " << m.diffusivityA << "; D0 "
+           << m.diffusivityFloor << "; }\n";
+    }
+    else
+    {
+        os << "    diffusivityModel { type constant; D " << m.diffusivity << "; }\n";
+    }
+    os << "    // granular viscosity (mu(I)): mu_s " << m.muI.muS << ", mu_2 " << m.muI.mu2 << ", I_0 "
+       << m.muI.I0 << "\n";
+    return os.str();
+}
+
+void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& data, std::ostream& os)
+{
+    os << "reduced1d-calibrate: " << r.names.size() << " parameters, " << data.size() << " data set"
+       << (data.size() == 1 ? "" : "s") << ", " << r.residuals << " residuals; " << r.iterations
+       << " iterations, " << r.modelEvaluations << " model evaluations";
+    if (r.failedEvaluations > 0)
+    {
+        os << " (" << r.failedEvaluations << " failed, rejected)";
+    }
+    os << ", " << std::fixed << std::setprecision(2) << r.seconds << " s (stop: " << r.stopReason << ")\n";
+    os << std::defaultfloat;
+    os << "  chi^2 " << std::setprecision(4) << r.chi2Initial << " -> " << r.chi2 << ", reduced chi^2 "
+       << r.chi2 / (r.residuals - static_cast<double>(r.names.size())) << "\n";
+    os << "  parameter       value   std.error       rel.      initial   bounds\n";
+    for (std::size_t k = 0; k < r.names.size(); ++k)
+    {
+        const double rel = r.value[k] != 0.0 ? 100.0 * r.standardError[k] / std::fabs(r.value[k]) : HUGE_VAL;
+        os << "  " << std::left << std::setw(10) << r.names[k] << std::right << std::setw(12)
+           << std::setprecision(5) << r.value[k] << std::setw(12) << std::setprecision(3)
+           << r.standardError[k] << std::setw(10) << std::setprecision(3) << rel << " %" << std::setw(11)
+           << std::setprecision(4) << r.initial[k] << "   [" << std::setprecision(3) << r.lower[k] << ", "
+           << r.upper[k] << "]" << (r.determined[k] ? "" : "  NOT DETERMINED") << "\n";
+    }
+    if (r.names.size() > 1)
+    {
+        os << "  correlation:\n  " << std::setw(10) << "";
+        for (const std::string& n : r.names)
+        {
+            os << std::setw(8) << n;
+        }
+        os << "\n";
+        for (std::size_t k = 0; k < r.names.size(); ++k)
+        {
+            os << "  " << std::left << std::setw(10) << r.names[k] << std::right;
+            for (std::size_t l = 0; l < r.names.size(); ++l)
+            {
+                os << std::setw(8) << std::fixed << std::setprecision(3) << r.correlation[k][l];
+            }
+            os << std::defaultfloat << "\n";
+        }
+    }
+    if (!r.layerFits.empty())
+    {
+        os << "  residual RMS of layer M1 [mm]:\n";
+        for (std::size_t k = 0; k < r.layerFits.size(); k += 3)
+        {
+            os << "    " << r.layerFits[k].dataSet << ":";
+            for (std::size_t L = k; L < k + 3 && L < r.layerFits.size(); ++L)
+            {
+                os << "  " << r.layerFits[L].layer << " " << std::setprecision(3) << r.layerFits[L].rms;
+            }
+            os << "  (" << r.layerFits[k].points << " times)\n";
+        }
+    }
+    for (std::size_t d = 0; d < data.size(); ++d)
+    {
+        if (data[d].hasVelocity)
+        {
+            double s = 0.0;
+            const std::vector<double>& u = r.fittedVelocity[d];
+            for (std::size_t k = 0; k < u.size(); ++k)
+            {
+                s += (u[k] - data[d].velocity.u[k]) * (u[k] - data[d].velocity.u[k]);
+            }
+            os << "  residual RMS of the velocity [m/s]: " << data[d].name << ": " << std::setprecision(3)
+               << std::sqrt(s / u.size()) << " (" << u.size() << " heights)\n";
+        }
+    }
+    for (const std::string& w : r.warnings)
+    {
+        os << "  warning: " << w << "\n";
+    }
+    if (!r.fittedModels.empty())
+    {
+        os << "  as reduced1d flags:\n    " << reduced1dFlags(r.fittedModels.front()) << "\n";
+        os << "  as dqmomSegregation entries (system/controlDict):\n" << dictionaryEntries(r.fittedModels.front());
+    }
+}
+
+std::vector<std::pair<std::string, std::string>> calibrationFiles(const CalibrationResult& r,
+                                                                  const std::vector<DataSet>& data)
+{
+    std::ostringstream fit, layers, velocity, corr;
+    fit << "parameter,value,standard_error,initial,lower,upper,determined\n";
+    for (std::size_t k = 0; k < r.names.size(); ++k)
+    {
+        fit << r.names[k] << ',' << csvNumber(r.value[k]) << ',' << csvNumber(r.standardError[k]) << ','
+            << csvNumber(r.initial[k]) << ',' << csvNumber(r.lower[k]) << ',' << csvNumber(r.upper[k]) << ','
+            << (r.determined[k] ? "yes" : "no") << '\n';
+    }
+    corr << "parameter";
+    for (const std::string& n : r.names)
+    {
+        corr << ',' << n;
+    }
+    corr << '\n';
+    for (std::size_t k = 0; k < r.names.size(); ++k)
+    {
+        corr << r.names[k];
+        for (std::size_t l = 0; l < r.names.size(); ++l)
+        {
+            corr << ',' << csvNumber(r.correlation[k][l]);
+        }
+        corr << '\n';
+    }
+    layers << "data_set,theta_deg,t_s,layer,M1_data_mm,M1_fit_mm\n";
+    velocity << "data_set,theta_deg,z_m,u_data_m_s,u_fit_m_s\n";
+    for (std::size_t d = 0; d < data.size(); ++d)
+    {
+        const double theta = data[d].options.model.chute.theta * 180.0 / M_PI;
+        if (data[d].hasLayers)
+        {
+            const Prediction& pr = r.fittedPredictions[d];
+            for (std::size_t k = 0; k < data[d].layers.t.size(); ++k)
+            {
+                for (int L = 0; L < 3; ++L)
+                {
+                    layers << data[d].name << ',' << csvNumber(theta) << ',' << csvNumber(data[d].layers.t[k])
+                           << ',' << layerNames[L] << ',' << csvNumber(data[d].layers.M1[k][L]) << ','
+                           << csvNumber(pr.history[k + 1].layers[L].meanDiameter()) << '\n';
+                }
+            }
+        }
+        if (data[d].hasVelocity)
+        {
+            for (std::size_t k = 0; k < data[d].velocity.z.size(); ++k)
+            {
+                velocity << data[d].name << ',' << csvNumber(theta) << ',' << csvNumber(data[d].velocity.z[k])
+                         << ',' << csvNumber(data[d].velocity.u[k]) << ','
+                         << csvNumber(r.fittedVelocity[d][k]) << '\n';
+            }
+        }
+    }
+    return {{"fit.csv", fit.str()}, {"correlation.csv", corr.str()},
+            {"fit_layers.csv", layers.str()}, {"fit_velocity.csv", velocity.str()}};
+}
+
+} // namespace r1d

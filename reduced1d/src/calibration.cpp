@@ -1,0 +1,799 @@
+#include "r1d/calibration.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_multifit_nlinear.h>
+
+#include "r1d/csvTable.hpp"
+#include "seg/bagnold.hpp"
+#include "seg/errors.hpp"
+#include "seg/psd.hpp"
+
+namespace r1d
+{
+
+namespace
+{
+
+const char* layerNames[3] = {"bottom", "middle", "top"};
+
+std::string text(double v)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+}
+
+// Parses "phi_<d>mm"; returns false for other names.
+bool classColumn(const std::string& name, double& d)
+{
+    if (name.size() < 7 || name.compare(0, 4, "phi_") != 0 || name.compare(name.size() - 2, 2, "mm") != 0)
+    {
+        return false;
+    }
+    const std::string num = name.substr(4, name.size() - 6);
+    char* end = nullptr;
+    d = std::strtod(num.c_str(), &end);
+    return !num.empty() && *end == '\0' && d > 0.0;
+}
+
+} // namespace
+
+LayerSeries readLayerSeries(const std::string& path, double tMax)
+{
+    const CsvTable table = CsvTable::read(path);
+    const std::string what = "a layers.csv with columns t_s,layer,M1_mm (reduced1d's or the DEM case's)";
+    table.requireColumns({"t_s", "layer", "M1_mm"}, what);
+    const int ct = table.column("t_s"), cl = table.column("layer"), cm = table.column("M1_mm");
+    const int cd = table.column("depth_m");
+    LayerSeries s;
+    s.path = path;
+    std::vector<int> classCols;
+    for (std::size_t k = 0; k < table.header().size(); ++k)
+    {
+        double d;
+        if (classColumn(table.header()[k], d))
+        {
+            s.classDiameterMm.push_back(d);
+            classCols.push_back(static_cast<int>(k));
+        }
+    }
+    const std::size_t nc = classCols.size();
+    std::map<double, std::vector<std::vector<double>>> byTime;   // t -> [layer][0: M1, 1..: phi]
+    double depthSum = 0.0;
+    int depthCount = 0;
+    for (std::size_t r = 0; r < table.rows(); ++r)
+    {
+        const double t = table.number(r, ct);
+        const std::string& name = table.text(r, cl);
+        int layer = -1;
+        for (int k = 0; k < 3; ++k)
+        {
+            if (name == layerNames[k])
+            {
+                layer = k;
+            }
+        }
+        if (layer < 0)
+        {
+            std::ostringstream os;
+            os << path << " line " << table.line(r) << ": layer '" << name
+               << "', expected bottom, middle or top";
+            throw seg::InputError(os.str());
+        }
+        if (cd >= 0)
+        {
+            depthSum += table.number(r, cd);
+            ++depthCount;
+        }
+        if (!(t > 0.0 && t <= tMax))
+        {
+            continue;
+        }
+        std::vector<std::vector<double>>& rec = byTime[t];
+        rec.resize(3);
+        if (!rec[layer].empty())
+        {
+            std::ostringstream os;
+            os << path << " line " << table.line(r) << ": a second " << name << " row at t = " << t
+               << " s, expected one row per layer and time";
+            throw seg::InputError(os.str());
+        }
+        rec[layer].push_back(table.number(r, cm));
+        for (std::size_t c = 0; c < nc; ++c)
+        {
+            rec[layer].push_back(table.number(r, classCols[c]));
+        }
+    }
+    for (const auto& kv : byTime)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            if (kv.second[k].empty())
+            {
+                std::ostringstream os;
+                os << path << ": no " << layerNames[k] << " row at t = " << kv.first
+                   << " s, expected the three layers bottom, middle, top at every time";
+                throw seg::InputError(os.str());
+            }
+        }
+        s.t.push_back(kv.first);
+        std::vector<double> m(3);
+        std::vector<std::vector<double>> phi(3, std::vector<double>(nc));
+        for (int k = 0; k < 3; ++k)
+        {
+            m[k] = kv.second[k][0];
+            for (std::size_t c = 0; c < nc; ++c)
+            {
+                phi[k][c] = kv.second[k][1 + c];
+            }
+        }
+        s.M1.push_back(m);
+        s.phi.push_back(phi);
+    }
+    if (s.t.empty())
+    {
+        throw seg::InputError(path + ": no layer rows with 0 < t_s <= " + text(tMax)
+                              + " s, expected " + what);
+    }
+    s.meanDepth = depthCount > 0 ? depthSum / depthCount : 0.0;
+    return s;
+}
+
+VelocityProfile readVelocityProfile(const std::string& path, double from, double depthMax)
+{
+    const CsvTable table = CsvTable::read(path);
+    const std::string what = "a velocity.csv with columns t_s,z_m,u_m_s";
+    table.requireColumns({"t_s", "z_m", "u_m_s"}, what);
+    const int ct = table.column("t_s"), cz = table.column("z_m"), cu = table.column("u_m_s");
+    double last = -HUGE_VAL;
+    for (std::size_t r = 0; r < table.rows(); ++r)
+    {
+        last = std::max(last, table.number(r, ct));
+    }
+    const double start = from >= 0.0 ? from : last;
+    std::map<double, std::pair<double, int>> sum;
+    for (std::size_t r = 0; r < table.rows(); ++r)
+    {
+        const double t = table.number(r, ct);
+        const double z = table.number(r, cz);
+        const double u = table.number(r, cu, true);
+        if (t >= start && z > 0.0 && z <= depthMax && !std::isnan(u))
+        {
+            sum[z].first += u;
+            sum[z].second += 1;
+        }
+    }
+    VelocityProfile v;
+    v.path = path;
+    for (const auto& kv : sum)
+    {
+        v.z.push_back(kv.first);
+        v.u.push_back(kv.second.first / kv.second.second);
+    }
+    if (v.z.empty())
+    {
+        throw seg::InputError(path + ": no velocities at t >= " + text(start) + " s and 0 < z <= "
+                              + text(depthMax) + " m, expected " + what);
+    }
+    return v;
+}
+
+std::vector<std::string> parameterNames()
+{
+    return {"muS", "mu2", "I0", "c", "c0", "betaP", "betaI", "D", "a", "D0"};
+}
+
+ParameterSpec parameterSpec(const std::string& name)
+{
+    if (name == "muS") return {name, "--mu-s", true, 1e-3, 2.0};
+    if (name == "mu2") return {name, "--mu-2", true, 1e-3, 3.0};
+    if (name == "I0") return {name, "--I0", true, 1e-4, 100.0};
+    if (name == "c") return {name, "--c", true, 10.0, 1e9};
+    if (name == "c0") return {name, "--c0", true, 10.0, 1e9};
+    if (name == "betaP") return {name, "--beta-p", false, -3.0, 3.0};
+    if (name == "betaI") return {name, "--beta-I", false, -3.0, 3.0};
+    if (name == "D") return {name, "--D", true, 1e-12, 1e-1};
+    if (name == "a") return {name, "--D-a", true, 1e-6, 1e3};
+    if (name == "D0") return {name, "--D0", true, 1e-12, 1e-1};
+    std::string valid;
+    for (const std::string& n : parameterNames())
+    {
+        valid += (valid.empty() ? "" : ", ") + n;
+    }
+    throw seg::InputError("unknown parameter '" + name + "' (valid parameters: " + valid + ")");
+}
+
+void requireParameterApplies(const ModelParameters& m, const std::string& name)
+{
+    const ParameterSpec s = parameterSpec(name);
+    const bool power = m.drag == "power";
+    const bool shear = m.diffusivityModel == "shearScaled";
+    std::string need;
+    if (name == "c" && power) need = "--drag constant (with --drag power fit c0)";
+    if ((name == "c0" || name == "betaP" || name == "betaI") && !power) need = "--drag power";
+    if (name == "D" && shear) need = "--diffusivity constant (with shearScaled fit a, D0)";
+    if ((name == "a" || name == "D0") && !shear) need = "--diffusivity shearScaled";
+    if ((name == "muS" || name == "mu2" || name == "I0") && m.flow == FlowModel::kinematics)
+    {
+        need = "--flow bagnold or startup (with --kinematics the rheology is not used for layer data)";
+    }
+    if (!need.empty())
+    {
+        throw seg::InputError("--fit " + name + ": not a parameter of this model, expected " + need);
+    }
+}
+
+double parameterValue(const ModelParameters& m, const std::string& name)
+{
+    if (name == "muS") return m.muI.muS;
+    if (name == "mu2") return m.muI.mu2;
+    if (name == "I0") return m.muI.I0;
+    if (name == "c" || name == "c0") return m.c;
+    if (name == "betaP") return m.betaP;
+    if (name == "betaI") return m.betaI;
+    if (name == "D") return m.diffusivity;
+    if (name == "a") return m.diffusivityA;
+    if (name == "D0") return m.diffusivityFloor;
+    parameterSpec(name);
+    return 0.0;
+}
+
+void setParameter(ModelParameters& m, const std::string& name, double v)
+{
+    if (name == "muS") m.muI.muS = v;
+    else if (name == "mu2") m.muI.mu2 = v;
+    else if (name == "I0") m.muI.I0 = v;
+    else if (name == "c" || name == "c0") m.c = v;
+    else if (name == "betaP") m.betaP = v;
+    else if (name == "betaI") m.betaI = v;
+    else if (name == "D") m.diffusivity = v;
+    else if (name == "a") m.diffusivityA = v;
+    else if (name == "D0") m.diffusivityFloor = v;
+    else parameterSpec(name);
+}
+
+std::vector<double> steadyVelocity(const PredictionOptions& o, const std::vector<double>& z)
+{
+    const seg::MuILaw law(o.model.muI, o.model.flow == FlowModel::startup
+                                           ? seg::FrictionLaw::barkerGray2017Partial
+                                           : seg::FrictionLaw::jop2006);
+    const seg::BagnoldFlow flow(o.model.chute, law);
+    double dMm = o.model.fixedDiameterMm;
+    if (o.model.shear != ShearModel::bagnoldFixedDiameter)
+    {
+        const seg::Psd psd(o.psdDiameterMm, o.psdFraction);
+        const std::vector<double> M = psd.moments(2);
+        dMm = M[1] / M[0];
+    }
+    std::vector<double> u(z.size());
+    for (std::size_t k = 0; k < z.size(); ++k)
+    {
+        u[k] = flow.velocity(std::min(z[k], o.model.chute.depth), 1e-3 * dMm);
+    }
+    return u;
+}
+
+std::vector<double> residuals(const std::vector<DataSet>& data, const CalibrationOptions& o,
+                              std::vector<Prediction>* predictions,
+                              std::vector<std::vector<double>>* velocities)
+{
+    std::vector<double> r;
+    for (const DataSet& ds : data)
+    {
+        if (ds.hasLayers)
+        {
+            PredictionOptions p = ds.options;
+            p.steady = false;
+            p.outputTimes = ds.layers.t;
+            p.tEnd = ds.layers.t.back();
+            const Prediction pr = predict(p);
+            std::vector<int> member;
+            if (o.fitFractions)
+            {
+                for (double d : ds.layers.classDiameterMm)
+                {
+                    int found = -1;
+                    for (int a = 0; a < pr.members; ++a)
+                    {
+                        if (std::fabs(pr.initialSize[a] - d) <= 1e-6 * d)
+                        {
+                            found = a;
+                        }
+                    }
+                    member.push_back(found);
+                }
+            }
+            for (std::size_t k = 0; k < ds.layers.t.size(); ++k)
+            {
+                const LayerRecord& rec = pr.history[k + 1];
+                for (int L = 0; L < 3; ++L)
+                {
+                    r.push_back((rec.layers[L].meanDiameter() - ds.layers.M1[k][L]) / o.sigmaM1);
+                    for (std::size_t c = 0; c < member.size(); ++c)
+                    {
+                        const double model = member[c] >= 0 ? rec.layers[L].memberFraction[member[c]] : 0.0;
+                        r.push_back((model - ds.layers.phi[k][L][c]) / o.sigmaPhi);
+                    }
+                }
+            }
+            if (predictions)
+            {
+                predictions->push_back(pr);
+            }
+        }
+        else if (predictions)
+        {
+            predictions->push_back(Prediction());
+        }
+        std::vector<double> u;
+        if (ds.hasVelocity)
+        {
+            u = steadyVelocity(ds.options, ds.velocity.z);
+            for (std::size_t k = 0; k < u.size(); ++k)
+            {
+                r.push_back((u[k] - ds.velocity.u[k]) / o.sigmaU);
+            }
+        }
+        if (velocities)
+        {
+            velocities->push_back(u);
+        }
+    }
+    return r;
+}
+
+namespace
+{
+
+struct Problem
+{
+    std::vector<DataSet> data;
+    CalibrationOptions options;
+    std::vector<double> yLow, yHigh;
+    long evaluations = 0;
+    long failures = 0;
+    std::string lastError;
+    std::vector<double> cacheX, cacheF;
+    bool cacheOk = false;
+
+    int parameters() const { return static_cast<int>(options.parameters.size()); }
+
+    double pFromY(int k, double y) const { return options.parameters[k].logScale ? std::exp(y) : y; }
+    double yFromP(int k, double p) const { return options.parameters[k].logScale ? std::log(p) : p; }
+    double yFromX(int k, double x) const
+    {
+        return yLow[k] + (yHigh[k] - yLow[k]) * 0.5 * (1.0 + std::sin(x));
+    }
+    double dydx(int k, double x) const { return (yHigh[k] - yLow[k]) * 0.5 * std::cos(x); }
+    double xFromY(int k, double y) const
+    {
+        const double s = 2.0 * (y - yLow[k]) / (yHigh[k] - yLow[k]) - 1.0;
+        return std::asin(std::max(-1.0, std::min(1.0, s)));
+    }
+
+    // Weighted residuals at parameters y; false (with lastError) on failure.
+    bool evaluate(const std::vector<double>& y, std::vector<double>& f)
+    {
+        std::vector<DataSet> d = data;
+        for (DataSet& ds : d)
+        {
+            for (int k = 0; k < parameters(); ++k)
+            {
+                setParameter(ds.options.model, options.parameters[k].name, pFromY(k, y[k]));
+            }
+        }
+        ++evaluations;
+        try
+        {
+            f = residuals(d, options);
+            for (double v : f)
+            {
+                if (!std::isfinite(v))
+                {
+                    throw seg::InputError("non-finite model result");
+                }
+            }
+            return true;
+        }
+        catch (const std::exception& e)
+        {
+            ++failures;
+            lastError = e.what();
+            return false;
+        }
+    }
+
+    std::vector<double> yOf(const gsl_vector* x) const
+    {
+        std::vector<double> y(parameters());
+        for (int k = 0; k < parameters(); ++k)
+        {
+            y[k] = yFromX(k, gsl_vector_get(x, k));
+        }
+        return y;
+    }
+};
+
+int fFunction(const gsl_vector* x, void* params, gsl_vector* f)
+{
+    Problem& P = *static_cast<Problem*>(params);
+    std::vector<double> r;
+    const bool ok = P.evaluate(P.yOf(x), r);
+    for (std::size_t i = 0; i < f->size; ++i)
+    {
+        // a failed evaluation is a rejected step: residuals far above any fit
+        gsl_vector_set(f, i, ok ? r[i] : 1e6);
+    }
+    P.cacheX.assign(x->data, x->data + x->size);
+    P.cacheOk = ok;
+    P.cacheF = ok ? r : std::vector<double>();
+    return GSL_SUCCESS;
+}
+
+// Jacobian in y by forward (or backward) differences.
+bool jacobianY(Problem& P, const std::vector<double>& y, const std::vector<double>& f0, gsl_matrix* J)
+{
+    const double h = 1e-3;
+    for (int k = 0; k < P.parameters(); ++k)
+    {
+        std::vector<double> yp = y, fp;
+        double step = y[k] + h <= P.yHigh[k] ? h : -h;
+        yp[k] = y[k] + step;
+        if (!P.evaluate(yp, fp))
+        {
+            step = -step;
+            yp[k] = y[k] + step;
+            if (!P.evaluate(yp, fp))
+            {
+                return false;
+            }
+        }
+        for (std::size_t i = 0; i < f0.size(); ++i)
+        {
+            gsl_matrix_set(J, i, k, (fp[i] - f0[i]) / step);
+        }
+    }
+    return true;
+}
+
+int dfFunction(const gsl_vector* x, void* params, gsl_matrix* J)
+{
+    Problem& P = *static_cast<Problem*>(params);
+    const std::vector<double> y = P.yOf(x);
+    std::vector<double> f0;
+    const bool cached = P.cacheOk && P.cacheX.size() == x->size
+                        && std::equal(P.cacheX.begin(), P.cacheX.end(), x->data);
+    if (cached)
+    {
+        f0 = P.cacheF;
+    }
+    else if (!P.evaluate(y, f0))
+    {
+        return GSL_EDOM;
+    }
+    if (!jacobianY(P, y, f0, J))
+    {
+        return GSL_EDOM;
+    }
+    for (int k = 0; k < P.parameters(); ++k)
+    {
+        const double s = P.dydx(k, gsl_vector_get(x, k));
+        for (std::size_t i = 0; i < J->size1; ++i)
+        {
+            gsl_matrix_set(J, i, k, gsl_matrix_get(J, i, k) * s);
+        }
+    }
+    return GSL_SUCCESS;
+}
+
+double sumSquares(const std::vector<double>& r)
+{
+    double s = 0.0;
+    for (double v : r)
+    {
+        s += v * v;
+    }
+    return s;
+}
+
+} // namespace
+
+CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions& o)
+{
+    const auto start = std::chrono::steady_clock::now();
+    const int np = static_cast<int>(o.parameters.size());
+    if (np == 0)
+    {
+        throw seg::InputError("--fit: no parameters given, expected e.g. --fit c,D");
+    }
+    if (data.empty())
+    {
+        throw seg::InputError("no data sets, expected --data layers.csv and/or --velocity velocity.csv");
+    }
+    for (int k = 0; k < np; ++k)
+    {
+        for (int l = 0; l < k; ++l)
+        {
+            if (o.parameters[k].name == o.parameters[l].name)
+            {
+                throw seg::InputError("--fit " + o.parameters[k].name + ": given twice");
+            }
+        }
+        for (const DataSet& ds : data)
+        {
+            requireParameterApplies(ds.options.model, o.parameters[k].name);
+        }
+    }
+    if (o.fitFractions)
+    {
+        for (const DataSet& ds : data)
+        {
+            if (ds.hasLayers && ds.layers.classDiameterMm.empty())
+            {
+                throw seg::InputError("--fractions: " + ds.layers.path
+                                      + " has no class-fraction columns phi_<d>mm, expected them");
+            }
+            if (ds.hasLayers && ds.options.method != Method::classes)
+            {
+                throw seg::InputError("--fractions: class fractions need --method classes "
+                                      "(DQMOM nodes are not the classes)");
+            }
+        }
+    }
+    Problem P;
+    P.data = data;
+    P.options = o;
+    std::vector<double> y0(np);
+    CalibrationResult res;
+    for (int k = 0; k < np; ++k)
+    {
+        const ParameterSpec& s = o.parameters[k];
+        const double p = parameterValue(data.front().options.model, s.name);
+        if (!(s.lower < s.upper) || (s.logScale && !(s.lower > 0.0)))
+        {
+            throw seg::InputError("--bound " + s.name + " " + text(s.lower) + " " + text(s.upper)
+                                  + ": expected lower < upper" + (s.logScale ? ", lower > 0" : ""));
+        }
+        if (!(p > s.lower && p < s.upper))
+        {
+            throw seg::InputError("--fit " + s.name + ": initial value " + text(p) + " (" + s.flag
+                                  + ") outside the bounds [" + text(s.lower) + ", " + text(s.upper)
+                                  + "], expected a start inside them (or --bound " + s.name + " LO HI)");
+        }
+        P.yLow.push_back(P.yFromP(k, s.lower));
+        P.yHigh.push_back(P.yFromP(k, s.upper));
+        y0[k] = P.yFromP(k, p);
+        res.names.push_back(s.name);
+        res.initial.push_back(p);
+        res.lower.push_back(s.lower);
+        res.upper.push_back(s.upper);
+    }
+    std::vector<double> f0;
+    if (!P.evaluate(y0, f0))
+    {
+        throw seg::InputError("model evaluation failed at the initial values: " + P.lastError);
+    }
+    const int n = static_cast<int>(f0.size());
+    if (n <= np)
+    {
+        std::ostringstream os;
+        os << n << " data values for " << np << " parameters: expected more data than parameters";
+        throw seg::InputError(os.str());
+    }
+    res.residuals = n;
+    res.chi2Initial = sumSquares(f0);
+
+    gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
+    fp.trs = gsl_multifit_nlinear_trs_lm;
+    fp.scale = gsl_multifit_nlinear_scale_more;
+    fp.solver = gsl_multifit_nlinear_solver_qr;
+    gsl_multifit_nlinear_workspace* w =
+        gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, n, np);
+    gsl_multifit_nlinear_fdf fdf;
+    fdf.f = fFunction;
+    fdf.df = dfFunction;
+    fdf.fvv = nullptr;
+    fdf.n = n;
+    fdf.p = np;
+    fdf.params = &P;
+    gsl_vector* x = gsl_vector_alloc(np);
+    for (int k = 0; k < np; ++k)
+    {
+        gsl_vector_set(x, k, P.xFromY(k, y0[k]));
+    }
+    gsl_error_handler_t* old = gsl_set_error_handler_off();
+    gsl_multifit_nlinear_init(x, &fdf, w);
+    int info = 0;
+    const int status = gsl_multifit_nlinear_driver(o.maxIterations, o.xtol, o.gtol, o.ftol,
+                                                   nullptr, nullptr, &info, w);
+    const gsl_vector* xb = gsl_multifit_nlinear_position(w);
+    std::vector<double> yBest = P.yOf(xb);
+    res.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
+    gsl_vector_free(x);
+    gsl_multifit_nlinear_free(w);
+    gsl_set_error_handler(old);
+    if (status == GSL_EDOM)
+    {
+        throw seg::InputError("model evaluation failed while differentiating: " + P.lastError);
+    }
+    res.stopReason = status == GSL_SUCCESS ? (info == 1 ? "small step" : (info == 2 ? "small gradient" : "small change of chi^2"))
+                   : (status == GSL_EMAXITER ? "iteration limit" : std::string("no further progress: ") + gsl_strerror(status));
+
+    // statistics at the optimum, in y
+    std::vector<double> fBest;
+    if (!P.evaluate(yBest, fBest))
+    {
+        throw seg::InputError("model evaluation failed at the optimum: " + P.lastError);
+    }
+    res.chi2 = sumSquares(fBest);
+    gsl_matrix* J = gsl_matrix_alloc(n, np);
+    if (!jacobianY(P, yBest, fBest, J))
+    {
+        gsl_matrix_free(J);
+        throw seg::InputError("model evaluation failed while differentiating at the optimum: " + P.lastError);
+    }
+    const double s2 = res.chi2 / (n - np);
+    std::vector<double> colNorm(np, 0.0);
+    double maxNorm = 0.0;
+    for (int k = 0; k < np; ++k)
+    {
+        for (int i = 0; i < n; ++i)
+        {
+            colNorm[k] += gsl_matrix_get(J, i, k) * gsl_matrix_get(J, i, k);
+        }
+        colNorm[k] = std::sqrt(colNorm[k]);
+        maxNorm = std::max(maxNorm, colNorm[k]);
+    }
+    res.determined.assign(np, true);
+    std::vector<std::string> why(np);
+    // scaled J = J diag(1/colNorm): SVD
+    gsl_matrix* A = gsl_matrix_alloc(n, np);
+    for (int k = 0; k < np; ++k)
+    {
+        const double c = colNorm[k] > 1e-12 * maxNorm && colNorm[k] > 0.0 ? 1.0 / colNorm[k] : 0.0;
+        for (int i = 0; i < n; ++i)
+        {
+            gsl_matrix_set(A, i, k, gsl_matrix_get(J, i, k) * c);
+        }
+        if (c == 0.0)
+        {
+            res.determined[k] = false;
+            why[k] = "the data do not change with it";
+        }
+    }
+    gsl_matrix* V = gsl_matrix_alloc(np, np);
+    gsl_vector* S = gsl_vector_alloc(np);
+    gsl_vector* work = gsl_vector_alloc(np);
+    gsl_linalg_SV_decomp(A, V, S, work);
+    const double sMax = gsl_vector_get(S, 0);
+    std::vector<std::vector<double>> cov(np, std::vector<double>(np, 0.0));
+    for (int a = 0; a < np; ++a)
+    {
+        for (int b = 0; b < np; ++b)
+        {
+            double c = 0.0;
+            for (int m = 0; m < np; ++m)
+            {
+                const double sm = gsl_vector_get(S, m);
+                c += sm > 1e-14 * sMax ? gsl_matrix_get(V, a, m) * gsl_matrix_get(V, b, m) / (sm * sm)
+                                       : (a == b && std::fabs(gsl_matrix_get(V, a, m)) > 1e-3 ? HUGE_VAL : 0.0);
+            }
+            const double na = colNorm[a] > 0.0 ? colNorm[a] : 0.0, nb = colNorm[b] > 0.0 ? colNorm[b] : 0.0;
+            cov[a][b] = (na > 0.0 && nb > 0.0) ? s2 * c / (na * nb) : (a == b ? HUGE_VAL : 0.0);
+        }
+    }
+    for (int m = 0; m < np; ++m)
+    {
+        const double sm = gsl_vector_get(S, m);
+        if (sm < 1e-4 * sMax)
+        {
+            for (int k = 0; k < np; ++k)
+            {
+                if (std::fabs(gsl_matrix_get(V, k, m)) > 0.3 && res.determined[k])
+                {
+                    res.determined[k] = false;
+                    why[k] = "near-singular Jacobian (singular value " + text(sm / sMax)
+                             + " of the largest)";
+                }
+            }
+        }
+    }
+    res.correlation.assign(np, std::vector<double>(np, 0.0));
+    for (int k = 0; k < np; ++k)
+    {
+        const double y = yBest[k];
+        const double p = P.pFromY(k, y);
+        res.value.push_back(p);
+        const double sy = std::sqrt(cov[k][k]);
+        res.standardError.push_back(o.parameters[k].logScale ? p * sy : sy);
+        for (int l = 0; l < np; ++l)
+        {
+            const double d = std::sqrt(cov[k][k] * cov[l][l]);
+            res.correlation[k][l] = k == l ? 1.0 : (std::isfinite(d) && d > 0.0 ? cov[k][l] / d : 0.0);
+        }
+    }
+    for (int k = 0; k < np; ++k)
+    {
+        for (int l = 0; l < np; ++l)
+        {
+            if (l != k && std::fabs(res.correlation[k][l]) > 0.99 && res.determined[k])
+            {
+                res.determined[k] = false;
+                why[k] = "correlation " + text(res.correlation[k][l]) + " with " + res.names[l];
+            }
+        }
+        const double sy = std::sqrt(cov[k][k]);
+        const double range = o.parameters[k].logScale ? 1.0 : 0.25 * (o.parameters[k].upper - o.parameters[k].lower);
+        if (res.determined[k] && !(sy <= range))
+        {
+            res.determined[k] = false;
+            why[k] = o.parameters[k].logScale ? "relative standard error above 100 %"
+                                              : "standard error above a quarter of its range";
+        }
+        const double atBound = std::min(yBest[k] - P.yLow[k], P.yHigh[k] - yBest[k]);
+        if (atBound < 1e-6 * (P.yHigh[k] - P.yLow[k]))
+        {
+            res.warnings.push_back(res.names[k] + " is at its bound (" + text(res.value[k])
+                                   + "): the data may want it beyond; widen --bound " + res.names[k]);
+        }
+        if (!res.determined[k])
+        {
+            res.warnings.push_back(res.names[k] + " is not determined by the data: " + why[k]
+                                   + "; fix it or add data that depend on it");
+        }
+    }
+    gsl_vector_free(work);
+    gsl_vector_free(S);
+    gsl_matrix_free(V);
+    gsl_matrix_free(A);
+    gsl_matrix_free(J);
+
+    // the fitted models and their predictions
+    for (DataSet& ds : data)
+    {
+        for (int k = 0; k < np; ++k)
+        {
+            setParameter(ds.options.model, o.parameters[k].name, res.value[k]);
+        }
+        res.fittedModels.push_back(ds.options.model);
+    }
+    residuals(data, o, &res.fittedPredictions, &res.fittedVelocity);
+    for (std::size_t d = 0; d < data.size(); ++d)
+    {
+        if (!data[d].hasLayers)
+        {
+            continue;
+        }
+        const Prediction& pr = res.fittedPredictions[d];
+        for (int L = 0; L < 3; ++L)
+        {
+            LayerFit lf;
+            lf.dataSet = data[d].name;
+            lf.layer = layerNames[L];
+            double s = 0.0;
+            for (std::size_t k = 0; k < data[d].layers.t.size(); ++k)
+            {
+                const double e = pr.history[k + 1].layers[L].meanDiameter() - data[d].layers.M1[k][L];
+                s += e * e;
+            }
+            lf.points = static_cast<int>(data[d].layers.t.size());
+            lf.rms = std::sqrt(s / lf.points);
+            res.layerFits.push_back(lf);
+        }
+    }
+    res.modelEvaluations = P.evaluations;
+    res.failedEvaluations = P.failures;
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return res;
+}
+
+} // namespace r1d
