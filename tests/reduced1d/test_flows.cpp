@@ -1,0 +1,200 @@
+// Where the shear rate comes from: --flow startup (1D momentum balance from
+// rest) against the steady Bagnold profile and, with a Newtonian stress, the
+// analytic solutions of a layer set in motion by gravity; --kinematics from a
+// Bagnold-profile file against --flow bagnold; bad kinematics files.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "helpers.hpp"
+#include "r1d/kinematics.hpp"
+#include "r1d/layers.hpp"
+#include "r1d/startupFlow.hpp"
+#include "r1d/transientSolver.hpp"
+
+using namespace r1d;
+using namespace r1dtest;
+
+namespace
+{
+
+seg::ChuteParameters paperChuteParameters()
+{
+    return paperChute().chute;
+}
+
+// 4 i^2erfc(x) = (1 + 2 x^2) erfc(x) - 2 x exp(-x^2) / sqrt(pi)
+double fourI2erfc(double x)
+{
+    return (1.0 + 2.0 * x * x) * std::erfc(x) - 2.0 * x * std::exp(-x * x) / std::sqrt(M_PI);
+}
+
+} // namespace
+
+TEST_CASE("flows: startup at long times = the steady Bagnold profile of the core", "[flows]")
+{
+    // partially regularised mu(I) (as --flow startup uses it), uniform d
+    const seg::ChuteParameters chute = paperChuteParameters();
+    const seg::MuILaw law(paperChute().muI, seg::FrictionLaw::barkerGray2017Partial);
+    const MuIRheology rheology(law, chute.rhoP);
+    const int N = 200;
+    StartupFlow flow(chute, rheology, N);
+    const std::vector<double> d(N, 1.25e-3);
+    for (int k = 0; k < 300; ++k)
+    {
+        flow.advance(0.2, d);   // 60 s: some ten time constants of the paper's values
+    }
+    const seg::BagnoldFlow bagnold(chute, law);
+    double err = 0.0;
+    const double dz = chute.depth / N;
+    for (int i = 0; i < N; ++i)
+    {
+        err = std::fmax(err, std::fabs(flow.velocity()[i] - bagnold.velocity((i + 0.5) * dz, 1.25e-3)));
+    }
+    const double uS = bagnold.surfaceVelocity(1.25e-3);
+    INFO("max |u - u_Bagnold| / u_surface = " << err / uS << " (u_surface " << uS << " m/s)");
+    // the discrete shear (two-point differences) is second order except
+    // below the free surface, where gammaDot ~ sqrt(H - z): about 3e-5 here
+    CHECK(err / uS < 2e-4);
+    // and it started from rest: at t = 0.2 s a fresh run is far from it
+    StartupFlow early(chute, rheology, N);
+    early.advance(0.2, d);
+    CHECK(early.velocity()[N - 1] < 0.5 * uS);
+}
+
+TEST_CASE("flows: startup with a Newtonian stress = the analytic layer set in motion by gravity", "[flows]")
+{
+    // rho du/dt = rho a + eta u_zz, u(0) = 0, u_z(H) = 0, u(z, 0) = 0, with
+    // a = g sin(theta). Early (boundary layer 2 sqrt(nu t) << H): the
+    // semi-infinite solution with the base moving at -a t in the frame that
+    // falls with the bulk, u = a t [1 - 4 i^2erfc(z / (2 sqrt(nu t)))]
+    // (Carslaw & Jaeger 1959, Sec. 2.5: surface temperature ~ t). At any
+    // time the eigenfunction series
+    // u = (a/nu)(H z - z^2/2) - (2 a / (nu H)) sum_n sin(l_n z) exp(-nu l_n^2 t) / l_n^3,
+    // l_n = (n + 1/2) pi / H.
+    const seg::ChuteParameters chute = paperChuteParameters();
+    const double rho = chute.phi * chute.rhoP;
+    const double nu = 2.25e-4;   // [m^2/s]: H^2 / nu = 1 s
+    const NewtonianRheology rheology(nu * rho);
+    const double a = chute.g * std::sin(chute.theta), H = chute.depth;
+    const int N = 300;
+    const double dz = H / N;
+    const std::vector<double> d(N, 1e-3);
+    auto series = [&](double z, double t) {
+        double u = a / nu * (H * z - 0.5 * z * z);
+        for (int n = 0; n < 2000; ++n)
+        {
+            const double l = (n + 0.5) * M_PI / H;
+            u -= 2.0 * a / (nu * H) * std::sin(l * z) * std::exp(-nu * l * l * t) / (l * l * l);
+        }
+        return u;
+    };
+    StartupFlow flow(chute, rheology, N);
+    const double dt = 2e-5;
+    double errEarly = 0.0, errLate = 0.0;
+    for (int k = 1; k <= 25000; ++k)
+    {
+        flow.advance(dt, d);
+        const double t = k * dt;
+        if (k == 500)   // t = 0.01 s: 2 sqrt(nu t) = 3 mm
+        {
+            for (int i = 0; i < N; ++i)
+            {
+                const double z = (i + 0.5) * dz;
+                const double exact = a * t * (1.0 - fourI2erfc(z / (2.0 * std::sqrt(nu * t))));
+                errEarly = std::fmax(errEarly, std::fabs(flow.velocity()[i] - exact) / (a * t));
+                // the semi-infinite and the finite-depth solutions agree then
+                REQUIRE(std::fabs(series(z, t) - exact) < 1e-6 * a * t);
+            }
+        }
+    }
+    for (int i = 0; i < N; ++i)
+    {
+        const double z = (i + 0.5) * dz;
+        errLate = std::fmax(errLate, std::fabs(flow.velocity()[i] - series(z, 0.5)));
+    }
+    const double uScale = a / nu * 0.5 * H * H;   // steady surface speed
+    INFO("early max error / (a t) = " << errEarly << ", at 0.5 s max error / u_steady = " << errLate / uScale);
+    // backward Euler O(dt) and O(dz^2): a few 1e-4 here
+    CHECK(errEarly < 1e-3);
+    CHECK(errLate / uScale < 1e-4);
+}
+
+TEST_CASE("flows: --kinematics from a Bagnold-profile file reproduces --flow bagnold", "[flows]")
+{
+    ModelParameters p = paperChute();
+    p.shear = ShearModel::bagnoldFixedDiameter;
+    p.fixedDiameterMm = 1.25;
+    const seg::Psd psd = paperPsd();
+    const ChuteModel bagnoldModel(p, psd.maxDiameter() - psd.minDiameter());
+    // the file: the Bagnold profile of d = 1.25 mm at t = 0 and 100 s
+    const std::string path = "kinematics_bagnold.csv";
+    {
+        std::ofstream f(path);
+        f << "t_s,z_m,u_m_s,solid_fraction\n";
+        f.precision(17);
+        for (double t : {0.0, 100.0})
+        {
+            for (int k = 0; k <= 3000; ++k)
+            {
+                const double z = p.chute.depth * k / 3000.0;
+                f << t << ',' << z << ',' << bagnoldModel.bagnold().velocity(z, 1.25e-3) << ",0.6\n";
+            }
+        }
+    }
+    ModelParameters q = p;
+    q.flow = FlowModel::kinematics;
+    q.kinematics = std::make_shared<Kinematics>(Kinematics::readCsv(path));
+    std::remove(path.c_str());
+    REQUIRE(q.kinematics->depth() == Approx(p.chute.depth).epsilon(1e-15));
+    const ChuteModel measured(q, psd.maxDiameter() - psd.minDiameter());
+    const Grid grid(p.chute.depth, 100);
+    TransientSolver a(bagnoldModel, grid, Population::uniform(psd.fractions(), psd.diameters(), 100),
+                      Closure::classes);
+    TransientSolver b(measured, grid, Population::uniform(psd.fractions(), psd.diameters(), 100),
+                      Closure::classes);
+    a.advance(6.0, 0.02);
+    b.advance(6.0, 0.02);
+    const std::vector<LayerStatistics> La = layerStatistics(grid, a.state());
+    const std::vector<LayerStatistics> Lb = layerStatistics(grid, b.state());
+    for (int L = 0; L < 3; ++L)
+    {
+        INFO(La[L].name << ": " << La[L].meanDiameter() << " vs " << Lb[L].meanDiameter() << ", difference "
+             << La[L].meanDiameter() - Lb[L].meanDiameter());
+        // the file's shear (differences of u on a 5 um grid, interpolated)
+        // differs from the analytic one only next to the free surface:
+        // layer M1 agree to about 1e-8 mm
+        CHECK(std::fabs(La[L].meanDiameter() - Lb[L].meanDiameter()) < 1e-6);
+    }
+    CHECK(std::fabs(La[0].meanDiameter() - 1.2535) > 0.1);   // it did segregate
+}
+
+TEST_CASE("flows: kinematics files with non-monotone z or negative times are refused", "[flows]")
+{
+    const std::string path = "kinematics_bad.csv";
+    auto attempt = [&](const std::string& content) -> std::string {
+        std::ofstream(path) << content;
+        try
+        {
+            Kinematics::readCsv(path);
+        }
+        catch (const seg::InputError& e)
+        {
+            std::remove(path.c_str());
+            return e.what();
+        }
+        std::remove(path.c_str());
+        return "";
+    };
+    CHECK_THAT(attempt("t_s,z_m,u_m_s\n0,0,0\n0,0.002,0.1\n0,0.001,0.2\n"),
+               Catch::Contains("line 4") && Catch::Contains("not above the previous z"));
+    CHECK_THAT(attempt("t_s,z_m,u_m_s\n-1,0,0\n-1,0.002,0.1\n"),
+               Catch::Contains("line 2") && Catch::Contains("negative"));
+    CHECK_THAT(attempt("t_s,z,u\n0,0,0\n"), Catch::Contains("no column z_m,u_m_s"));
+    CHECK_THAT(attempt("t_s,z_m,u_m_s\n1,0,0\n1,0.002,0.1\n0,0,0\n0,0.002,0.1\n"),
+               Catch::Contains("grouped by ascending time"));
+}
