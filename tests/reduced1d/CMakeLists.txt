@@ -16,11 +16,14 @@ set(R1D_CLI_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/runCli.cmake)
 set(R1D_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(R1D_LAYERS_HEADER "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2")
 function(r1d_cli name expect)
-    cmake_parse_arguments(C "" "PATTERN;OUT;LINES;HEADER" "ARGS;FILES" ${ARGN})
+    cmake_parse_arguments(C "" "PATTERN;OUT;LINES;HEADER;TOOL" "ARGS;FILES" ${ARGN})
+    if(NOT C_TOOL)
+        set(C_TOOL reduced1d)
+    endif()
     # lists travel as '|'-separated strings (add_test would split at ';')
     string(REPLACE ";" "|" args "${C_ARGS}")
     string(REPLACE ";" "|" files "${C_FILES}")
-    set(defs -DEXE=$<TARGET_FILE:reduced1d> "-DARGS=${args}" -DEXPECT=${expect}
+    set(defs -DEXE=$<TARGET_FILE:${C_TOOL}> "-DARGS=${args}" -DEXPECT=${expect}
         -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name})
     foreach(k PATTERN OUT LINES HEADER)
         if(DEFINED C_${k})
@@ -64,3 +67,45 @@ r1d_cli(psd_missing fail ARGS --psd ${R1D_DATA}/no_such_file.csv PATTERN "no_suc
 r1d_cli(steady_D0 fail ARGS --steady --D 0 --out run OUT run PATTERN "D = 0")
 r1d_cli(steady_and_t_end fail ARGS --steady --t-end 2 PATTERN "--steady and --t-end")
 r1d_cli(negative_cells fail ARGS --cells 1 PATTERN "--cells 1")
+
+# closures and flows on the command line
+r1d_cli(closure_flags ok ARGS --segregation-velocity logRatio --drag power --c0 5e4 --beta-p 0.3
+        --diffusivity shearScaled --D-a 0.05 --D0 1e-6 --cells 50 --t-end 1 PATTERN "bottom")
+r1d_cli(flow_startup ok ARGS --flow startup --cells 50 --t-end 1 --out run --no-plots OUT run
+        FILES layers.csv profile.csv)
+r1d_cli(bad_closure fail ARGS --segregation-velocity marks --out run OUT run
+        PATTERN "unknown segregationVelocity type 'marks' \\(valid types: marks2012, harmonic, logRatio\\)")
+r1d_cli(bad_drag fail ARGS --drag linear PATTERN "--drag linear: expected constant or power")
+r1d_cli(power_flag_without_power fail ARGS --beta-p 0.3 PATTERN "--beta-p: a parameter of --drag power")
+r1d_cli(steady_other_closure fail ARGS --steady --segregation-velocity harmonic PATTERN "--steady:.*marks2012")
+r1d_cli(kinematics_nonmonotone fail ARGS --kinematics ${R1D_DATA}/kinematics_nonmonotone.csv --out run OUT run
+        PATTERN "kinematics_nonmonotone.csv line 4: z_m = 0.004 is not above the previous z")
+r1d_cli(kinematics_negative_time fail ARGS --kinematics ${R1D_DATA}/kinematics_negative_time.csv --out run OUT run
+        PATTERN "kinematics_negative_time.csv line 2: t_s = -0.5 is negative")
+r1d_cli(huge_step_count fail ARGS --dt 1e-20 --t-end 1 PATTERN "expected at most 1e\\+08")
+# (before: 0 steps per output interval, the well-mixed 1.2535 mm labelled t = 0.5 s)
+r1d_cli(step_longer_than_run ok ARGS --dt 1e9 --t-end 0.5 --cells 40 PATTERN "t = 0.5 s:  bottom 0.9[0-9]")
+
+# reduced1d-calibrate: an end-to-end fit of reduced1d's own data (exact:
+# no noise, so the start c = 3e4, D = 3e-5 must return to 6e4, 1.2e-5)
+r1d_cli(calibrate_fit ok TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv
+        --out fit --no-plots OUT fit FILES fit.csv correlation.csv fit_layers.csv fit_velocity.csv
+        PATTERN "c +60000 .*D +1.2e-05 .*--c 60000 .*dragCoefficient")
+r1d_cli(calibrate_no_M1 fail TOOL reduced1d-calibrate ARGS --fit c --data ${R1D_DATA}/layers_no_M1.csv --out fit OUT fit
+        PATTERN "layers_no_M1.csv: no column M1_mm")
+r1d_cli(calibrate_too_few_data fail TOOL reduced1d-calibrate
+        ARGS --fit c,D,muS --data ${R1D_DATA}/layers_one_time.csv --out fit OUT fit
+        PATTERN "3 data values for 3 parameters: expected more data than parameters")
+r1d_cli(calibrate_unknown_parameter fail TOOL reduced1d-calibrate
+        ARGS --fit c,Dee --data ${R1D_DATA}/layers_paper_60cells.csv --out fit OUT fit
+        PATTERN "unknown parameter 'Dee' \\(valid parameters: muS")
+r1d_cli(calibrate_unknown_closure fail TOOL reduced1d-calibrate
+        ARGS --segregation-velocity cubic --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --out fit OUT fit
+        PATTERN "unknown segregationVelocity type 'cubic'")
+r1d_cli(calibrate_wrong_family fail TOOL reduced1d-calibrate
+        ARGS --fit betaP --data ${R1D_DATA}/layers_paper_60cells.csv --out fit OUT fit
+        PATTERN "--fit betaP: not a parameter of this model, expected --drag power")
+r1d_cli(calibrate_bad_kinematics fail TOOL reduced1d-calibrate
+        ARGS --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --kinematics ${R1D_DATA}/kinematics_nonmonotone.csv
+        --out fit OUT fit PATTERN "not above the previous z")
