@@ -1,6 +1,5 @@
 #include "r1d/calibrateCommand.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -17,18 +16,6 @@ namespace
 {
 
 const char* const layerNames[3] = {"bottom", "middle", "top"};
-
-double numberOf(const std::string& flag, const std::string& s, const char* expected)
-{
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    {
-        throw seg::InputError(flag + " " + s + ": not a number, expected " + expected);
-    }
-    return v;
-}
 
 struct PendingSet
 {
@@ -135,8 +122,8 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
         {
             const std::string name = value("NAME LO HI");
             parameterSpec(name);
-            const double lo = numberOf(f + " " + name, value("a lower bound"), "a lower bound");
-            const double hi = numberOf(f + " " + name, value("an upper bound"), "an upper bound");
+            const double lo = parseNumber(f + " " + name, value("a lower bound"), "a lower bound");
+            const double hi = parseNumber(f + " " + name, value("an upper bound"), "an upper bound");
             bounds.push_back({name, {lo, hi}});
         }
         else if (f == "--data")
@@ -158,12 +145,12 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
             {
                 throw seg::InputError(f + ": belongs to a data set, expected it after --data or --velocity");
             }
-            const double v = numberOf(f, value("a time in s"), "a time in s");
+            const double v = parseNumber(f, value("a time in s"), "a time in s");
             (f == "--t-max" ? sets.back().tMax : sets.back().velocityFrom) = v;
         }
         else if (f == "--sigma-M1" || f == "--sigma-phi" || f == "--sigma-u")
         {
-            const double v = numberOf(f, value("a noise level > 0"), "a noise level > 0");
+            const double v = parseNumber(f, value("a noise level > 0"), "a noise level > 0");
             if (!(v > 0.0))
             {
                 throw seg::InputError(f + " " + g(v) + ": expected a noise level > 0");
@@ -172,7 +159,7 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
         }
         else if (f == "--max-iterations")
         {
-            const double v = numberOf(f, value("a number of iterations"), "a number of iterations");
+            const double v = parseNumber(f, value("a number of iterations"), "a number of iterations");
             if (!(v >= 1.0 && v <= 10000.0 && v == std::floor(v)))
             {
                 throw seg::InputError(f + " " + g(v) + ": expected an integer 1..10000");

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 #include <gsl/gsl_blas.h>
@@ -497,12 +498,7 @@ int dfFunction(const gsl_vector* x, void* params, gsl_matrix* J)
 
 double sumSquares(const std::vector<double>& r)
 {
-    double s = 0.0;
-    for (double v : r)
-    {
-        s += v * v;
-    }
-    return s;
+    return std::inner_product(r.begin(), r.end(), r.begin(), 0.0);
 }
 
 } // namespace

@@ -14,6 +14,18 @@
 namespace r1d
 {
 
+double parseNumber(const std::string& flag, const std::string& s, const char* expected)
+{
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    {
+        throw seg::InputError(flag + " " + s + ": not a number, expected " + expected);
+    }
+    return v;
+}
+
 namespace
 {
 
@@ -37,15 +49,7 @@ public:
 
     double number(const std::string& flag, const char* expected)
     {
-        const std::string s = value(flag, expected);
-        errno = 0;
-        char* end = nullptr;
-        const double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        {
-            throw seg::InputError(flag + " " + s + ": not a number, expected " + expected);
-        }
-        return v;
+        return parseNumber(flag, value(flag, expected), expected);
     }
 
     int integer(const std::string& flag, const char* expected)

@@ -33,24 +33,31 @@ double bisect(const std::function<double(double)>& h, double lo, double hi, int 
     return 0.5 * (lo + hi);
 }
 
-// A smooth non-uniform state: weights varying with depth, summing to 1.
-Population layered(const std::vector<double>& sizes, int N)
+// The paper's chute with closure `name` and variant 0: as it is, 1: power
+// drag in p and I, 2: shear-scaled D with a floor, 3: startup flow with a
+// power drag in I.
+ModelParameters closureVariant(const char* name, int variant)
 {
-    const int n = static_cast<int>(sizes.size());
-    Population p(n, N);
-    for (int i = 0; i < N; ++i)
+    ModelParameters p = paperChute();
+    p.segregationVelocity = name;
+    if (variant == 1)
     {
-        double s = 0.0;
-        for (int a = 0; a < n; ++a)
-        {
-            p.xi(a, i) = sizes[a];
-            p.w(a, i) = 1.0 + 0.8 * std::sin(0.3 * a + 6.0 * (i + 0.5) / N);
-            s += p.w(a, i);
-        }
-        for (int a = 0; a < n; ++a)
-        {
-            p.w(a, i) /= s;
-        }
+        p.drag = "power";
+        p.betaP = 0.5;
+        p.betaI = 0.3;
+        p.p0 = 80.0;
+    }
+    if (variant == 2)
+    {
+        p.diffusivityModel = "shearScaled";
+        p.diffusivityA = 0.05;
+        p.diffusivityFloor = 1e-7;
+    }
+    if (variant == 3)
+    {
+        p.flow = FlowModel::startup;
+        p.drag = "power";
+        p.betaI = 0.5;
     }
     return p;
 }
@@ -109,28 +116,7 @@ TEST_CASE("closures: class totals and M0 = 1 conserved to round-off for every cl
     {
         for (int variant = 0; variant < 4; ++variant)
         {
-            ModelParameters p = paperChute();
-            p.segregationVelocity = name;
-            if (variant == 1)
-            {
-                p.drag = "power";
-                p.betaP = 0.5;
-                p.betaI = 0.3;
-                p.p0 = 80.0;
-            }
-            if (variant == 2)
-            {
-                p.diffusivityModel = "shearScaled";
-                p.diffusivityA = 0.05;
-                p.diffusivityFloor = 1e-7;
-            }
-            if (variant == 3)
-            {
-                p.flow = FlowModel::startup;
-                p.drag = "power";
-                p.betaI = 0.5;
-            }
-            const ChuteModel model(p, 1.4);
+            const ChuteModel model(closureVariant(name, variant), 1.4);
             const Grid grid(0.015, 60);
             TransientSolver s(model, grid, Population::uniform(X, sizes, 60), Closure::classes);
             s.advance(2.0, 0.02);
@@ -229,22 +215,9 @@ TEST_CASE("closures: DQMOM with n nodes on an n-class PSD = class-resolved run, 
     initialQuadrature(psd, 3, w, xi);
     for (const char* name : closures)
     {
-        for (int variant = 0; variant < 3; ++variant)
+        for (int variant = 0; variant < 4; ++variant)
         {
-            ModelParameters p = paperChute();
-            p.segregationVelocity = name;
-            if (variant == 1)
-            {
-                p.diffusivityModel = "shearScaled";
-                p.diffusivityA = 0.05;
-            }
-            if (variant == 2)
-            {
-                p.drag = "power";
-                p.betaP = 0.4;
-                p.flow = FlowModel::startup;
-            }
-            const ChuteModel model(p, 0.9);
+            const ChuteModel model(closureVariant(name, variant), 0.9);
             const Grid grid(0.015, 60);
             TransientSolver dq(model, grid, Population::uniform(w, xi, 60), Closure::dqmom);
             TransientSolver cl(model, grid, Population::uniform(psd.fractions(), d, 60), Closure::classes);

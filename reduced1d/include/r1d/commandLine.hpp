@@ -26,6 +26,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
 
 std::string helpText(const std::string& defaultPsd);
 
+// The whole of text as a finite number; InputError "FLAG TEXT: not a
+// number, expected EXPECTED" otherwise.
+double parseNumber(const std::string& flag, const std::string& text, const char* expected);
+
 } // namespace r1d
 
 #endif
