@@ -150,7 +150,7 @@ struct TwoClassSteady
     }
     double total(double C) const
     {
-        const int n = 2000;
+        const int n = 400;   // Simpson: h = H/400, error ~ (h / profile width)^4
         const double h = H / n;
         double s = fAt(0.0, C) + fAt(H, C);
         for (int k = 1; k < n; ++k)
