@@ -183,7 +183,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--depth")
         {
             o.model.chute.depth = a.number(f, "a depth in m");
-            require(o.model.chute.depth > 0.0, f, o.model.chute.depth, "a depth > 0 m");
+            require(o.model.chute.depth > 0.0 && o.model.chute.depth <= 10.0, f, o.model.chute.depth,
+                    "a bed depth in (0, 10] m");
             depthGiven = true;
         }
         else if (f == "--c" || f == "--c0")

@@ -211,6 +211,14 @@ Prediction predict(const PredictionOptions& o)
         os << "--dt " << o.maxStep << ": expected a finite time step > 0 s";
         throw seg::InputError(os.str());
     }
+    if (!o.steady && o.tEnd / o.maxStep > TransientSolver::maxSteps)
+    {
+        std::ostringstream os;
+        os << "--t-end " << o.tEnd << " with --dt " << o.maxStep << ": " << o.tEnd / o.maxStep
+           << " implicit steps, expected at most " << TransientSolver::maxSteps + 0.0
+           << " (a larger --dt or a shorter --t-end)";
+        throw seg::InputError(os.str());
+    }
     const seg::Psd psd(o.psdDiameterMm, o.psdFraction);
     const int distinct = static_cast<int>(psd.distinctClasses());
     if (distinct == 1)

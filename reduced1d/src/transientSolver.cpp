@@ -407,7 +407,9 @@ void TransientSolver::stepWithin(double dt, int depth)
         {
             std::ostringstream os;
             os << "transient solver: no acceptable step down to dt = " << dt
-               << " s (M0 defect " << lastDefect_ << ")";
+               << " s (M0 defect " << lastDefect_ << "): the inputs make the segregation "
+                  "too stiff to resolve (a tiny --c or a huge --D, --g, --I0 or --fixed-d "
+                  "far off the PSD), expected physically sized inputs";
             throw seg::InputError(os.str());
         }
         ++substeps_;
