@@ -111,7 +111,7 @@ r1d_cli(calibrate_bad_kinematics fail TOOL reduced1d-calibrate
         --out fit OUT fit PATTERN "not above the previous z")
 # issue 12 item 4/6: clear errors naming the input instead of minutes of work
 # or an internal function's name
-r1d_cli(t_end_huge fail ARGS --t-end 1e9 PATTERN "--t-end 1e\\\\+09 with --dt 0.01: 1e\\\\+11 implicit steps")
+r1d_cli(t_end_huge fail ARGS --t-end 1e9 PATTERN "--t-end 1e\\+09 with --dt 0.01: 1e\\+11 implicit steps")
 r1d_cli(dt_tiny fail ARGS --dt 1e-12 PATTERN "--t-end 6 with --dt 1e-12")
-r1d_cli(depth_huge fail ARGS --depth 1e300 PATTERN "--depth 1e\\\\+300: expected a bed depth in \\\\(0, 10\\\\] m")
+r1d_cli(depth_huge fail ARGS --depth 1e300 PATTERN "--depth 1e\\+300: expected a bed depth in \\(0, 10\\] m")
 r1d_cli(c_tiny fail ARGS --c 1e-300 --t-end 0.1 PATTERN "too stiff.*--c")
