@@ -131,6 +131,55 @@ TEST_CASE("calibration: power drag (c0, betaP) and shear-scaled D (a, D0) recove
     checkRecovered(fitBack(shear, s0, {"c", "a"}), shear);
 }
 
+TEST_CASE("calibration: c and D from layer M1 and class fractions (--fractions)", "[calibration]")
+{
+    // class-resolved runs: the layers' class fractions are data too
+    // (noise 0.005 mm on M1, 0.01 on every fraction)
+    ModelParameters truth = paperChute();
+    DataSet ds;
+    ds.name = "fractions";
+    ds.options = fastOptions(truth);
+    ds.options.method = Method::classes;
+    ds.options.cells = 40;
+    const Prediction p = predict(ds.options);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 3UL);
+    ds.hasLayers = true;
+    ds.layers.classDiameterMm = p.initialSize;
+    for (std::size_t k = 1; k < p.history.size(); ++k)
+    {
+        ds.layers.t.push_back(p.history[k].t);
+        std::vector<double> m(3);
+        std::vector<std::vector<double>> phi(3);
+        for (int L = 0; L < 3; ++L)
+        {
+            m[L] = p.history[k].layers[L].meanDiameter() + gsl_ran_gaussian(rng, 0.005);
+            for (double f : p.history[k].layers[L].memberFraction)
+            {
+                phi[L].push_back(f + gsl_ran_gaussian(rng, 0.01));
+            }
+        }
+        ds.layers.M1.push_back(m);
+        ds.layers.phi.push_back(phi);
+    }
+    gsl_rng_free(rng);
+    ds.options.model.c = 3e4;
+    ds.options.model.diffusivity = 3e-5;
+    CalibrationOptions o;
+    o.parameters = {parameterSpec("c"), parameterSpec("D")};
+    o.fitFractions = true;
+    const CalibrationResult r = calibrate({ds}, o);
+    CHECK(r.residuals == 60 * 3 * 11);
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+        const double exact = parameterValue(truth, r.names[k]);
+        INFO(r.names[k] << ": " << r.value[k] << " +- " << r.standardError[k] << ", true " << exact);
+        CHECK(std::fabs(r.value[k] - exact) < 2.0 * r.standardError[k]);
+    }
+    // the chi^2 per residual is about 1 when both noise levels are right
+    CHECK(r.chi2 / (r.residuals - 2) == Approx(1.0).epsilon(0.15));
+}
+
 TEST_CASE("calibration: parameters the data cannot see are flagged", "[calibration]")
 {
     // (1) D -> 0: below the numerical diffusion nothing changes with D
