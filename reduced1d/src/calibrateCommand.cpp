@@ -311,11 +311,11 @@ std::string dictionaryEntries(const ModelParameters& m)
     if (m.drag == "power")
     {
         os << "    dragCoefficient { type power; c0 " << m.c << "; p0 " << m.p0 << "; betaP " << m.betaP
-           << "; Ir " << m.Ir << "; betaI " << m.betaI << "; }\n";
+           << "; Ir " << m.Ir << "; betaI " << m.betaI << "; rhoP " << m.chute.rhoP << "; }\n";
     }
     else
     {
-        os << "    dragCoefficient { type constant; c0 " << m.c << "; }\n";
+        os << "    dragCoefficient { type constant; c " << m.c << "; }\n";
     }
     if (m.diffusivityModel == "shearScaled")
     {

@@ -91,7 +91,7 @@ r1d_cli(step_longer_than_run ok ARGS --dt 1e9 --t-end 0.5 --cells 40 PATTERN "t 
 r1d_cli(calibrate_fit ok TOOL reduced1d-calibrate
         ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv
         --out fit --no-plots OUT fit FILES fit.csv correlation.csv fit_layers.csv fit_velocity.csv
-        PATTERN "c +60000 .*D +1.2e-05 .*--c 60000 .*dragCoefficient")
+        PATTERN "c +60000 .*D +1.2e-05 .*--c 60000 .*dragCoefficient { type constant; c 60000; }.*diffusivityModel { type constant; D 1.2e-05; }")
 r1d_cli(calibrate_no_M1 fail TOOL reduced1d-calibrate ARGS --fit c --data ${R1D_DATA}/layers_no_M1.csv --out fit OUT fit
         PATTERN "layers_no_M1.csv: no column M1_mm")
 r1d_cli(calibrate_too_few_data fail TOOL reduced1d-calibrate
