@@ -31,7 +31,8 @@ MODEL = ["--drag", "power", "--p0", "80"]
 
 
 def run(cmd):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
     if p.returncode != 0:
         sys.exit("bench_calibration: %s failed:\n%s" % (" ".join(cmd), p.stdout))
     return p.stdout
@@ -50,7 +51,8 @@ def main():
             sys.exit("bench_calibration: %s not found: build first (./Allwmake)" % exe)
     with tempfile.TemporaryDirectory() as tmp:
         run([r1d] + MODEL + ["--c0", str(TRUTH["c0"]), "--beta-p", str(TRUTH["betaP"]),
-                             "--D", str(TRUTH["D"]), "--out", os.path.join(tmp, "truth"), "--no-plots"])
+                             "--D", str(TRUTH["D"]), "--out", os.path.join(tmp, "truth"),
+                             "--no-plots"])
         src = os.path.join(tmp, "truth", "layers.csv")
         with open(src) as f:
             rows = list(csv.reader(f))
@@ -80,7 +82,8 @@ def main():
     date = datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC")
     print("reduced1d-calibrate: 3-parameter segregation fit (c0, betaP, D) to 6 s of layer M1 "
           "(60 times x 3 layers, noise 0.005 mm)")
-    print("%-10s %-12s %-11s %-6s  %s" % ("wall [s]", "evaluations", "iterations", "load", "fitted (truth, z = error/SE)"))
+    print("%-10s %-12s %-11s %-6s  %s" % ("wall [s]", "evaluations", "iterations", "load",
+                                          "fitted (truth, z = error/SE)"))
     desc = ", ".join("%s %.4g +- %.2g (%.4g, z %.2f)" % (n, v, s, TRUTH[n], (v - TRUTH[n]) / s)
                      for n, (v, s) in fitted.items())
     print("%-10.2f %-12d %-11d %-6.1f  %s" % (seconds, evaluations, iterations, load, desc))
@@ -88,10 +91,12 @@ def main():
     path = os.path.join(HERE, "result.csv")
     with open(path + ".tmp", "w") as f:
         w = csv.writer(f, lineterminator="\n")
-        w.writerow(["date", "machine", "load_1min", "wall_s", "model_evaluations", "iterations"]
+        w.writerow(["date", "machine", "load_1min", "wall_s", "model_evaluations",
+                    "iterations"]
                    + ["%s_fit" % n for n in TRUTH] + ["%s_se" % n for n in TRUTH])
         w.writerow([date, machine, "%.1f" % load, "%.3f" % seconds, evaluations, iterations]
-                   + ["%.6g" % fitted[n][0] for n in TRUTH] + ["%.3g" % fitted[n][1] for n in TRUTH])
+                   + ["%.6g" % fitted[n][0] for n in TRUTH]
+                   + ["%.3g" % fitted[n][1] for n in TRUTH])
     os.replace(path + ".tmp", path)
     print("wrote %s" % os.path.relpath(path, TOP))
 

@@ -38,14 +38,15 @@ TOP = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 PAPER = ["--c", "6e4", "--D", "1.2e-5", "--mu-s", "0.176", "--mu-2", "0.643", "--I0", "0.279"]
 NUMERICS = ["--method", "classes", "--cells", "100", "--dt", "0.02"]
 # closure name, model flags (start values), fitted parameters
+CONSTANT = ["--c", "6e4", "--D", "1.2e-5"]
 CLOSURES = [
-    ("marks2012, constant c, D", ["--c", "6e4", "--D", "1.2e-5"], "c,D"),
-    ("harmonic, constant c, D", ["--segregation-velocity", "harmonic", "--c", "6e4", "--D", "1.2e-5"], "c,D"),
-    ("logRatio, constant c, D", ["--segregation-velocity", "logRatio", "--c", "6e4", "--D", "1.2e-5"], "c,D"),
-    ("marks2012, power c0 betaP, D", ["--drag", "power", "--c0", "6e4", "--p0", "80", "--D", "1.2e-5"],
-     "c0,betaP,D"),
-    ("marks2012, c, shearScaled a D0", ["--c", "6e4", "--diffusivity", "shearScaled", "--D-a", "0.05",
-                                        "--D0", "2e-6"], "c,a,D0"),
+    ("marks2012, constant c, D", CONSTANT, "c,D"),
+    ("harmonic, constant c, D", ["--segregation-velocity", "harmonic"] + CONSTANT, "c,D"),
+    ("logRatio, constant c, D", ["--segregation-velocity", "logRatio"] + CONSTANT, "c,D"),
+    ("marks2012, power c0 betaP, D",
+     ["--drag", "power", "--c0", "6e4", "--p0", "80", "--D", "1.2e-5"], "c0,betaP,D"),
+    ("marks2012, c, shearScaled a D0",
+     ["--c", "6e4", "--diffusivity", "shearScaled", "--D-a", "0.05", "--D0", "2e-6"], "c,a,D0"),
 ]
 
 
@@ -76,7 +77,8 @@ def load_run(folder, t_end):
             "depth": sum(float(r["depth_m"]) for r in bed) / len(bed),
             "phi": sum(float(r["solid_fraction"]) for r in bed) / len(bed),
             "t_end": min(t_end, t_last),
-            "psd": psd if os.path.isfile(psd) else os.path.join(TOP, "data", "seed_psd_10class.csv"),
+            "psd": psd if os.path.isfile(psd) else os.path.join(TOP, "data",
+                                                                "seed_psd_10class.csv"),
             "layers": os.path.join(folder, "layers.csv"),
             "velocity": os.path.join(folder, "velocity.csv")}
 
@@ -87,7 +89,8 @@ def set_flags(run):
 
 
 def run_tool(cmd):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
     if p.returncode != 0:
         raise Failure(p.stderr.strip() or p.stdout.strip())
     return p.stdout
@@ -134,7 +137,8 @@ def calibrate(cal, runs, base, fit, mode, with_velocity=False, velocity_from=Non
         else:
             cmd += ["--flow", "startup"]
         if with_velocity:
-            cmd += ["--velocity", run["velocity"], "--velocity-from", "%g" % velocity_from[run["name"]]]
+            cmd += ["--velocity", run["velocity"],
+                    "--velocity-from", "%g" % velocity_from[run["name"]]]
     out = run_tool(cmd)
     return fitted_flags(out), out
 
@@ -145,13 +149,53 @@ def fit_rheology(cal, runs):
     cmd = [cal, "--flow", "startup", "--fit", ",".join(names), "--mu-s", "0.3", "--mu-2", "0.7",
            "--I0", "0.3"]
     for run in runs:
-        cmd += ["--velocity", run["velocity"], "--velocity-from", "%g" % (run["t_end"] - 1.0)] + set_flags(run)
+        cmd += ["--velocity", run["velocity"], "--velocity-from", "%g" % (run["t_end"] - 1.0)]
+        cmd += set_flags(run)
     out = run_tool(cmd)
     flags = fitted_flags(out)
     mu = []
     for key in ("--mu-s", "--mu-2", "--I0"):
         mu += [key, flags[flags.index(key) + 1]]
     return mu, out
+
+
+def flow_flags(mode, run):
+    return ["--kinematics", run["velocity"]] if mode == "kinematics" else ["--flow", "startup"]
+
+
+def table(r1d, cal, runs, main_run, closures, work):
+    """The rows (model, flow, fitted flags, RMS, warnings)."""
+    rows = []
+    mu, mu_out = fit_rheology(cal, runs)
+    print("mu(I) fitted to the DEM velocity (last 1 s of %s): %s"
+          % (", ".join(r["name"] for r in runs), " ".join(mu)))
+    for line in mu_out.splitlines():
+        if "residual RMS of the velocity" in line or "warning" in line:
+            print("  " + line.strip())
+    for mode, flags in (("bagnold", ["--flow", "bagnold"]), ("startup", ["--flow", "startup"]),
+                        ("kinematics", ["--kinematics", main_run["velocity"]])):
+        rms = rms_against_dem(r1d, main_run, PAPER + flags, work, "paper-" + mode)
+        rows.append(("paper's values", mode, "-", rms, ""))
+    for name, start, fit in closures:
+        for mode in ("startup", "kinematics"):
+            base = start + (mu if mode == "startup" else [])
+            flags, out = calibrate(cal, [main_run], base, fit, mode)
+            rms = rms_against_dem(r1d, main_run, flags + flow_flags(mode, main_run), work,
+                                  "fit-%s-%s" % (fit, mode))
+            warn = "; ".join(x.strip()[9:] for x in out.splitlines()
+                             if x.strip().startswith("warning"))
+            rows.append((name, mode, " ".join(flags[:-6]), rms, warn))
+            if len(runs) < 2:
+                continue
+            for left in runs:
+                others = [r for r in runs if r is not left]
+                mu_o = fit_rheology(cal, others)[0] if mode == "startup" else []
+                fl, _ = calibrate(cal, others, start + mu_o, fit, mode)
+                pr = rms_against_dem(r1d, left, fl + flow_flags(mode, left), work,
+                                     "loao-%s-%s-%s" % (fit, mode, left["name"]))
+                rows.append((name + " [predict %s]" % left["name"], mode, " ".join(fl[:-6]),
+                             pr, ""))
+    return rows
 
 
 def main():
@@ -175,39 +219,14 @@ def main():
             raise Failure("no run %s in %s" % (a.main, a.data))
         main_run = main_run[0]
         closures = CLOSURES[:1] if a.quick else CLOSURES
-        rows = []
         with tempfile.TemporaryDirectory() as work:
-            mu, mu_out = fit_rheology(cal, runs)
-            print("mu(I) fitted to the DEM velocity (last 1 s of %s): %s"
-                  % (", ".join(r["name"] for r in runs), " ".join(mu)))
-            for line in mu_out.splitlines():
-                if "residual RMS of the velocity" in line or "warning" in line:
-                    print("  " + line.strip())
-            for mode, flags in (("bagnold", ["--flow", "bagnold"]), ("startup", ["--flow", "startup"]),
-                                ("kinematics", ["--kinematics", main_run["velocity"]])):
-                rows.append(("paper's values", mode, "-",
-                             rms_against_dem(r1d, main_run, PAPER + flags, work, "paper-" + mode), ""))
-            for name, start, fit in closures:
-                for mode in ("startup", "kinematics"):
-                    base = start + (mu if mode == "startup" else [])
-                    flags, out = calibrate(cal, [main_run], base, fit, mode)
-                    extra = ["--kinematics", main_run["velocity"]] if mode == "kinematics" else ["--flow", "startup"]
-                    rms = rms_against_dem(r1d, main_run, flags + extra, work, "fit-%s-%s" % (fit, mode))
-                    warn = "; ".join(l.strip()[9:] for l in out.splitlines() if l.strip().startswith("warning"))
-                    rows.append((name, mode, " ".join(flags[:-6]), rms, warn))
-                    if len(runs) > 1:
-                        for left in runs:
-                            others = [r for r in runs if r is not left]
-                            mu_o = fit_rheology(cal, others)[0] if mode == "startup" else []
-                            fl, _ = calibrate(cal, others, start + mu_o, fit, mode)
-                            ex = ["--kinematics", left["velocity"]] if mode == "kinematics" else ["--flow", "startup"]
-                            pr = rms_against_dem(r1d, left, fl + ex, work, "loao-%s-%s-%s" % (fit, mode, left["name"]))
-                            rows.append((name + " [predict %s]" % left["name"], mode, " ".join(fl[:-6]), pr, ""))
+            rows = table(r1d, cal, runs, main_run, closures, work)
         print("\nRMS of layer M1, reduced1d - DEM, over (0, %g] s, at %s (%g deg), mm:" %
               (main_run["t_end"], main_run["name"], main_run["theta"]))
         print("%-48s %-11s %8s  %s" % ("model", "flow", "RMS", "fitted set"))
         for r in rows:
-            print("%-48s %-11s %8.4f  %s%s" % (r[0], r[1], r[3], r[2], ("  (" + r[4] + ")") if r[4] else ""))
+            note = ("  (" + r[4] + ")") if r[4] else ""
+            print("%-48s %-11s %8.4f  %s%s" % (r[0], r[1], r[3], r[2], note))
         path = os.path.join(HERE, "table.csv")
         with open(path + ".tmp", "w") as f:
             w = csv.writer(f, lineterminator="\n")
