@@ -22,6 +22,7 @@ struct PendingSet
     std::string layers, velocity;
     double tMax = HUGE_VAL;
     double velocityFrom = -1.0;
+    bool baseSlip = false;
     std::vector<std::string> args;
 };
 
@@ -70,6 +71,7 @@ std::string calibrateHelpText()
         "                        --velocity-from, default the last) against the Bagnold profile\n"
         "  --t-max S             last layer time used                           (all)\n"
         "  --velocity-from S     first velocity time averaged                   (the last)\n"
+        "  --base-slip           the data slip at the base: fit u(z) - u(z_lowest) (the shear)\n"
         "  --theta, --depth, --psd, --kinematics, ... any reduced1d model flag for this set\n"
         "                        (depth: --depth, else the mean depth_m of the layers file,\n"
         "                        else the kinematics file's)\n"
@@ -147,6 +149,14 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
             }
             const double v = parseNumber(f, value("a time in s"), "a time in s");
             (f == "--t-max" ? sets.back().tMax : sets.back().velocityFrom) = v;
+        }
+        else if (f == "--base-slip")
+        {
+            if (sets.empty() || sets.back().velocity.empty())
+            {
+                throw seg::InputError("--base-slip: belongs to a velocity data set, expected it after --velocity");
+            }
+            sets.back().baseSlip = true;
         }
         else if (f == "--sigma-M1" || f == "--sigma-phi" || f == "--sigma-u")
         {
@@ -270,6 +280,11 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
         {
             ds.velocity = readVelocityProfile(ps.velocity, ps.velocityFrom, ds.options.model.chute.depth);
             ds.hasVelocity = true;
+            ds.velocityRelative = ps.baseSlip;
+            if (ps.baseSlip && ds.velocity.z.size() < 2)
+            {
+                throw seg::InputError("--base-slip: " + ps.velocity + " has one height, expected at least two");
+            }
         }
         cl.data.push_back(ds);
     }
@@ -437,7 +452,7 @@ std::vector<std::pair<std::string, std::string>> calibrationFiles(const Calibrat
         corr << '\n';
     }
     layers << "data_set,theta_deg,t_s,layer,M1_data_mm,M1_fit_mm\n";
-    velocity << "data_set,theta_deg,z_m,u_data_m_s,u_fit_m_s\n";
+    velocity << "data_set,theta_deg,z_m,u_data_m_s,u_fit_m_s\n";   // u_fit with the data's slip if --base-slip
     for (std::size_t d = 0; d < data.size(); ++d)
     {
         const double theta = data[d].options.model.chute.theta * 180.0 / M_PI;

@@ -339,7 +339,16 @@ std::vector<double> residuals(const std::vector<DataSet>& data, const Calibratio
         if (ds.hasVelocity)
         {
             u = steadyVelocity(ds.options, ds.velocity.z);
-            for (std::size_t k = 0; k < u.size(); ++k)
+            if (ds.velocityRelative)
+            {
+                // the model's profile shifted by the data's slip at the lowest height
+                const double shift = ds.velocity.u[0] - u[0];
+                for (double& v : u)
+                {
+                    v += shift;
+                }
+            }
+            for (std::size_t k = ds.velocityRelative ? 1 : 0; k < u.size(); ++k)
             {
                 r.push_back((u[k] - ds.velocity.u[k]) / o.sigmaU);
             }

@@ -12,9 +12,10 @@ all three layers, mm) at the main angle:
   (ii)  fitted constant c, D;
   (iii) each closure fitted: harmonic and logRatio (c, D), power drag
         (c0, betaP, D), shear-scaled D (c, a, D0),
-  each with --flow startup (mu(I) fitted first to the DEM's late velocity
-  profiles of all runs: mu_s, mu_2, I0 from three or more angles, fewer
-  parameters from fewer) and with --kinematics; then leave-one-angle-out:
+  each with --flow startup (mu(I) fitted first to the shear of the DEM's
+  late velocity profiles of all runs, the base slip removed: mu_s, mu_2, I0
+  from three or more angles, mu_s and I0 from two, I0 from one) and with
+  --kinematics; then leave-one-angle-out:
   each closure fitted on the other angles and predicting the one left out.
 Every run uses the DEM run's own depth (layers.csv depth_m), bulk solid
 fraction (bed.csv) and realised PSD, the class-resolved method and 100
@@ -144,13 +145,17 @@ def calibrate(cal, runs, base, fit, mode, with_velocity=False, velocity_from=Non
 
 
 def fit_rheology(cal, runs):
-    """mu(I) from the DEM's velocity over the last second of each run."""
-    names = ["muS", "mu2", "I0"][:max(1, min(3, len(runs)))]
-    cmd = [cal, "--flow", "startup", "--fit", ",".join(names), "--mu-s", "0.3", "--mu-2", "0.7",
-           "--I0", "0.3"]
+    """mu(I) from the DEM's velocity over the last second of each run.
+
+    The shear only (--base-slip: the DEM slips over its rough base, the
+    model has no slip); from the paper's values, I0 from one angle, mu_s
+    and I0 from two, all three from three or more.
+    """
+    names = {1: ["I0"], 2: ["muS", "I0"]}.get(len(runs), ["muS", "mu2", "I0"])
+    cmd = [cal, "--flow", "startup", "--fit", ",".join(names)] + PAPER[4:]
     for run in runs:
-        cmd += ["--velocity", run["velocity"], "--velocity-from", "%g" % (run["t_end"] - 1.0)]
-        cmd += set_flags(run)
+        cmd += ["--velocity", run["velocity"], "--velocity-from", "%g" % (run["t_end"] - 1.0),
+                "--base-slip"] + set_flags(run)
     out = run_tool(cmd)
     flags = fitted_flags(out)
     mu = []

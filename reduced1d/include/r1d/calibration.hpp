@@ -10,7 +10,8 @@
 //   - a steady velocity profile (velocity.csv t_s,z_m,u_m_s, the profiles
 //     at times >= velocityFrom averaged per z): residuals
 //     (u_Bagnold(z) - u_data(z)) / sigmaU with the steady Bagnold profile of
-//     the data set's mu(I) law and the PSD's mean diameter (or --fixed-d).
+//     the data set's mu(I) law and the PSD's mean diameter (or --fixed-d);
+//     with velocityRelative (--base-slip) both relative to the lowest height.
 // Parameters: any subset of muS mu2 I0 (rheology), c | c0 betaP betaI (drag),
 // D | a D0 (diffusivity), named as in the function object's dictionary.
 // Positive parameters are fitted as ln p, the exponents as p; both within
@@ -77,6 +78,9 @@ struct DataSet
     LayerSeries layers;
     bool hasVelocity = false;
     VelocityProfile velocity;
+    // the data slip at the base (a DEM's rough base): fit the velocity
+    // relative to the lowest height, u(z) - u(z_1), i.e. the shear only
+    bool velocityRelative = false;
 };
 
 struct ParameterSpec
