@@ -264,6 +264,37 @@ TEST_CASE("calibration: mu(I) from steady profiles at three angles; one angle le
     CHECK(undetermined >= 2);
 }
 
+TEST_CASE("calibration: --base-slip fits the shear of a profile that slips at the base", "[calibration]")
+{
+    // a Bagnold profile (I0 = 0.15) plus a slip of 0.5 m/s, as over a DEM's
+    // rough base: relative to the lowest height I0 comes back exactly; the
+    // absolute profile cannot be matched by a no-slip model
+    ModelParameters truth = paperChute();
+    truth.muI.I0 = 0.15;
+    DataSet ds;
+    ds.name = "slip";
+    ds.options = fastOptions(truth);
+    ds.hasVelocity = true;
+    for (int k = 1; k <= 30; ++k)
+    {
+        ds.velocity.z.push_back(truth.chute.depth * (k - 0.5) / 30.0);
+    }
+    ds.velocity.u = steadyVelocity(ds.options, ds.velocity.z);
+    for (double& u : ds.velocity.u)
+    {
+        u += 0.5;
+    }
+    ds.options.model.muI.I0 = 0.3;
+    CalibrationOptions o;
+    o.parameters = {parameterSpec("I0")};
+    ds.velocityRelative = true;
+    const CalibrationResult r = calibrate({ds}, o);
+    CHECK(r.value[0] == Approx(0.15).epsilon(1e-6));
+    ds.velocityRelative = false;
+    const CalibrationResult a = calibrate({ds}, o);
+    CHECK(std::fabs(a.value[0] / 0.15 - 1.0) > 0.05);
+}
+
 TEST_CASE("calibration: bad requests are refused with one clear message", "[calibration]")
 {
     ModelParameters truth = paperChute();

@@ -11,12 +11,14 @@ all three layers, mm) at the main angle:
         --flow bagnold, --flow startup and --kinematics (the DEM's velocity);
   (ii)  fitted constant c, D;
   (iii) each closure fitted: harmonic and logRatio (c, D), power drag
-        (c0, betaP, D), shear-scaled D (c, a, D0),
+        (c0, betaP, D), shear-scaled D (c, a, D0), and power drag with
+        shear-scaled D (c0, betaP, a),
   each with --flow startup (mu(I) fitted first to the shear of the DEM's
   late velocity profiles of all runs, the base slip removed: mu_s, mu_2, I0
   from three or more angles, mu_s and I0 from two, I0 from one) and with
-  --kinematics; then leave-one-angle-out:
-  each closure fitted on the other angles and predicting the one left out.
+  --kinematics; each fitted at the main angle, fitted on all angles jointly
+  (RMS at the main angle), and leave-one-angle-out: fitted on the other
+  angles and predicting the one left out.
 Every run uses the DEM run's own depth (layers.csv depth_m), bulk solid
 fraction (bed.csv) and realised PSD, the class-resolved method and 100
 cells. Writes table.csv beside this script. Needs build/cmake/reduced1d.
@@ -48,6 +50,9 @@ CLOSURES = [
      ["--drag", "power", "--c0", "6e4", "--p0", "80", "--D", "1.2e-5"], "c0,betaP,D"),
     ("marks2012, c, shearScaled a D0",
      ["--c", "6e4", "--diffusivity", "shearScaled", "--D-a", "0.05", "--D0", "2e-6"], "c,a,D0"),
+    ("marks2012, power c0 betaP, shearScaled a",
+     ["--drag", "power", "--c0", "6e4", "--p0", "80", "--diffusivity", "shearScaled",
+      "--D-a", "0.1"], "c0,betaP,a"),
 ]
 
 
@@ -192,6 +197,13 @@ def table(r1d, cal, runs, main_run, closures, work):
             rows.append((name, mode, " ".join(flags[:-6]), rms, warn))
             if len(runs) < 2:
                 continue
+            mu_all = mu if mode == "startup" else []
+            fl, out = calibrate(cal, runs, start + mu_all, fit, mode)
+            rms = rms_against_dem(r1d, main_run, fl + flow_flags(mode, main_run), work,
+                                  "all-%s-%s" % (fit, mode))
+            warn = "; ".join(x.strip()[9:] for x in out.splitlines()
+                             if x.strip().startswith("warning"))
+            rows.append((name + " [fit all angles]", mode, " ".join(fl[:-6]), rms, warn))
             for left in runs:
                 others = [r for r in runs if r is not left]
                 mu_o = fit_rheology(cal, others)[0] if mode == "startup" else []
@@ -226,12 +238,13 @@ def main():
         closures = CLOSURES[:1] if a.quick else CLOSURES
         with tempfile.TemporaryDirectory() as work:
             rows = table(r1d, cal, runs, main_run, closures, work)
-        print("\nRMS of layer M1, reduced1d - DEM, over (0, %g] s, at %s (%g deg), mm:" %
+        print("\nRMS of layer M1, reduced1d - DEM, over (0, %g] s, mm, at %s (%g deg); "
+              "[predict RUN] rows at RUN, fitted on the others:" %
               (main_run["t_end"], main_run["name"], main_run["theta"]))
-        print("%-48s %-11s %8s  %s" % ("model", "flow", "RMS", "fitted set"))
+        print("%-58s %-11s %8s  %s" % ("model", "flow", "RMS", "fitted set"))
         for r in rows:
             note = ("  (" + r[4] + ")") if r[4] else ""
-            print("%-48s %-11s %8.4f  %s%s" % (r[0], r[1], r[3], r[2], note))
+            print("%-58s %-11s %8.4f  %s%s" % (r[0], r[1], r[3], r[2], note))
         path = os.path.join(HERE, "table.csv")
         with open(path + ".tmp", "w") as f:
             w = csv.writer(f, lineterminator="\n")
