@@ -8,6 +8,12 @@ add_library(reduced1dlib STATIC
     src/model.cpp
     src/population.cpp
     src/faceFlux.cpp
+    src/csvTable.cpp
+    src/kinematics.cpp
+    src/startupFlow.cpp
+    src/flowField.cpp
+    src/calibration.cpp
+    src/calibrateCommand.cpp
     src/transientSolver.cpp
     src/steadySolver.cpp
     src/layers.cpp
@@ -28,3 +34,8 @@ add_executable(reduced1d src/main.cpp)
 target_link_libraries(reduced1d PRIVATE reduced1dlib reduced1dfigures)
 target_compile_definitions(reduced1d PRIVATE
     R1D_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_reduced1d.py")
+
+add_executable(reduced1d-calibrate src/calibrateMain.cpp)
+target_link_libraries(reduced1d-calibrate PRIVATE reduced1dlib reduced1dfigures)
+target_compile_definitions(reduced1d-calibrate PRIVATE
+    R1D_CALIBRATION_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/python/granseg/calibration_plots.py")
