@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""Turn a cases/demChute run folder into layers.csv, velocity.csv and bed.csv.
+
+Reads RUN/run.json (time step, dump interval) and RUN/dumps/dump.<step>.txt
+(LIGGGHTS custom dumps from the tilt on) and writes the three CSVs into RUN
+(or --out) atomically: all three or none. Definitions (base, free surface,
+layers, moments) in python/granseg/dem.py.
+"""
+import argparse
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+top = os.path.dirname(os.path.dirname(here))
+sys.path.insert(0, os.path.join(top, "python"))
+
+from granseg import dem, dem_psd  # noqa: E402
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):   # one line, exit 2
+        sys.stderr.write("postProcess.py: error: %s (see --help)\n" % message)
+        sys.exit(2)
+
+
+def main(argv=None):
+    p = Parser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("run", help="run folder of cases/demChute/Allrun")
+    p.add_argument("--out", help="folder for the CSVs (default: the run folder)")
+    p.add_argument("--psd", default=os.path.join(top, "data", "seed_psd_10class.csv"),
+                   help="sieve PSD whose classes the grains belong to (default: %(default)s)")
+    p.add_argument("--dz", type=float, default=0.5e-3,
+                   help="bin height of the depth profiles [m] (default 5e-4)")
+    p.add_argument("--window", type=float, default=0.5,
+                   help="velocity profile at t averaged over the dumps in t +- window/2 [s] "
+                        "(default 0.5)")
+    p.add_argument("--thickness", type=float, default=dem.LAYER_THICKNESS,
+                   help="layer thickness [m] (default 4e-3, the paper's)")
+    a = p.parse_args(argv)
+    if a.dz <= 0 or a.thickness <= 0 or a.window < 0:
+        p.error("--dz and --thickness must be positive and --window non-negative")
+    try:
+        written = dem.process_run(a.run, a.psd, a.out, dz=a.dz, window=a.window,
+                                  thickness=a.thickness)
+    except (dem.DemError, dem_psd.PsdError) as e:
+        sys.stderr.write("postProcess.py: error: %s\n" % e)
+        return 1
+    print("postProcess.py: wrote " + ", ".join(written))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
