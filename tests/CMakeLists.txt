@@ -6,6 +6,7 @@ endif()
 if(SEG_CASE_TESTS)
     list(APPEND suites cases)
 endif()
+list(APPEND suites dem)   # cases/demChute (LIGGGHTS) and granseg.dem
 foreach(suite ${suites})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
         add_subdirectory(${suite})

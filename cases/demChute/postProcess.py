@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Turn a cases/demChute run folder into layers.csv, velocity.csv and bed.csv.
+"""Turn a cases/demChute run folder into layers.csv, velocity.csv, bed.csv
+and psd_realised.csv (the inserted grains' PSD, reduced1d's --psd format).
 
 Reads RUN/run.json (time step, dump interval) and RUN/dumps/dump.<step>.txt
-(LIGGGHTS custom dumps from the tilt on) and writes the three CSVs into RUN
-(or --out) atomically: all three or none. Definitions (base, free surface,
+(LIGGGHTS custom dumps from the tilt on) and writes the CSVs into RUN
+(or --out) atomically: all four or none. Definitions (base, free surface,
 layers, moments) in python/granseg/dem.py.
 """
 import argparse
@@ -36,12 +37,14 @@ def main(argv=None):
                         "(default 0.5)")
     p.add_argument("--thickness", type=float, default=dem.LAYER_THICKNESS,
                    help="layer thickness [m] (default 4e-3, the paper's)")
+    p.add_argument("--upto", type=float,
+                   help="use the dumps up to this time [s] only (a run still going)")
     a = p.parse_args(argv)
     if a.dz <= 0 or a.thickness <= 0 or a.window < 0:
         p.error("--dz and --thickness must be positive and --window non-negative")
     try:
         written = dem.process_run(a.run, a.psd, a.out, dz=a.dz, window=a.window,
-                                  thickness=a.thickness)
+                                  thickness=a.thickness, upto=a.upto)
     except (dem.DemError, dem_psd.PsdError) as e:
         sys.stderr.write("postProcess.py: error: %s\n" % e)
         return 1

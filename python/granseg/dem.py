@@ -14,7 +14,9 @@ base).  Output (numpy only, no matplotlib):
   of ``dz`` from the base, each averaged over the dumps within +-window/2 of t;
 - ``bed.csv``: per dump time the bed depth, solid fraction, mean and surface
   velocity, particle counts (flowing, centre below the base's centre plane,
-  below the floor), kinetic energy.
+  below the floor), kinetic energy;
+- ``psd_realised.csv``: ``diameter_mm,volume_fraction`` of the grains
+  inserted (reduced1d's --psd format).
 
 Definitions (the paper's section 6 leaves them open):
 
@@ -25,8 +27,8 @@ Definitions (the paper's section 6 leaves them open):
   the bulk solid fraction phi_b would need to hold the flowing solid volume
   V above the base, H = V / (A phi_b), with phi_b the exact solid fraction
   of the slab [z_b + H/4, z_b + 3H/4] (fixed point, iterated).  Insensitive to
-  isolated saltating grains and to bin widths; on a lattice of n touching
-  layers it is the top of the top layer.
+  isolated saltating grains and to bin widths; on a lattice of an even
+  number of touching layers it is the top of the top layer.
 - Layers of thickness 4 mm: bottom [z_b, z_b + 4 mm], top [z_s - 4 mm, z_s],
   middle centred at (z_b + z_s)/2; each clipped to [z_b, z_s].
 - Every sphere contributes the exact part of its volume between two planes
@@ -46,6 +48,8 @@ import os
 import re
 
 import numpy as np
+
+from granseg import dem_psd
 
 LAYER_THICKNESS = 4e-3
 LAYER_NAMES = ("bottom", "middle", "top")
@@ -82,29 +86,46 @@ def base_height(snap):
     return float(np.mean(snap["z"][b] + snap["radius"][b]))
 
 
-def free_surface(r, zc, z_base, area, tol=1e-12, max_iter=200):
+def free_surface(r, zc, z_base, area, tol=1e-13):
     """(z_s, phi_b): equivalent-depth free surface and bulk solid fraction.
 
-    H = V / (A phi_b), V the solid volume above z_base, phi_b the exact solid
-    fraction of [z_base + H/4, z_base + 3H/4]; fixed point from H = V/(0.6 A).
+    H solves H phi_b(H) = V / A, V the solid volume above z_base and phi_b(H)
+    the exact solid fraction of [z_base + H/4, z_base + 3H/4]: the first root
+    above H = V/A (where phi_b < 1 makes the left side smaller), bracketed by
+    a scan in steps of 1 % and refined by bisection (robust also where the
+    slab edges sit on contact points of a lattice, at which the root has a
+    zero slope and a fixed-point iteration crawls).
     """
     v_total = float(np.sum(np.asarray(r) ** 3) * 4.0 * math.pi / 3.0
                     - np.sum(volume_below(r, zc, z_base)))
     if v_total <= 0.0:
         raise DemError("no flowing solid above the base")
-    H = v_total / (0.6 * area)
-    phi = 0.6
-    for _ in range(max_iter):
+    h_min = v_total / area
+
+    def phi(H):
         lo, hi = z_base + 0.25 * H, z_base + 0.75 * H
-        phi = float(np.sum(segment_volume(r, zc, lo, hi))) / (area * (hi - lo))
-        if phi <= 0.0:
-            raise DemError("empty bulk slab: no free surface")
-        H_new = v_total / (area * phi)
-        if abs(H_new - H) <= tol * H:
-            H = H_new
+        return float(np.sum(segment_volume(r, zc, lo, hi))) / (area * (hi - lo))
+
+    def f(H):
+        return H * phi(H) - h_min
+
+    lo = h_min
+    hi = lo
+    for _ in range(1000):
+        hi = lo * 1.01
+        if f(hi) >= 0.0:
             break
-        H = H_new
-    return z_base + H, phi
+        lo = hi
+    else:
+        raise DemError("no free surface: the bed's solid fraction never reaches its mean")
+    while hi - lo > tol * hi:
+        mid = 0.5 * (lo + hi)
+        if f(mid) >= 0.0:
+            hi = mid
+        else:
+            lo = mid
+    H = 0.5 * (lo + hi)
+    return z_base + H, phi(H)
 
 
 def layer_limits(z_base, z_surface, thickness=LAYER_THICKNESS):
@@ -250,39 +271,51 @@ def snapshot_statistics(snap, d_classes_mm, thickness=LAYER_THICKNESS):
     if r.size == 0:
         raise DemError("%s: no flowing particles (type %d)" % (snap["path"], FLOW_TYPE))
     zs, phi_b = free_surface(r, z, zb, area)
-    dia_mm = 2e3 * r
     d = np.asarray(d_classes_mm, dtype=float)
-    cls = np.argmin(np.abs(dia_mm[:, None] - d[None, :]), axis=1)
-    if np.max(np.abs(dia_mm - d[cls]) / d[cls]) > 0.01:
-        raise DemError("%s: a grain of %.4g mm matches no PSD class" % (snap["path"], dia_mm.max()))
+    try:
+        cls = dem_psd.classify(2e3 * r, d)
+    except dem_psd.PsdError as e:
+        raise DemError("%s: %s" % (snap["path"], e))
     base = snap["type"] == BASE_TYPE
     z_base_centres = float(np.mean(snap["z"][base]))
-    mass = 4.0 / 3.0 * math.pi * r ** 3
+    volume = 4.0 / 3.0 * math.pi * r ** 3
     out = {"z_base": zb, "z_surface": zs, "depth": zs - zb, "solid_fraction": phi_b,
            "area": area, "particles": int(r.size),
            "below_base_centres": int(np.sum(z < z_base_centres)),
-           "below_floor": int(np.sum(z - r < box[2, 0] - 1e-12)),
-           "volume_below_base_fraction": float(np.sum(volume_below(r, z, zb)) / np.sum(mass)),
+           "below_floor": int(np.sum(z < box[2, 0])),
+           "volume_below_base_fraction": float(np.sum(volume_below(r, z, zb)) / np.sum(volume)),
            "layers": []}
     v_bed = segment_volume(r, z, zb, zs)
     out["u_mean"] = float(np.sum(v_bed * vx) / np.sum(v_bed))
     band = segment_volume(r, z, zs - 1e-3, zs)
     out["u_surface"] = float(np.sum(band * vx) / np.sum(band)) if band.sum() > 0 else float("nan")
-    # kinetic energy of translation, grain density cancels out of nothing: per unit density
-    out["ke_per_rho"] = float(0.5 * np.sum(mass * np.sum(vel ** 2, axis=0)))
+    # translational kinetic energy divided by the grain density
+    out["ke_per_rho"] = float(0.5 * np.sum(volume * np.sum(vel ** 2, axis=0)))
     for name, (lo, hi) in layer_limits(zb, zs, thickness).items():
-        v = segment_volume(r, z, lo, hi)
-        vol_class = np.bincount(cls, weights=v, minlength=len(d))
-        total = vol_class.sum()
-        phi = vol_class / total if total > 0 else np.full(len(d), float("nan"))
-        M = np.array([np.sum(phi * d ** k) for k in range(4)])
-        out["layers"].append({
-            "name": name, "z_low": lo - zb, "z_high": hi - zb, "phi": phi, "M": M,
-            "quadrature": two_node_quadrature(M),
-            "solid_fraction": total / (area * (hi - lo)) if hi > lo else float("nan"),
-            "u": float(np.sum(v * vx) / total) if total > 0 else float("nan")})
+        L = layer_statistics(r, z, vx, cls, d, lo, hi, area)
+        L.update(name=name, z_low=lo - zb, z_high=hi - zb)
+        out["layers"].append(L)
     out["layers"].sort(key=lambda L: LAYER_NAMES.index(L["name"]))
     return out
+
+
+def layer_statistics(r, z, vx, cls, d_mm, z_low, z_high, area):
+    """Statistics of the slab [z_low, z_high] (absolute heights) of grains r, z, vx.
+
+    cls: each grain's class index into d_mm.  Returns phi (class volume
+    fractions of the slab's solid), M (M0..M3, d in mm), quadrature
+    (xi1, w1, xi2, w2), solid_fraction (solid volume / slab volume) and u
+    (volume-weighted mean of vx).
+    """
+    d = np.asarray(d_mm, dtype=float)
+    v = segment_volume(r, z, z_low, z_high)
+    vol_class = np.bincount(cls, weights=v, minlength=len(d))
+    total = vol_class.sum()
+    phi = vol_class / total if total > 0 else np.full(len(d), float("nan"))
+    M = np.array([np.sum(phi * d ** k) for k in range(4)])
+    return {"phi": phi, "M": M, "quadrature": two_node_quadrature(M),
+            "solid_fraction": total / (area * (z_high - z_low)) if z_high > z_low else float("nan"),
+            "u": float(np.sum(v * vx) / total) if total > 0 else float("nan")}
 
 
 def depth_profile(snap, z_base, z_max, dz):
@@ -318,18 +351,24 @@ def _write_csv(path, header, rows):
 
 
 def process_run(run_dir, psd_path, out_dir=None, dz=0.5e-3, window=0.5,
-                thickness=LAYER_THICKNESS):
-    """Turn a run folder into layers.csv, velocity.csv, bed.csv (all or nothing).
+                thickness=LAYER_THICKNESS, rho=2000.0, upto=None):
+    """Turn a run folder into layers.csv, velocity.csv, bed.csv, psd_realised.csv.
 
+    All four or nothing: every input is read and checked before writing.
+
+    upto: use the dumps up to this time only (a run still going).
     Returns the paths written.  Raises DemError on bad input before writing.
     """
-    from granseg import dem_psd
     info = read_run(run_dir)
     dt, every = float(info["dt_s"]), float(info["dump_every_s"])
     d_mm, _ = dem_psd.read_psd(psd_path)
     if dz <= 0 or window < 0 or thickness <= 0:
         raise DemError("dz and thickness must be positive, window non-negative")
     dumps = list_dumps(os.path.join(run_dir, "dumps"))
+    if upto is not None:
+        dumps = [(st, p) for st, p in dumps if st * dt <= upto + 1e-9]
+        if not dumps:
+            raise DemError("no dump up to t = %g s in '%s'" % (upto, run_dir))
     # every dump interval from the tilt must be there: a gap is a missing file
     steps = [s for s, _ in dumps]
     per = int(round(every / dt))
@@ -360,7 +399,6 @@ def process_run(run_dir, psd_path, out_dir=None, dz=0.5e-3, window=0.5,
     bed_head = ["t_s", "depth_m", "z_base_m", "z_surface_m", "solid_fraction", "u_mean_m_s",
                 "u_surface_m_s", "particles", "below_base_centres", "below_floor",
                 "volume_below_base_fraction", "kinetic_energy_J"]
-    rho = 2000.0
     bed_rows = [[t, st["depth"], st["z_base"], st["z_surface"], st["solid_fraction"],
                  st["u_mean"], st["u_surface"], st["particles"], st["below_base_centres"],
                  st["below_floor"], st["volume_below_base_fraction"], rho * st["ke_per_rho"]]
@@ -380,12 +418,20 @@ def process_run(run_dir, psd_path, out_dir=None, dz=0.5e-3, window=0.5,
                 continue
             vel_rows.append([t, zc[k], mom[k] / vol[k], phi])
 
+    # the realised PSD of the flowing grains (first dump; sizes do not change)
+    first = snaps[0]
+    counts, fractions = dem_psd.realised_fractions(
+        2e3 * first["radius"][first["type"] == FLOW_TYPE], d_mm)
+
     out_dir = out_dir or run_dir
     os.makedirs(out_dir, exist_ok=True)
-    targets = [os.path.join(out_dir, n) for n in ("layers.csv", "velocity.csv", "bed.csv")]
+    names = ("layers.csv", "velocity.csv", "bed.csv", "psd_realised.csv")
+    targets = [os.path.join(out_dir, n) for n in names]
     tmps = [_write_csv(targets[0], layer_head, layer_rows),
             _write_csv(targets[1], ["t_s", "z_m", "u_m_s", "solid_fraction"], vel_rows),
-            _write_csv(targets[2], bed_head, bed_rows)]
+            _write_csv(targets[2], bed_head, bed_rows),
+            _write_csv(targets[3], ["diameter_mm", "volume_fraction"],
+                       [[x, f] for x, f in zip(d_mm, fractions)])]
     for tmp, target in zip(tmps, targets):
         os.replace(tmp, target)
     return targets

@@ -96,17 +96,27 @@ def liggghts_include(d_mm, phi):
     return "\n".join(lines) + "\n"
 
 
-def realised_fractions(diameters_mm, d_mm):
-    """Class of each grain (nearest class diameter) -> (counts, volume fractions).
+def classify(diameters_mm, d_mm):
+    """Class index of each grain: the nearest class diameter, within 1 %.
 
-    Raises PsdError when a grain matches no class within 1 % of its diameter.
+    Raises PsdError when a grain matches no class.
     """
     dia = np.asarray(diameters_mm, dtype=float)
     d = np.asarray(d_mm, dtype=float)
     idx = np.argmin(np.abs(dia[:, None] - d[None, :]), axis=1)
-    if dia.size and np.max(np.abs(dia - d[idx]) / d[idx]) > 0.01:
-        raise PsdError("a grain of diameter %.4g mm matches no sieve class"
-                       % dia[np.argmax(np.abs(dia - d[idx]) / d[idx])])
+    if dia.size:
+        err = np.abs(dia - d[idx]) / d[idx]
+        if np.max(err) > 0.01:
+            raise PsdError("a grain of diameter %.4g mm matches no sieve class"
+                           % dia[np.argmax(err)])
+    return idx
+
+
+def realised_fractions(diameters_mm, d_mm):
+    """Class counts and volume fractions of a sample of grain diameters."""
+    dia = np.asarray(diameters_mm, dtype=float)
+    d = np.asarray(d_mm, dtype=float)
+    idx = classify(dia, d)
     counts = np.bincount(idx, minlength=len(d))
     vol = np.bincount(idx, weights=dia ** 3, minlength=len(d))
     return counts, vol / vol.sum() if vol.sum() > 0 else vol

@@ -1,0 +1,511 @@
+#!/usr/bin/python3
+"""Report of the DEM chute (cases/demChute) against the models: report/dem/.
+
+Reads the committed DEM results (cases/demChute/results/<run>/: layers.csv,
+velocity.csv, bed.csv, psd_realised.csv, run.json; or a run folder given
+with --run), runs reduced1d at the DEM's realised depth, solid fraction and
+PSD with the paper's constants (c = 6e4 s^-2, D = 1.2e-5 m^2/s, mu_s 0.176,
+mu_2 0.643, I0 0.279), with --method classes and with --method dqmom
+--nodes 2, and writes OUT/README.md with PNG figures:
+
+  layers_weights_nodes.png  weights and weighted nodes against time per layer
+                            (the paper's Fig. 9): DEM black, models coloured
+  layers_M1.png             layer mean diameter M1 against time
+  layers_psd_6s.png         layer PSDs at the last time with their two-node
+                            representations (the paper's Figs. 10-12)
+  velocity.png              DEM velocity profiles (mean over the last 2 s)
+                            against the Bagnold profile of the paper's mu(I)
+                            at each run's depth and solid fraction
+  psd_realised.png          realised PSD of the inserted grains vs the target
+  bed.png                   bed depth, solid fraction, mean velocity vs time
+
+and prints the table of the RMS error of layer M1 over t in (0, T] (each
+model against the DEM, per layer and overall) with the DEM's own scatter
+(standard deviation of layer M1 over the last 2 s).
+
+Usage: makeReport.py [--top REPO] [--results DIR] [--main NAME] [--run DIR]
+                     [--out DIR] [--reduced1d EXE]
+Nothing of the DEM is rerun: the committed CSVs reproduce the report.
+"""
+
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "python"))
+
+from granseg import dem, dem_psd  # noqa: E402
+
+LAYERS = ("bottom", "middle", "top")
+COLOURS = {"bottom": "tab:green", "middle": "tab:orange", "top": "tab:blue"}
+PAPER = {"c": 6e4, "D": 1.2e-5, "mu_s": 0.176, "mu_2": 0.643, "I0": 0.279, "rho_p": 2000.0}
+TABLE1 = {"M0": 1.0, "M1_mm": 1.2535, "M2_mm2": 1.6440, "M3_mm3": 2.2346,
+          "xi1_mm": 0.92, "w1": 0.394, "xi2_mm": 1.47, "w2": 0.606}
+G = 9.81
+LAST = 2.0          # the DEM's steady window: the last 2 s
+
+
+class ReportError(Exception):
+    pass
+
+
+# ---------------------------------------------------------------- inputs
+
+def load_run(folder):
+    """The DEM results of one run folder (CSV files and run.json)."""
+    need = ("layers.csv", "velocity.csv", "bed.csv", "psd_realised.csv", "run.json")
+    missing = [n for n in need if not os.path.isfile(os.path.join(folder, n))]
+    if missing:
+        raise ReportError("%s: missing %s" % (folder, ", ".join(missing)))
+    with open(os.path.join(folder, "run.json")) as f:
+        info = json.load(f)
+    run = {"name": os.path.basename(os.path.normpath(folder)), "folder": folder, "info": info,
+           "theta": float(info["theta_deg"]),
+           "layers": dem.read_csv(os.path.join(folder, "layers.csv")),
+           "velocity": dem.read_csv(os.path.join(folder, "velocity.csv")),
+           "bed": dem.read_csv(os.path.join(folder, "bed.csv")),
+           "psd": os.path.join(folder, "psd_realised.csv")}
+    b = run["bed"]
+    flow = b["t_s"] > 0
+    run["t_end"] = float(b["t_s"].max())
+    run["depth"] = float(np.mean(b["depth_m"][flow])) if flow.any() else float(b["depth_m"][0])
+    run["phi"] = float(np.mean(b["solid_fraction"][flow])) if flow.any() else float(b["solid_fraction"][0])
+    return run
+
+
+def layer_series(L, layer, column):
+    sel = np.array([n == layer for n in L["layer"]])
+    return L["t_s"][sel], L[column][sel]
+
+
+def steady_profile(run):
+    """DEM velocity and solid fraction against z, mean over the last 2 s."""
+    V = run["velocity"]
+    sel = V["t_s"] >= run["t_end"] - LAST - 1e-9
+    z = np.unique(np.round(V["z_m"][sel], 9))
+    u = np.array([np.mean(V["u_m_s"][sel][np.isclose(V["z_m"][sel], zz)]) for zz in z])
+    phi = np.array([np.mean(V["solid_fraction"][sel][np.isclose(V["z_m"][sel], zz)]) for zz in z])
+    return z, u, phi
+
+
+def bagnold(theta_deg, depth, phi, d, z):
+    """Steady mu(I) (Jop et al. 2006) profile with the paper's constants.
+
+    I = I0 (tan theta - mu_s)/(mu_2 - tan theta), p = phi rho_p g cos(theta) (H - z),
+    gammaDot = I sqrt(p / rho_p) / d:
+    u(z) = (2/3) (I/d) sqrt(phi g cos theta) (H^1.5 - (H - z)^1.5).
+    Returns None outside atan(mu_s) < theta < atan(mu_2) (no steady flow).
+    """
+    t = math.tan(math.radians(theta_deg))
+    if not PAPER["mu_s"] < t < PAPER["mu_2"]:
+        return None
+    I = PAPER["I0"] * (t - PAPER["mu_s"]) / (PAPER["mu_2"] - t)
+    zz = np.clip(z, 0.0, depth)
+    return (2.0 / 3.0) * I / d * math.sqrt(phi * G * math.cos(math.radians(theta_deg))) * \
+        (depth ** 1.5 - (depth - zz) ** 1.5)
+
+
+def run_reduced1d(exe, run, method, work):
+    out = os.path.join(work, "%s-%s" % (run["name"], method))
+    args = [exe, "--method", method, "--theta", "%g" % run["theta"],
+            "--depth", "%.6g" % run["depth"], "--phi", "%.6g" % run["phi"],
+            "--psd", run["psd"], "--c", "%g" % PAPER["c"], "--D", "%g" % PAPER["D"],
+            "--mu-s", "%g" % PAPER["mu_s"], "--mu-2", "%g" % PAPER["mu_2"],
+            "--I0", "%g" % PAPER["I0"], "--rho-p", "%g" % PAPER["rho_p"],
+            "--t-end", "%g" % run["t_end"], "--out", out, "--no-plots"]
+    if method == "dqmom":
+        args += ["--nodes", "2"]
+    p = subprocess.run(args, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise ReportError("reduced1d failed: %s (%s)" % (p.stderr.strip(), " ".join(args)))
+    return {"layers": dem.read_csv(os.path.join(out, "layers.csv")),
+            "profile": dem.read_csv(os.path.join(out, "profile.csv")),
+            "command": " ".join(os.path.relpath(a, TOP) if os.path.isabs(a) else a for a in args[:-3])}
+
+
+# ---------------------------------------------------------------- numbers
+
+def rms_table(dem_run, models):
+    """{model: {layer: rms, 'overall': rms}} of layer M1 over t in (0, T]."""
+    L = dem_run["layers"]
+    out = {}
+    for name, m in models.items():
+        row, allsq = {}, []
+        for layer in LAYERS:
+            t, m1 = layer_series(L, layer, "M1_mm")
+            tm, mm = layer_series(m["layers"], layer, "M1_mm")
+            sel = t > 1e-9
+            diff = np.interp(t[sel], tm, mm) - m1[sel]
+            row[layer] = float(np.sqrt(np.mean(diff ** 2)))
+            allsq.extend(diff ** 2)
+        row["overall"] = float(np.sqrt(np.mean(allsq)))
+        out[name] = row
+    return out
+
+
+def dem_scatter(run):
+    L = run["layers"]
+    out = {}
+    for layer in LAYERS:
+        t, m1 = layer_series(L, layer, "M1_mm")
+        out[layer] = float(np.std(m1[t >= run["t_end"] - LAST - 1e-9]))
+    out["overall"] = float(np.sqrt(np.mean([out[k] ** 2 for k in LAYERS])))
+    return out
+
+
+def surface_speeds(run):
+    """DEM surface speed (bed.csv, top 1 mm, mean over the last 2 s) and Bagnold's."""
+    b = run["bed"]
+    sel = b["t_s"] >= run["t_end"] - LAST - 1e-9
+    u_dem = float(np.mean(b["u_surface_m_s"][sel]))
+    d = float(np.sum(np.loadtxt(run["psd"], delimiter=",", skiprows=1, ndmin=2).prod(axis=1)))
+    H, phi = run["depth"], run["phi"]
+    z = np.linspace(H - 1e-3, H, 101)
+    u_b = bagnold(run["theta"], H, phi, d, z)
+    if u_b is None:
+        return u_dem, float("nan"), float("nan"), d
+    return u_dem, float(u_b[-1]), float(np.mean(u_b)), d
+
+
+def acceleration(run):
+    """Slope of the mean bed velocity over the last 2 s [m/s^2] (0: steady)."""
+    b = run["bed"]
+    sel = b["t_s"] >= run["t_end"] - LAST - 1e-9
+    if sel.sum() < 3:
+        return float("nan")
+    return float(np.polyfit(b["t_s"][sel], b["u_mean_m_s"][sel], 1)[0])
+
+
+# ---------------------------------------------------------------- figures
+
+def figures(out, main, models, runs, target_psd):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    styles = {"reduced1d classes": dict(ls="--"), "reduced1d dqmom 2": dict(ls="-")}
+    L = main["layers"]
+
+    fig, axes = plt.subplots(3, 2, figsize=(10, 9), sharex=True)
+    for row, layer in enumerate(("top", "middle", "bottom")):
+        ax_w, ax_n = axes[row]
+        for k, lw in ((1, 2.0), (2, 1.2)):
+            t, w = layer_series(L, layer, "w%d" % k)
+            _, xi = layer_series(L, layer, "xi%d_mm" % k)
+            ax_w.plot(t, w, "k", lw=lw, label="DEM w%d" % k)
+            ax_n.plot(t, w * xi, "k", lw=lw, label="DEM w%d xi%d" % (k, k))
+            for name, m in models.items():
+                tm, wm = layer_series(m["layers"], layer, "w%d" % k)
+                _, xm = layer_series(m["layers"], layer, "xi%d_mm" % k)
+                ax_w.plot(tm, wm, color=COLOURS[layer], lw=lw, **styles[name],
+                          label="%s w%d" % (name, k))
+                ax_n.plot(tm, wm * xm, color=COLOURS[layer], lw=lw, **styles[name],
+                          label="%s w%d xi%d" % (name, k, k))
+        ax_w.set_ylabel("%s: weight [-]" % layer)
+        ax_n.set_ylabel("%s: weighted node [mm]" % layer)
+        ax_w.grid(alpha=0.3)
+        ax_n.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7, ncol=1)
+    axes[0, 1].legend(fontsize=7, ncol=1)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    fig.suptitle("Weights and weighted nodes, DEM (black) and reduced1d, theta %g deg" % main["theta"])
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "layers_weights_nodes.png"), dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for layer in LAYERS:
+        t, m1 = layer_series(L, layer, "M1_mm")
+        ax.plot(t, m1, "k", lw=1.5)
+        ax.text(t[-1], m1[-1], " " + layer, fontsize=8, va="center")
+        for name, m in models.items():
+            tm, mm = layer_series(m["layers"], layer, "M1_mm")
+            ax.plot(tm, mm, color=COLOURS[layer], **styles[name],
+                    label="%s (%s)" % (name, layer))
+    ax.plot([], [], "k", label="DEM")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("layer mean diameter M1/M0 [mm]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "layers_M1.png"), dpi=110)
+    plt.close(fig)
+
+    d = target_psd[0]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    t_end = main["t_end"]
+    for ax, layer in zip(axes, ("bottom", "middle", "top")):
+        sel = [i for i, (n, t) in enumerate(zip(L["layer"], L["t_s"]))
+               if n == layer and abs(t - t_end) < 1e-9]
+        i = sel[0]
+        phi = np.array([L["phi_%gmm" % x][i] for x in d])
+        ax.plot(d, phi, "ko-", ms=3, label="DEM classes")
+        ax.plot(d, target_psd[1], color="0.6", lw=1, label="inserted (t = 0)")
+        for k in (1, 2):
+            ax.vlines(L["xi%d_mm" % k][i], 0, L["w%d" % k][i], color="red", lw=3,
+                      label="DEM two nodes" if k == 1 else None)
+        mc = models.get("reduced1d classes")
+        if mc is not None:
+            row = [j for j, (n, t) in enumerate(zip(mc["layers"]["layer"], mc["layers"]["t_s"]))
+                   if n == layer and abs(t - t_end) < 1e-6]
+        md = models.get("reduced1d dqmom 2")
+        if md is not None:
+            row = [j for j, (n, t) in enumerate(zip(md["layers"]["layer"], md["layers"]["t_s"]))
+                   if n == layer and abs(t - t_end) < 1e-6]
+            if row:
+                j = row[0]
+                for k in (1, 2):
+                    ax.vlines(md["layers"]["xi%d_mm" % k][j] + 0.01, 0, md["layers"]["w%d" % k][j],
+                              color=COLOURS[layer], lw=3,
+                              label="reduced1d dqmom 2 nodes" if k == 1 else None)
+        ax.set_title("%s layer, t = %g s" % (layer, t_end))
+        ax.set_xlabel("d [mm]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("volume fraction / weight [-]")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "layers_psd_6s.png"), dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    cmap = plt.get_cmap("viridis")
+    flowing = [r for r in runs if r["t_end"] > LAST]
+    for k, r in enumerate(flowing):
+        colour = cmap(k / max(1, len(flowing) - 1))
+        z, u, _ = steady_profile(r)
+        ax.plot(u, z * 1e3, "o", ms=3, color=colour, label="DEM %g deg" % r["theta"])
+        _, _, _, dm = surface_speeds(r)
+        zz = np.linspace(0, r["depth"], 100)
+        ub = bagnold(r["theta"], r["depth"], r["phi"], dm, zz)
+        if ub is not None:
+            ax.plot(ub, zz * 1e3, "-", color=colour, lw=1,
+                    label="mu(I) Bagnold %g deg, H %.1f mm" % (r["theta"], r["depth"] * 1e3))
+    ax.set_xlabel("u [m/s]")
+    ax.set_ylabel("z above the base [mm]")
+    ax.set_xscale("symlog", linthresh=0.01)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "velocity.png"), dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    real = np.loadtxt(main["psd"], delimiter=",", skiprows=1, ndmin=2)
+    ax.bar(d - 0.02, target_psd[1], width=0.04, color="0.6", label="data/seed_psd_10class.csv")
+    ax.bar(d + 0.02, real[:, 1], width=0.04, color="k", label="inserted (%s)" % main["name"])
+    ax.set_xlabel("d [mm]")
+    ax.set_ylabel("volume fraction [-]")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "psd_realised.png"), dpi=110)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for k, r in enumerate(runs):
+        colour = cmap(k / max(1, len(runs) - 1))
+        b = r["bed"]
+        axes[0].plot(b["t_s"], b["depth_m"] * 1e3, color=colour, label="%g deg" % r["theta"])
+        axes[1].plot(b["t_s"], b["solid_fraction"], color=colour)
+        axes[2].plot(b["t_s"], b["u_mean_m_s"], color=colour)
+    axes[0].set_ylabel("equivalent depth H [mm]")
+    axes[1].set_ylabel("bulk solid fraction [-]")
+    axes[2].set_ylabel("mean velocity [m/s]")
+    for ax in axes:
+        ax.set_xlabel("t [s]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "bed.png"), dpi=110)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- report
+
+def fmt(x, p=4):
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else "%.*g" % (p, x)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--top", default=TOP, help="repository root (default: %(default)s)")
+    p.add_argument("--results", help="folder of the committed runs (default TOP/cases/demChute/results)")
+    p.add_argument("--main", default="theta30", help="the run compared with the models (default theta30)")
+    p.add_argument("--run", help="a run folder to use as the main run instead of results/MAIN")
+    p.add_argument("--out", help="report folder (default TOP/report/dem)")
+    p.add_argument("--reduced1d", help="reduced1d executable (default TOP/build/cmake/reduced1d/reduced1d)")
+    a = p.parse_args(argv)
+    top = os.path.abspath(a.top)
+    results = a.results or os.path.join(top, "cases", "demChute", "results")
+    out = a.out or os.path.join(top, "report", "dem")
+    exe = a.reduced1d or os.path.join(top, "build", "cmake", "reduced1d", "reduced1d")
+    if not os.access(exe, os.X_OK):
+        sys.stderr.write("makeReport.py: reduced1d not found at %s: build it (./Allwmake)\n" % exe)
+        return 1
+    try:
+        runs = []
+        if os.path.isdir(results):
+            for name in sorted(os.listdir(results)):
+                if os.path.isfile(os.path.join(results, name, "run.json")):
+                    runs.append(load_run(os.path.join(results, name)))
+        if a.run:
+            main_run = load_run(a.run)
+            runs = [r for r in runs if r["name"] != main_run["name"]] + [main_run]
+        else:
+            found = [r for r in runs if r["name"] == a.main]
+            if not found:
+                raise ReportError("no run '%s' in %s" % (a.main, results))
+            main_run = found[0]
+        runs.sort(key=lambda r: (r["theta"], r["t_end"]))
+        target = dem_psd.read_psd(os.path.join(top, "data", "seed_psd_10class.csv"))
+        work = tempfile.mkdtemp(prefix="demReport")
+        try:
+            models = {"reduced1d classes": run_reduced1d(exe, main_run, "classes", work),
+                      "reduced1d dqmom 2": run_reduced1d(exe, main_run, "dqmom", work)}
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+    except (ReportError, dem.DemError, dem_psd.PsdError) as e:
+        sys.stderr.write("makeReport.py: %s\n" % e)
+        return 1
+
+    tmp_out = out + ".tmp"
+    shutil.rmtree(tmp_out, ignore_errors=True)
+    os.makedirs(tmp_out)
+    figures(tmp_out, main_run, models, runs, target)
+
+    rms = rms_table(main_run, models)
+    scatter = dem_scatter(main_run)
+    lines = []
+    w = lines.append
+    T = main_run["t_end"]
+    w("# DEM chute (LIGGGHTS) against the models")
+    w("")
+    w("Written by `cases/demChute/makeReport.py` from the committed DEM results in "
+      "`cases/demChute/results/` (nothing of the DEM rerun). Main run: `%s` "
+      "(theta %g deg, %d grains, %g s of flow)."
+      % (main_run["name"], main_run["theta"], main_run["info"]["particles"], T))
+    w("")
+    w("## Runs")
+    w("")
+    w("| run | theta [deg] | flow [s] | depth H [mm] | solid fraction | surface speed DEM [m/s] "
+      "| mu(I) Bagnold u(H) [m/s] | Bagnold, top 1 mm [m/s] | mean-velocity trend, last 2 s [m/s^2] "
+      "| wall time [min] | ranks |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
+    speed_rows = []
+    for r in runs:
+        u_dem, u_b, u_b_band, dm = surface_speeds(r)
+        speed_rows.append((r, u_dem, u_b, u_b_band))
+        wall = r["info"].get("wall_time_s")
+        w("| %s | %g | %g | %.2f | %.3f | %s | %s | %s | %s | %s | %s |"
+          % (r["name"], r["theta"], r["t_end"], 1e3 * r["depth"], r["phi"], fmt(u_dem, 3),
+             fmt(u_b, 3), fmt(u_b_band, 3), fmt(acceleration(r), 2),
+             fmt(wall / 60.0, 3) if wall else "-", r["info"].get("ranks", "-")))
+    w("")
+    w("Depth H and solid fraction: the equivalent depth and bulk solid fraction of "
+      "`bed.csv` (definitions in `python/granseg/dem.py`), mean over the dumps after the tilt. "
+      "DEM surface speed: volume-weighted streamwise velocity of the top 1 mm below the free "
+      "surface, mean over the last 2 s. Bagnold: the paper's mu(I) (mu_s 0.176, mu_2 0.643, "
+      "I0 0.279) with d = M1 of the realised PSD at the run's H and solid fraction, at the "
+      "surface and averaged over the same top 1 mm; '-' where tan(theta) < mu_s... outside "
+      "(mu_s, mu_2) no steady Bagnold flow exists. Mean-velocity trend: the slope of the bed's "
+      "mean velocity over the last 2 s (about 0: steady).")
+    w("")
+    w("## Layer M1: RMS error against the DEM over t in (0, %g] s [mm]" % T)
+    w("")
+    w("reduced1d at the DEM's depth (%.2f mm), solid fraction (%.3f) and realised PSD, the "
+      "paper's c = 6e4 s^-2, D = 1.2e-5 m^2/s and mu(I):" % (1e3 * main_run["depth"], main_run["phi"]))
+    w("")
+    w("| model | bottom | middle | top | overall |")
+    w("|---|---|---|---|---|")
+    for name, row in rms.items():
+        w("| %s | %.4f | %.4f | %.4f | %.4f |" % (name, row["bottom"], row["middle"], row["top"],
+                                                  row["overall"]))
+    w("| DEM scatter (std over the last 2 s) | %.4f | %.4f | %.4f | %.4f |"
+      % (scatter["bottom"], scatter["middle"], scatter["top"], scatter["overall"]))
+    w("")
+    for name, m in models.items():
+        w("- %s: `%s`" % (name, m["command"]))
+    w("")
+    w("Layer M1 at t = %g s [mm]:" % T)
+    w("")
+    w("| layer | DEM | " + " | ".join(models) + " |")
+    w("|---|---|" + "---|" * len(models))
+    for layer in LAYERS:
+        t, m1 = layer_series(main_run["layers"], layer, "M1_mm")
+        vals = []
+        for m in models.values():
+            tm, mm = layer_series(m["layers"], layer, "M1_mm")
+            vals.append("%.4f" % np.interp(T, tm, mm))
+        w("| %s | %.4f | %s |" % (layer, m1[-1], " | ".join(vals)))
+    w("")
+    w("![weights and weighted nodes](layers_weights_nodes.png)")
+    w("")
+    w("![layer M1](layers_M1.png)")
+    w("")
+    w("![layer PSDs](layers_psd_6s.png)")
+    w("")
+    w("## Velocity profiles against the paper's mu(I)")
+    w("")
+    w("![velocity](velocity.png)")
+    w("")
+    w("## Realised PSD against the paper's Table 1")
+    w("")
+    real = dem_psd.read_psd(main_run["psd"])
+    Mr = dem_psd.moments(*real)
+    Mt = dem_psd.moments(*target)
+    qr = dem.two_node_quadrature(Mr)
+    qt = dem.two_node_quadrature(Mt)
+    n_grains = main_run["info"]["particles"]
+    nf = dem_psd.number_fractions(*real)
+    counts = np.round(nf * n_grains).astype(int)
+    ok, z, chi2, dof = dem_psd.sampling_test(counts, target[0], target[1])
+    w("| quantity | Table 1 | data/ PSD | realised (%s, %d grains) |" % (main_run["name"], n_grains))
+    w("|---|---|---|---|")
+    for k, key in enumerate(("M0", "M1_mm", "M2_mm2", "M3_mm3")):
+        w("| %s | %g | %.4f | %.4f |" % (key, TABLE1[key], Mt[k], Mr[k]))
+    for k, key in enumerate(("xi1_mm", "w1", "xi2_mm", "w2")):
+        w("| %s | %g | %.4f | %.4f |" % (key, TABLE1[key], qt[k], qr[k]))
+    w("")
+    w("Class counts %s; against the multinomial sample of %d grains: z-scores %s, "
+      "chi^2 %.3g with %d degrees of freedom (LIGGGHTS allots each class its share of the "
+      "count up to rounding, so the realised PSD is closer to the target than a random "
+      "sample would be)." % (counts.tolist(), n_grains, np.round(z, 2).tolist(), chi2, dof))
+    w("")
+    w("![realised PSD](psd_realised.png)")
+    w("")
+    w("## Bed against time")
+    w("")
+    w("![bed](bed.png)")
+    w("")
+    with open(os.path.join(tmp_out, "README.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    os.replace(tmp_out, out)
+
+    print("Layer M1 RMS error against the DEM (%s), t in (0, %g] s [mm]:" % (main_run["name"], T))
+    print("%-38s %8s %8s %8s %8s" % ("model", "bottom", "middle", "top", "overall"))
+    for name, row in rms.items():
+        print("%-38s %8.4f %8.4f %8.4f %8.4f" % (name, row["bottom"], row["middle"], row["top"],
+                                                row["overall"]))
+    print("%-38s %8.4f %8.4f %8.4f %8.4f" % ("DEM scatter (std, last 2 s)", scatter["bottom"],
+                                            scatter["middle"], scatter["top"], scatter["overall"]))
+    print("Surface speed, DEM vs the paper's mu(I) Bagnold profile at the DEM depth [m/s]:")
+    for r, u_dem, u_b, u_bb in speed_rows:
+        print("  %-14s theta %4g  H %.2f mm  DEM %s  Bagnold u(H) %s (top 1 mm %s)"
+              % (r["name"], r["theta"], 1e3 * r["depth"], fmt(u_dem, 3), fmt(u_b, 3), fmt(u_bb, 3)))
+    print("makeReport.py: wrote %s" % os.path.join(out, "README.md"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,12 @@
+# Tests of cases/demChute (LIGGGHTS, Debian package liggghts, installed on
+# demand by cases/demChute/installLiggghts) and of its post-processing
+# (python/granseg/dem.py): see dem_test.py for what each one checks.
+set(dem_work "${CMAKE_CURRENT_BINARY_DIR}/work")
+foreach(name geometry layers surface quadrature psdSample tiny bad)
+    add_test(NAME dem.${name}
+        COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/dem_test.py"
+            --top "${SEG_TOP}" --work "${dem_work}" ${name})
+    set_tests_properties(dem.${name} PROPERTIES TIMEOUT 120 LABELS dem)
+endforeach()
+# the tiny DEM: 200 grains settled (about 0.2 s) and 0.05 s of flow
+set_tests_properties(dem.tiny PROPERTIES TIMEOUT 600)
