@@ -167,7 +167,7 @@ def surface_speeds(run):
     b = run["bed"]
     sel = b["t_s"] >= run["t_end"] - LAST - 1e-9
     u_dem = float(np.mean(b["u_surface_m_s"][sel]))
-    d = float(np.sum(np.loadtxt(run["psd"], delimiter=",", skiprows=1, ndmin=2).prod(axis=1)))
+    d = 1e-3 * float(np.sum(np.loadtxt(run["psd"], delimiter=",", skiprows=1, ndmin=2).prod(axis=1)))
     H, phi = run["depth"], run["phi"]
     z = np.linspace(H - 1e-3, H, 101)
     u_b = bagnold(run["theta"], H, phi, d, z)
