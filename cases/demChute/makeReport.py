@@ -18,6 +18,8 @@ mu_2 0.643, I0 0.279), with --method classes and with --method dqmom
                             at each run's depth and solid fraction
   psd_realised.png          realised PSD of the inserted grains vs the target
   bed.png                   bed depth, solid fraction, mean velocity vs time
+  sensitivity_bottom.png    bottom layer for several D and c (the paper's
+                            Figs. 13-14) with the DEM line
 
 and prints the table of the RMS error of layer M1 over t in (0, T] (each
 model against the DEM, per layer and overall) with the DEM's own scatter
@@ -52,6 +54,8 @@ TABLE1 = {"M0": 1.0, "M1_mm": 1.2535, "M2_mm2": 1.6440, "M3_mm3": 2.2346,
           "xi1_mm": 0.92, "w1": 0.394, "xi2_mm": 1.47, "w2": 0.606}
 G = 9.81
 LAST = 2.0          # the DEM's steady window: the last 2 s
+SENSITIVITY_D = (0.3e-5, 0.6e-5, 1.2e-5, 2.4e-5, 4.8e-5)   # Fig. 13 (c = 6e4)
+SENSITIVITY_C = (1.5e4, 3e4, 6e4, 1.2e5, 2.4e5)            # Fig. 14 (D = 1.2e-5)
 
 
 class ReportError(Exception):
@@ -114,11 +118,11 @@ def bagnold(theta_deg, depth, phi, d, z):
         (depth ** 1.5 - (depth - zz) ** 1.5)
 
 
-def run_reduced1d(exe, run, method, work):
-    out = os.path.join(work, "%s-%s" % (run["name"], method))
+def run_reduced1d(exe, run, method, work, c=PAPER["c"], D=PAPER["D"]):
+    out = os.path.join(work, "%s-%s-c%g-D%g" % (run["name"], method, c, D))
     args = [exe, "--method", method, "--theta", "%g" % run["theta"],
             "--depth", "%.6g" % run["depth"], "--phi", "%.6g" % run["phi"],
-            "--psd", run["psd"], "--c", "%g" % PAPER["c"], "--D", "%g" % PAPER["D"],
+            "--psd", run["psd"], "--c", "%g" % c, "--D", "%g" % D,
             "--mu-s", "%g" % PAPER["mu_s"], "--mu-2", "%g" % PAPER["mu_2"],
             "--I0", "%g" % PAPER["I0"], "--rho-p", "%g" % PAPER["rho_p"],
             "--t-end", "%g" % run["t_end"], "--out", out, "--no-plots"]
@@ -186,6 +190,42 @@ def acceleration(run):
 
 
 # ---------------------------------------------------------------- figures
+
+def sensitivity_figure(out, main, sensitivity):
+    """The paper's Figs. 13-14: bottom layer, dqmom 2 nodes, D and c varied."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
+    L = main["layers"]
+    for row, (key, unit) in enumerate((("D", "m^2/s"), ("c", "s^-2"))):
+        cmap = plt.get_cmap("plasma")
+        runs = sensitivity[key]
+        for k in (1, 2):
+            t, w = layer_series(L, "bottom", "w%d" % k)
+            _, xi = layer_series(L, "bottom", "xi%d_mm" % k)
+            axes[row, 0].plot(t, w, "k", lw=2 if k == 1 else 1.2, label="DEM" if k == 1 else None)
+            axes[row, 1].plot(t, w * xi, "k", lw=2 if k == 1 else 1.2)
+            for j, (value, m) in enumerate(runs):
+                tm, wm = layer_series(m["layers"], "bottom", "w%d" % k)
+                _, xm = layer_series(m["layers"], "bottom", "xi%d_mm" % k)
+                colour = cmap(j / max(1, len(runs) - 1) * 0.85)
+                axes[row, 0].plot(tm, wm, color=colour, lw=2 if k == 1 else 1.2,
+                                  label="%s = %g %s" % (key, value, unit) if k == 1 else None)
+                axes[row, 1].plot(tm, wm * xm, color=colour, lw=2 if k == 1 else 1.2)
+        axes[row, 0].set_ylabel("bottom: w1 (thick), w2 [-]")
+        axes[row, 1].set_ylabel("bottom: w1 xi1 (thick), w2 xi2 [mm]")
+        axes[row, 0].legend(fontsize=7)
+        for ax in axes[row]:
+            ax.grid(alpha=0.3)
+    axes[0, 0].set_title("D varied, c = 6e4 s^-2 (Fig. 13)")
+    axes[1, 0].set_title("c varied, D = 1.2e-5 m^2/s (Fig. 14)")
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sensitivity_bottom.png"), dpi=110)
+    plt.close(fig)
+
 
 def figures(out, main, models, runs, target_psd):
     import matplotlib
@@ -371,6 +411,10 @@ def main(argv=None):
         try:
             models = {"reduced1d classes": run_reduced1d(exe, main_run, "classes", work),
                       "reduced1d dqmom 2": run_reduced1d(exe, main_run, "dqmom", work)}
+            sensitivity = {"D": [(D, run_reduced1d(exe, main_run, "dqmom", work, D=D))
+                                 for D in SENSITIVITY_D],
+                           "c": [(c, run_reduced1d(exe, main_run, "dqmom", work, c=c))
+                                 for c in SENSITIVITY_C]}
         finally:
             shutil.rmtree(work, ignore_errors=True)
     except (ReportError, dem.DemError, dem_psd.PsdError) as e:
@@ -381,6 +425,7 @@ def main(argv=None):
     shutil.rmtree(tmp_out, ignore_errors=True)
     os.makedirs(tmp_out)
     figures(tmp_out, main_run, models, runs, target)
+    sensitivity_figure(tmp_out, main_run, sensitivity)
 
     rms = rms_table(main_run, models)
     scatter = dem_scatter(main_run)
@@ -452,6 +497,18 @@ def main(argv=None):
     w("![layer M1](layers_M1.png)")
     w("")
     w("![layer PSDs](layers_psd_6s.png)")
+    w("")
+    w("Sensitivity of the bottom layer to D and c (reduced1d dqmom 2 nodes; the paper's "
+      "Figs. 13-14 give no values: D from 0.25 to 4 times and c from 0.25 to 4 times the "
+      "paper's), the DEM in black. Bottom-layer M1 RMS error against the DEM [mm]:")
+    w("")
+    w("| parameter | value | bottom-layer M1 RMS error [mm] |")
+    w("|---|---|---|")
+    for key, unit in (("D", "m^2/s"), ("c", "s^-2")):
+        for v, m in sensitivity[key]:
+            w("| %s | %g %s | %.4f |" % (key, v, unit, rms_table(main_run, {"x": m})["x"]["bottom"]))
+    w("")
+    w("![sensitivity](sensitivity_bottom.png)")
     w("")
     w("## Velocity profiles against the paper's mu(I)")
     w("")
