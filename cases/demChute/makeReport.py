@@ -191,6 +191,31 @@ def acceleration(run):
 
 # ---------------------------------------------------------------- figures
 
+def _finish(ax, xlabel, ylabel, legend=True, fontsize=7):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    if legend:
+        ax.legend(fontsize=fontsize)
+
+
+def _save(fig, out, name):
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+
+
+def model_layer_psd(model, depth, layer, d):
+    """Class volume fractions of a layer at the end from reduced1d's profile.csv."""
+    P = model["profile"]
+    lo, hi = {"bottom": (0.0, 4e-3), "middle": (0.5 * depth - 2e-3, 0.5 * depth + 2e-3),
+              "top": (depth - 4e-3, depth)}[layer]
+    sel = (P["z_m"] >= lo) & (P["z_m"] <= hi)
+    phi = np.array([np.mean(P["phi_%gmm" % x][sel]) for x in d])
+    return phi / phi.sum()
+
+
 def sensitivity_figure(out, main, sensitivity):
     """The paper's Figs. 13-14: bottom layer, dqmom 2 nodes, D and c varied."""
     import matplotlib
@@ -222,9 +247,7 @@ def sensitivity_figure(out, main, sensitivity):
     axes[1, 0].set_title("c varied, D = 1.2e-5 m^2/s (Fig. 14)")
     for ax in axes[-1]:
         ax.set_xlabel("t [s]")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "sensitivity_bottom.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, out, "sensitivity_bottom.png")
 
 
 def figures(out, main, models, runs, target_psd):
@@ -258,9 +281,7 @@ def figures(out, main, models, runs, target_psd):
     for ax in axes[-1]:
         ax.set_xlabel("t [s]")
     fig.suptitle("Weights and weighted nodes, DEM (black) and reduced1d, theta %g deg" % main["theta"])
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "layers_weights_nodes.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, out, "layers_weights_nodes.png")
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for layer in LAYERS:
@@ -272,13 +293,8 @@ def figures(out, main, models, runs, target_psd):
             ax.plot(tm, mm, color=COLOURS[layer], **styles[name],
                     label="%s (%s)" % (name, layer))
     ax.plot([], [], "k", label="DEM")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("layer mean diameter M1/M0 [mm]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "layers_M1.png"), dpi=110)
-    plt.close(fig)
+    _finish(ax, "t [s]", "layer mean diameter M1/M0 [mm]")
+    _save(fig, out, "layers_M1.png")
 
     d = target_psd[0]
     fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
@@ -295,8 +311,8 @@ def figures(out, main, models, runs, target_psd):
                       label="DEM two nodes" if k == 1 else None)
         mc = models.get("reduced1d classes")
         if mc is not None:
-            row = [j for j, (n, t) in enumerate(zip(mc["layers"]["layer"], mc["layers"]["t_s"]))
-                   if n == layer and abs(t - t_end) < 1e-6]
+            ax.plot(d, model_layer_psd(mc, main["depth"], layer, d), "s--", ms=3,
+                    color=COLOURS[layer], label="reduced1d classes")
         md = models.get("reduced1d dqmom 2")
         if md is not None:
             row = [j for j, (n, t) in enumerate(zip(md["layers"]["layer"], md["layers"]["t_s"]))
@@ -308,13 +324,8 @@ def figures(out, main, models, runs, target_psd):
                               color=COLOURS[layer], lw=3,
                               label="reduced1d dqmom 2 nodes" if k == 1 else None)
         ax.set_title("%s layer, t = %g s" % (layer, t_end))
-        ax.set_xlabel("d [mm]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    axes[0].set_ylabel("volume fraction / weight [-]")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "layers_psd_6s.png"), dpi=110)
-    plt.close(fig)
+        _finish(ax, "d [mm]", "volume fraction / weight [-]" if layer == "bottom" else "")
+    _save(fig, out, "layers_psd_6s.png")
 
     fig, ax = plt.subplots(figsize=(7.5, 5))
     cmap = plt.get_cmap("viridis")
@@ -329,26 +340,16 @@ def figures(out, main, models, runs, target_psd):
         if ub is not None:
             ax.plot(ub, zz * 1e3, "-", color=colour, lw=1,
                     label="mu(I) Bagnold %g deg, H %.1f mm" % (r["theta"], r["depth"] * 1e3))
-    ax.set_xlabel("u [m/s]")
-    ax.set_ylabel("z above the base [mm]")
     ax.set_xscale("symlog", linthresh=0.01)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "velocity.png"), dpi=110)
-    plt.close(fig)
+    _finish(ax, "u [m/s]", "z above the base [mm]")
+    _save(fig, out, "velocity.png")
 
     fig, ax = plt.subplots(figsize=(6.5, 4))
     real = np.loadtxt(main["psd"], delimiter=",", skiprows=1, ndmin=2)
     ax.bar(d - 0.02, target_psd[1], width=0.04, color="0.6", label="data/seed_psd_10class.csv")
     ax.bar(d + 0.02, real[:, 1], width=0.04, color="k", label="inserted (%s)" % main["name"])
-    ax.set_xlabel("d [mm]")
-    ax.set_ylabel("volume fraction [-]")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "psd_realised.png"), dpi=110)
-    plt.close(fig)
+    _finish(ax, "d [mm]", "volume fraction [-]", fontsize=8)
+    _save(fig, out, "psd_realised.png")
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for k, r in enumerate(runs):
@@ -357,16 +358,10 @@ def figures(out, main, models, runs, target_psd):
         axes[0].plot(b["t_s"], b["depth_m"] * 1e3, color=colour, label="%g deg" % r["theta"])
         axes[1].plot(b["t_s"], b["solid_fraction"], color=colour)
         axes[2].plot(b["t_s"], b["u_mean_m_s"], color=colour)
-    axes[0].set_ylabel("equivalent depth H [mm]")
-    axes[1].set_ylabel("bulk solid fraction [-]")
-    axes[2].set_ylabel("mean velocity [m/s]")
-    for ax in axes:
-        ax.set_xlabel("t [s]")
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "bed.png"), dpi=110)
-    plt.close(fig)
+    for ax, label in zip(axes, ("equivalent depth H [mm]", "bulk solid fraction [-]",
+                                "mean velocity [m/s]")):
+        _finish(ax, "t [s]", label, legend=ax is axes[0])
+    _save(fig, out, "bed.png")
 
 
 # ---------------------------------------------------------------- report
