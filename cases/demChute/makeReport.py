@@ -437,27 +437,35 @@ def main(argv=None):
     w("## Runs")
     w("")
     w("| run | theta [deg] | flow [s] | depth H [mm] | solid fraction | surface speed DEM [m/s] "
-      "| mu(I) Bagnold u(H) [m/s] | Bagnold, top 1 mm [m/s] | mean-velocity trend, last 2 s [m/s^2] "
-      "| wall time [min] | ranks |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|")
+      "| mu(I) Bagnold u(H) [m/s] | Bagnold, top 1 mm [m/s] | DEM slip: u(0-0.5 mm) / u_surface "
+      "| mean-velocity trend, last 2 s [m/s^2] | wall time [min] | ranks |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     speed_rows = []
     for r in runs:
         u_dem, u_b, u_b_band, dm = surface_speeds(r)
         speed_rows.append((r, u_dem, u_b, u_b_band))
         wall = r["info"].get("wall_time_s")
-        w("| %s | %g | %g | %.2f | %.3f | %s | %s | %s | %s | %s | %s |"
+        if wall is None and r["info"].get("elapsed_wall_s_when_saved"):
+            wall_text = "%.0f so far (running)" % (r["info"]["elapsed_wall_s_when_saved"] / 60.0)
+        else:
+            wall_text = fmt(wall / 60.0, 3) if wall else "-"
+        zp, up, _ = steady_profile(r)
+        slip = up[0] / u_dem if len(up) and u_dem > 0 else float("nan")
+        w("| %s | %g | %g | %.2f | %.3f | %s | %s | %s | %s | %s | %s | %s |"
           % (r["name"], r["theta"], r["t_end"], 1e3 * r["depth"], r["phi"], fmt(u_dem, 3),
-             fmt(u_b, 3), fmt(u_b_band, 3), fmt(acceleration(r), 2),
-             fmt(wall / 60.0, 3) if wall else "-", r["info"].get("ranks", "-")))
+             fmt(u_b, 3), fmt(u_b_band, 3), fmt(slip, 2), fmt(acceleration(r), 2),
+             wall_text, r["info"].get("ranks", "-")))
     w("")
     w("Depth H and solid fraction: the equivalent depth and bulk solid fraction of "
       "`bed.csv` (definitions in `python/granseg/dem.py`), mean over the dumps after the tilt. "
       "DEM surface speed: volume-weighted streamwise velocity of the top 1 mm below the free "
       "surface, mean over the last 2 s. Bagnold: the paper's mu(I) (mu_s 0.176, mu_2 0.643, "
       "I0 0.279) with d = M1 of the realised PSD at the run's H and solid fraction, at the "
-      "surface and averaged over the same top 1 mm; '-' where tan(theta) < mu_s... outside "
-      "(mu_s, mu_2) no steady Bagnold flow exists. Mean-velocity trend: the slope of the bed's "
-      "mean velocity over the last 2 s (about 0: steady).")
+      "surface and averaged over the same top 1 mm ('-': tan(theta) outside (mu_s, mu_2), no "
+      "steady Bagnold flow). DEM slip: the velocity of the first 0.5 mm above the base over "
+      "the surface speed (the Bagnold profile has none). Mean-velocity trend: the slope of "
+      "the bed's mean velocity over the last 2 s (about 0: steady). Runs still going when "
+      "committed: flow time = the last dump used (run.json `csv_note`).")
     w("")
     w("## Layer M1: RMS error against the DEM over t in (0, %g] s [mm]" % T)
     w("")
