@@ -13,7 +13,7 @@ mu_2 0.643, I0 0.279), with --method classes and with --method dqmom
   layers_M1.png             layer mean diameter M1 against time
   layers_psd_6s.png         layer PSDs at the last time with their two-node
                             representations (the paper's Figs. 10-12)
-  velocity.png              DEM velocity profiles (mean over the last 2 s)
+  velocity.png              DEM velocity profiles (mean over the last 0.5 s)
                             against the Bagnold profile of the paper's mu(I)
                             at each run's depth and solid fraction
   psd_realised.png          realised PSD of the inserted grains vs the target
@@ -53,7 +53,8 @@ PAPER = {"c": 6e4, "D": 1.2e-5, "mu_s": 0.176, "mu_2": 0.643, "I0": 0.279, "rho_
 TABLE1 = {"M0": 1.0, "M1_mm": 1.2535, "M2_mm2": 1.6440, "M3_mm3": 2.2346,
           "xi1_mm": 0.92, "w1": 0.394, "xi2_mm": 1.47, "w2": 0.606}
 G = 9.81
-LAST = 2.0          # the DEM's steady window: the last 2 s
+LAST = 2.0          # the DEM's scatter of layer M1: the last 2 s
+VEL_WINDOW = 0.5    # velocity profiles and surface speeds: mean over the last 0.5 s
 SENSITIVITY_D = (0.3e-5, 0.6e-5, 1.2e-5, 2.4e-5, 4.8e-5)   # Fig. 13 (c = 6e4)
 SENSITIVITY_C = (1.5e4, 3e4, 6e4, 1.2e5, 2.4e5)            # Fig. 14 (D = 1.2e-5)
 
@@ -92,9 +93,9 @@ def layer_series(L, layer, column):
 
 
 def steady_profile(run):
-    """DEM velocity and solid fraction against z, mean over the last 2 s."""
+    """DEM velocity and solid fraction against z, mean over the last 0.5 s."""
     V = run["velocity"]
-    sel = V["t_s"] >= run["t_end"] - LAST - 1e-9
+    sel = V["t_s"] >= run["t_end"] - VEL_WINDOW - 1e-9
     z = np.unique(np.round(V["z_m"][sel], 9))
     u = np.array([np.mean(V["u_m_s"][sel][np.isclose(V["z_m"][sel], zz)]) for zz in z])
     phi = np.array([np.mean(V["solid_fraction"][sel][np.isclose(V["z_m"][sel], zz)]) for zz in z])
@@ -167,9 +168,9 @@ def dem_scatter(run):
 
 
 def surface_speeds(run):
-    """DEM surface speed (bed.csv, top 1 mm, mean over the last 2 s) and Bagnold's."""
+    """DEM surface speed (bed.csv, top 1 mm, mean over the last 0.5 s) and Bagnold's."""
     b = run["bed"]
-    sel = b["t_s"] >= run["t_end"] - LAST - 1e-9
+    sel = b["t_s"] >= run["t_end"] - VEL_WINDOW - 1e-9
     u_dem = float(np.mean(b["u_surface_m_s"][sel]))
     d = 1e-3 * float(np.sum(np.loadtxt(run["psd"], delimiter=",", skiprows=1, ndmin=2).prod(axis=1)))
     H, phi = run["depth"], run["phi"]
@@ -327,20 +328,28 @@ def figures(out, main, models, runs, target_psd):
         _finish(ax, "d [mm]", "volume fraction / weight [-]" if layer == "bottom" else "")
     _save(fig, out, "layers_psd_6s.png")
 
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(13, 5))
     cmap = plt.get_cmap("viridis")
-    flowing = [r for r in runs if r["t_end"] > LAST]
+    flowing = [r for r in runs if r["t_end"] > VEL_WINDOW]
     for k, r in enumerate(flowing):
         colour = cmap(k / max(1, len(flowing) - 1))
         z, u, _ = steady_profile(r)
-        ax.plot(u, z * 1e3, "o", ms=3, color=colour, label="DEM %g deg" % r["theta"])
+        ax.plot(u, z * 1e3, "o", ms=3, color=colour,
+                label="DEM %g deg, t = %g s" % (r["theta"], r["t_end"]))
         _, _, _, dm = surface_speeds(r)
         zz = np.linspace(0, r["depth"], 100)
         ub = bagnold(r["theta"], r["depth"], r["phi"], dm, zz)
         if ub is not None:
             ax.plot(ub, zz * 1e3, "-", color=colour, lw=1,
                     label="mu(I) Bagnold %g deg, H %.1f mm" % (r["theta"], r["depth"] * 1e3))
-    ax.set_xscale("symlog", linthresh=0.01)
+    V = main["velocity"]
+    times = [t for t in np.arange(0.5, main["t_end"] + 1e-9, 0.5 if main["t_end"] <= 3 else 1.0)]
+    for k, t in enumerate(times):
+        sel = np.isclose(V["t_s"], t)
+        ax2.plot(V["u_m_s"][sel], V["z_m"][sel] * 1e3, "-", color=cmap(k / max(1, len(times) - 1)),
+                 label="t = %g s" % t)
+    ax2.set_title("DEM %g deg: profiles (+-0.25 s) as the flow develops" % main["theta"])
+    _finish(ax2, "u [m/s]", "z above the base [mm]")
     _finish(ax, "u [m/s]", "z above the base [mm]")
     _save(fig, out, "velocity.png")
 
@@ -459,7 +468,7 @@ def main(argv=None):
     w("Depth H and solid fraction: the equivalent depth and bulk solid fraction of "
       "`bed.csv` (definitions in `python/granseg/dem.py`), mean over the dumps after the tilt. "
       "DEM surface speed: volume-weighted streamwise velocity of the top 1 mm below the free "
-      "surface, mean over the last 2 s. Bagnold: the paper's mu(I) (mu_s 0.176, mu_2 0.643, "
+      "surface, mean over the last 0.5 s (the profiles of the figure: the same window). Bagnold: the paper's mu(I) (mu_s 0.176, mu_2 0.643, "
       "I0 0.279) with d = M1 of the realised PSD at the run's H and solid fraction, at the "
       "surface and averaged over the same top 1 mm ('-': tan(theta) outside (mu_s, mu_2), no "
       "steady Bagnold flow). DEM slip: the velocity of the first 0.5 mm above the base over "
