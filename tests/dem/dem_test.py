@@ -38,8 +38,9 @@
               first, three layers per dump, M0 = 1), velocity.csv and
               bed.csv with finite values, all 200 grains kept, none below
               the base's centre plane or the floor.
-  bad         Allrun with an unknown option, a negative angle or particle
-              count; postProcess.py with a missing dump file, an unknown
+  bad         Allrun with an unknown option, a negative angle, end time or
+              particle count, a base jitter above 0.3 base diameters, a time
+              step above 20 % of the Rayleigh time; postProcess.py with a missing dump file, an unknown
               option, a negative bin: one line on stderr, non-zero exit,
               no output written.
 
@@ -349,7 +350,8 @@ def test_bad(dem, args):
     shutil.rmtree(out, ignore_errors=True)
     for opts, word in ((["-frobnicate"], "unknown option"), (["-theta", "-30"], "-theta"),
                        (["-particles", "-200"], "-particles"), (["-particles", "0"], "-particles"),
-                       (["-end", "-1"], "-end")):
+                       (["-end", "-1"], "-end"), (["-base-jitter", "1"], "-base-jitter"),
+                       (["-dt", "5e-6"], "Rayleigh time")):
         p = subprocess.run([os.path.join(case, "Allrun")] + opts + ["-out", out],
                            capture_output=True, text=True)
         line = one_line_error(p, "Allrun %s" % " ".join(opts))
