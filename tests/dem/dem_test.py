@@ -40,9 +40,9 @@
               the base's centre plane or the floor.
   bad         Allrun with an unknown option, a negative angle, end time or
               particle count, a base jitter above 0.3 base diameters, a time
-              step above 20 % of the Rayleigh time; postProcess.py with a missing dump file, an unknown
-              option, a negative bin: one line on stderr, non-zero exit,
-              no output written.
+              step above 20 % of the Rayleigh time; postProcess.py with a
+              missing dump file, an unknown option, a negative bin: one
+              line on stderr, non-zero exit, no output written.
 
 LIGGGHTS is installed on demand by cases/demChute/installLiggghts (as
 Allrun does).  Usage: dem_test.py --top REPO --work DIR TEST
