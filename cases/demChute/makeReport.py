@@ -181,6 +181,27 @@ def surface_speeds(run):
     return u_dem, float(u_b[-1]), float(np.mean(u_b)), d
 
 
+def inertial_numbers(run):
+    """(I of the DEM at mid-depth, I of the paper's mu(I) at tan theta).
+
+    DEM: I = gammaDot d / sqrt(p / rho_p), gammaDot = du/dz of the last 0.5 s
+    profile (a line fitted over H/2 +- 2 mm), p = phi rho_p g cos(theta) (H - z),
+    d = M1 of the realised PSD.
+    """
+    z, u, _ = steady_profile(run)
+    H, phi = run["depth"], run["phi"]
+    sel = np.abs(z - 0.5 * H) <= 2e-3
+    if sel.sum() < 3:
+        return float("nan"), float("nan")
+    gd = float(np.polyfit(z[sel], u[sel], 1)[0])
+    _, _, _, d = surface_speeds(run)
+    p = phi * PAPER["rho_p"] * G * math.cos(math.radians(run["theta"])) * 0.5 * H
+    t = math.tan(math.radians(run["theta"]))
+    I_paper = PAPER["I0"] * (t - PAPER["mu_s"]) / (PAPER["mu_2"] - t) \
+        if PAPER["mu_s"] < t < PAPER["mu_2"] else float("nan")
+    return gd * d / math.sqrt(p / PAPER["rho_p"]), I_paper
+
+
 def acceleration(run):
     """Slope of the mean bed velocity over the last 2 s [m/s^2] (0: steady)."""
     b = run["bed"]
@@ -447,8 +468,9 @@ def main(argv=None):
     w("")
     w("| run | theta [deg] | flow [s] | depth H [mm] | solid fraction | surface speed DEM [m/s] "
       "| mu(I) Bagnold u(H) [m/s] | Bagnold, top 1 mm [m/s] | DEM slip: u(0-0.5 mm) / u_surface "
-      "| mean-velocity trend, last 2 s [m/s^2] | wall time [min] | ranks |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| mean-velocity trend, last 2 s [m/s^2] | I at mid-depth, DEM | I of the paper's mu(I) "
+      "| wall time [min] | ranks |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     speed_rows = []
     for r in runs:
         u_dem, u_b, u_b_band, dm = surface_speeds(r)
@@ -460,9 +482,11 @@ def main(argv=None):
             wall_text = fmt(wall / 60.0, 3) if wall else "-"
         zp, up, _ = steady_profile(r)
         slip = up[0] / u_dem if len(up) and u_dem > 0 else float("nan")
-        w("| %s | %g | %g | %.2f | %.3f | %s | %s | %s | %s | %s | %s | %s |"
+        I_dem, I_paper = inertial_numbers(r)
+        w("| %s | %g | %g | %.2f | %.3f | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
           % (r["name"], r["theta"], r["t_end"], 1e3 * r["depth"], r["phi"], fmt(u_dem, 3),
              fmt(u_b, 3), fmt(u_b_band, 3), fmt(slip, 2), fmt(acceleration(r), 2),
+             fmt(I_dem, 3), fmt(I_paper, 3),
              wall_text, r["info"].get("ranks", "-")))
     w("")
     w("Depth H and solid fraction: the equivalent depth and bulk solid fraction of "
@@ -473,7 +497,10 @@ def main(argv=None):
       "surface and averaged over the same top 1 mm ('-': tan(theta) outside (mu_s, mu_2), no "
       "steady Bagnold flow). DEM slip: the velocity of the first 0.5 mm above the base over "
       "the surface speed (the Bagnold profile has none). Mean-velocity trend: the slope of "
-      "the bed's mean velocity over the last 2 s (about 0: steady). Runs still going when "
+      "the bed's mean velocity over the last 2 s (about 0: steady). I at mid-depth: "
+      "gammaDot d / sqrt(p / rho_p) with the DEM's shear rate (line fitted to the profile "
+      "over H/2 +- 2 mm), d = M1, p lithostatic; in a steady flow mu = tan(theta) at every "
+      "depth, so (I, tan theta) are points of the DEM's mu(I). Runs still going when "
       "committed: flow time = the last dump used (run.json `csv_note`).")
     w("")
     w("## Layer M1: RMS error against the DEM over t in (0, %g] s [mm]" % T)
