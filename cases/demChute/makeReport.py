@@ -129,12 +129,13 @@ def run_reduced1d(exe, run, method, work, c=PAPER["c"], D=PAPER["D"]):
             "--t-end", "%g" % run["t_end"], "--out", out, "--no-plots"]
     if method == "dqmom":
         args += ["--nodes", "2"]
+    shown = [a for a in args if a not in ("--out", out, "--no-plots")]
     p = subprocess.run(args, capture_output=True, text=True)
     if p.returncode != 0:
         raise ReportError("reduced1d failed: %s (%s)" % (p.stderr.strip(), " ".join(args)))
     return {"layers": dem.read_csv(os.path.join(out, "layers.csv")),
             "profile": dem.read_csv(os.path.join(out, "profile.csv")),
-            "command": " ".join(os.path.relpath(a, TOP) if os.path.isabs(a) else a for a in args[:-3])}
+            "command": " ".join(os.path.relpath(a, TOP) if os.path.isabs(a) else a for a in shown)}
 
 
 # ---------------------------------------------------------------- numbers
