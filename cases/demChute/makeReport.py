@@ -203,6 +203,20 @@ def inertial_numbers(run):
     return gd * d / math.sqrt(p / PAPER["rho_p"]), I_paper
 
 
+def window_speeds(run, t_end):
+    """(surface speed, base-bin speed / surface speed, {layer: M1}) at t_end (last 0.5 s)."""
+    b, V, L = run["bed"], run["velocity"], run["layers"]
+    sel = (b["t_s"] >= t_end - VEL_WINDOW - 1e-9) & (b["t_s"] <= t_end + 1e-9)
+    us = float(np.mean(b["u_surface_m_s"][sel]))
+    z0 = float(np.min(V["z_m"]))
+    sv = (V["t_s"] >= t_end - VEL_WINDOW - 1e-9) & (V["t_s"] <= t_end + 1e-9) & np.isclose(V["z_m"], z0)
+    m1 = {}
+    for layer in LAYERS:
+        t, m = layer_series(L, layer, "M1_mm")
+        m1[layer] = float(np.interp(t_end, t, m))
+    return us, float(np.mean(V["u_m_s"][sv])) / us, m1
+
+
 def acceleration(run):
     """Slope of the mean bed velocity over the last 2 s [m/s^2] (0: steady)."""
     b = run["bed"]
@@ -490,6 +504,13 @@ def main(argv=None):
              fmt(I_dem, 3), fmt(I_paper, 3),
              wall_text, r["info"].get("ranks", "-")))
     w("")
+    below = max(int(np.max(r["bed"]["below_base_centres"])) for r in runs)
+    floor = max(int(np.max(r["bed"]["below_floor"])) for r in runs)
+    counts = sorted(set(int(c) for r in runs for c in r["bed"]["particles"]))
+    w("Over all %d dumps of these runs: at most %d grains with the centre below the base "
+      "spheres' centres, %d below the floor; grains per dump: %s."
+      % (sum(len(r["bed"]["t_s"]) for r in runs), below, floor, ", ".join(map(str, counts))))
+    w("")
     w("Depth H and solid fraction: the equivalent depth and bulk solid fraction of "
       "`bed.csv` (definitions in `python/granseg/dem.py`), mean over the dumps after the tilt. "
       "DEM surface speed: volume-weighted streamwise velocity of the top 1 mm below the free "
@@ -504,6 +525,25 @@ def main(argv=None):
       "depth, so (I, tan theta) are points of the DEM's mu(I). Runs still going when "
       "committed: flow time = the last dump used (run.json `csv_note`).")
     w("")
+    bumpy = [r for r in runs if "bumpyBase" in r["name"] and r["theta"] == main_run["theta"]
+             and r is not main_run]
+    if bumpy:
+        r = bumpy[0]
+        tb = r["t_end"]
+        w("## The base: flat hexagonal layer against a bumpier one")
+        w("")
+        w("`%s` (base spheres raised by a random 0..%g mm) against `%s` at the same time, "
+          "t = %g s (speeds: mean over the last 0.5 s; slip: the first 0.5 mm above the base "
+          "over the surface speed):" % (r["name"], 2e3 * r["info"]["base"].get("jitter_m", 0.0),
+                                        main_run["name"], tb))
+        w("")
+        w("| run | surface speed [m/s] | slip | M1 bottom | M1 middle | M1 top [mm] |")
+        w("|---|---|---|---|---|---|")
+        for rr in (main_run, r):
+            us, slip, m1 = window_speeds(rr, tb)
+            w("| %s | %.3f | %.3f | %.4f | %.4f | %.4f |" % (rr["name"], us, slip, m1["bottom"],
+                                                            m1["middle"], m1["top"]))
+        w("")
     w("## Layer M1: RMS error against the DEM over t in (0, %g] s [mm]" % T)
     w("")
     w("reduced1d at the DEM's depth (%.2f mm), solid fraction (%.3f) and realised PSD, the "
