@@ -371,7 +371,7 @@ def figures(out, main, models, runs, target_psd):
         colour = cmap(k / max(1, len(flowing) - 1))
         z, u, _ = steady_profile(r)
         ax.plot(u, z * 1e3, "o", ms=3, color=colour,
-                label="DEM %g deg, t = %g s" % (r["theta"], r["t_end"]))
+                label="DEM %s, t = %g s" % (r["name"], r["t_end"]))
         _, _, _, dm = surface_speeds(r)
         zz = np.linspace(0, r["depth"], 100)
         ub = bagnold(r["theta"], r["depth"], r["phi"], dm, zz)
