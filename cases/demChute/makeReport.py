@@ -83,7 +83,8 @@ def load_run(folder):
     flow = b["t_s"] > 0
     run["t_end"] = float(b["t_s"].max())
     run["depth"] = float(np.mean(b["depth_m"][flow])) if flow.any() else float(b["depth_m"][0])
-    run["phi"] = float(np.mean(b["solid_fraction"][flow])) if flow.any() else float(b["solid_fraction"][0])
+    run["phi"] = (float(np.mean(b["solid_fraction"][flow])) if flow.any()
+                  else float(b["solid_fraction"][0]))
     return run
 
 
@@ -113,9 +114,9 @@ def bagnold(theta_deg, depth, phi, d, z):
     t = math.tan(math.radians(theta_deg))
     if not PAPER["mu_s"] < t < PAPER["mu_2"]:
         return None
-    I = PAPER["I0"] * (t - PAPER["mu_s"]) / (PAPER["mu_2"] - t)
+    inertial = PAPER["I0"] * (t - PAPER["mu_s"]) / (PAPER["mu_2"] - t)
     zz = np.clip(z, 0.0, depth)
-    return (2.0 / 3.0) * I / d * math.sqrt(phi * G * math.cos(math.radians(theta_deg))) * \
+    return (2.0 / 3.0) * inertial / d * math.sqrt(phi * G * math.cos(math.radians(theta_deg))) * \
         (depth ** 1.5 - (depth - zz) ** 1.5)
 
 
@@ -173,7 +174,8 @@ def surface_speeds(run):
     b = run["bed"]
     sel = b["t_s"] >= run["t_end"] - VEL_WINDOW - 1e-9
     u_dem = float(np.mean(b["u_surface_m_s"][sel]))
-    d = 1e-3 * float(np.sum(np.loadtxt(run["psd"], delimiter=",", skiprows=1, ndmin=2).prod(axis=1)))
+    psd = np.loadtxt(run["psd"], delimiter=",", skiprows=1, ndmin=2)
+    d = 1e-3 * float(np.sum(psd.prod(axis=1)))
     H, phi = run["depth"], run["phi"]
     z = np.linspace(H - 1e-3, H, 101)
     u_b = bagnold(run["theta"], H, phi, d, z)
@@ -209,7 +211,8 @@ def window_speeds(run, t_end):
     sel = (b["t_s"] >= t_end - VEL_WINDOW - 1e-9) & (b["t_s"] <= t_end + 1e-9)
     us = float(np.mean(b["u_surface_m_s"][sel]))
     z0 = float(np.min(V["z_m"]))
-    sv = (V["t_s"] >= t_end - VEL_WINDOW - 1e-9) & (V["t_s"] <= t_end + 1e-9) & np.isclose(V["z_m"], z0)
+    sv = ((V["t_s"] >= t_end - VEL_WINDOW - 1e-9) & (V["t_s"] <= t_end + 1e-9)
+          & np.isclose(V["z_m"], z0))
     m1 = {}
     for layer in LAYERS:
         t, m = layer_series(L, layer, "M1_mm")
@@ -317,7 +320,8 @@ def figures(out, main, models, runs, target_psd):
     axes[0, 1].legend(fontsize=7, ncol=1)
     for ax in axes[-1]:
         ax.set_xlabel("t [s]")
-    fig.suptitle("Weights and weighted nodes, DEM (black) and reduced1d, theta %g deg" % main["theta"])
+    fig.suptitle("Weights and weighted nodes, DEM (black) and reduced1d, theta %g deg"
+                 % main["theta"])
     _save(fig, out, "layers_weights_nodes.png")
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -416,13 +420,17 @@ def fmt(x, p=4):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--top", default=TOP, help="repository root (default: %(default)s)")
-    p.add_argument("--results", help="folder of the committed runs (default TOP/cases/demChute/results)")
-    p.add_argument("--main", default="theta30", help="the run compared with the models (default theta30)")
+    p.add_argument("--results",
+                   help="folder of the committed runs (default TOP/cases/demChute/results)")
+    p.add_argument("--main", default="theta30",
+                   help="the run compared with the models (default theta30)")
     p.add_argument("--run", help="a run folder to use as the main run instead of results/MAIN")
     p.add_argument("--out", help="report folder (default TOP/report/dem)")
-    p.add_argument("--reduced1d", help="reduced1d executable (default TOP/build/cmake/reduced1d/reduced1d)")
+    p.add_argument("--reduced1d",
+                   help="reduced1d executable (default TOP/build/cmake/reduced1d/reduced1d)")
     a = p.parse_args(argv)
     top = os.path.abspath(a.top)
     results = a.results or os.path.join(top, "cases", "demChute", "results")
@@ -514,7 +522,8 @@ def main(argv=None):
     w("Depth H and solid fraction: the equivalent depth and bulk solid fraction of "
       "`bed.csv` (definitions in `python/granseg/dem.py`), mean over the dumps after the tilt. "
       "DEM surface speed: volume-weighted streamwise velocity of the top 1 mm below the free "
-      "surface, mean over the last 0.5 s (the profiles of the figure: the same window). Bagnold: the paper's mu(I) (mu_s 0.176, mu_2 0.643, "
+      "surface, mean over the last 0.5 s (the profiles of the figure: the same window). "
+      "Bagnold: the paper's mu(I) (mu_s 0.176, mu_2 0.643, "
       "I0 0.279) with d = M1 of the realised PSD at the run's H and solid fraction, at the "
       "surface and averaged over the same top 1 mm ('-': tan(theta) outside (mu_s, mu_2), no "
       "steady Bagnold flow). DEM slip: the velocity of the first 0.5 mm above the base over "
@@ -541,13 +550,14 @@ def main(argv=None):
         w("|---|---|---|---|---|---|")
         for rr in (main_run, r):
             us, slip, m1 = window_speeds(rr, tb)
-            w("| %s | %.3f | %.3f | %.4f | %.4f | %.4f |" % (rr["name"], us, slip, m1["bottom"],
-                                                            m1["middle"], m1["top"]))
+            w("| %s | %.3f | %.3f | %.4f | %.4f | %.4f |"
+              % (rr["name"], us, slip, m1["bottom"], m1["middle"], m1["top"]))
         w("")
     w("## Layer M1: RMS error against the DEM over t in (0, %g] s [mm]" % T)
     w("")
     w("reduced1d at the DEM's depth (%.2f mm), solid fraction (%.3f) and realised PSD, the "
-      "paper's c = 6e4 s^-2, D = 1.2e-5 m^2/s and mu(I):" % (1e3 * main_run["depth"], main_run["phi"]))
+      "paper's c = 6e4 s^-2, D = 1.2e-5 m^2/s and mu(I):"
+      % (1e3 * main_run["depth"], main_run["phi"]))
     w("")
     w("| model | bottom | middle | top | overall |")
     w("|---|---|---|---|---|")
@@ -586,7 +596,8 @@ def main(argv=None):
     w("|---|---|---|")
     for key, unit in (("D", "m^2/s"), ("c", "s^-2")):
         for v, m in sensitivity[key]:
-            w("| %s | %g %s | %.4f |" % (key, v, unit, rms_table(main_run, {"x": m})["x"]["bottom"]))
+            bottom_rms = rms_table(main_run, {"x": m})["x"]["bottom"]
+            w("| %s | %g %s | %.4f |" % (key, v, unit, bottom_rms))
     w("")
     w("![sensitivity](sensitivity_bottom.png)")
     w("")
@@ -605,7 +616,8 @@ def main(argv=None):
     nf = dem_psd.number_fractions(*real)
     counts = np.round(nf * n_grains).astype(int)
     ok, z, chi2, dof = dem_psd.sampling_test(counts, target[0], target[1])
-    w("| quantity | Table 1 | data/ PSD | realised (%s, %d grains) |" % (main_run["name"], n_grains))
+    w("| quantity | Table 1 | data/ PSD | realised (%s, %d grains) |"
+      % (main_run["name"], n_grains))
     w("|---|---|---|---|")
     for k, key in enumerate(("M0", "M1_mm", "M2_mm2", "M3_mm3")):
         w("| %s | %g | %.4f | %.4f |" % (key, TABLE1[key], Mt[k], Mr[k]))
@@ -632,10 +644,11 @@ def main(argv=None):
     print("Layer M1 RMS error against the DEM (%s), t in (0, %g] s [mm]:" % (main_run["name"], T))
     print("%-38s %8s %8s %8s %8s" % ("model", "bottom", "middle", "top", "overall"))
     for name, row in rms.items():
-        print("%-38s %8.4f %8.4f %8.4f %8.4f" % (name, row["bottom"], row["middle"], row["top"],
-                                                row["overall"]))
-    print("%-38s %8.4f %8.4f %8.4f %8.4f" % ("DEM scatter (std, last 2 s)", scatter["bottom"],
-                                            scatter["middle"], scatter["top"], scatter["overall"]))
+        print("%-38s %8.4f %8.4f %8.4f %8.4f"
+              % (name, row["bottom"], row["middle"], row["top"], row["overall"]))
+    print("%-38s %8.4f %8.4f %8.4f %8.4f"
+          % ("DEM scatter (std, last 2 s)", scatter["bottom"], scatter["middle"],
+             scatter["top"], scatter["overall"]))
     print("Surface speed, DEM vs the paper's mu(I) Bagnold profile at the DEM depth [m/s]:")
     for r, u_dem, u_b, u_bb in speed_rows:
         print("  %-14s theta %4g  H %.2f mm  DEM %s  Bagnold u(H) %s (top 1 mm %s)"

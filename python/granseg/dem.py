@@ -156,8 +156,8 @@ def wheeler(M, n):
     a[0] = M[1] / M[0]
     for k in range(1, n):
         new = np.zeros(2 * n + 1)
-        for l in range(k, 2 * n - k):
-            new[l] = sigma[l + 1] - a[k - 1] * sigma[l] - b[k - 1] * sigma_prev[l]
+        for col in range(k, 2 * n - k):
+            new[col] = sigma[col + 1] - a[k - 1] * sigma[col] - b[k - 1] * sigma_prev[col]
         if new[k] <= 0.0:
             raise DemError("not realizable: sigma_%d,%d = %g" % (k, k, new[k]))
         a[k] = new[k + 1] / new[k] - sigma[k] / sigma[k - 1]
@@ -203,9 +203,9 @@ def read_dump(path):
         step = int(lines[i + 1])
         i = lines.index("ITEM: NUMBER OF ATOMS")
         natoms = int(lines[i + 1])
-        i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: BOX BOUNDS"))
+        i = next(k for k, line in enumerate(lines) if line.startswith("ITEM: BOX BOUNDS"))
         box = np.array([[float(v) for v in lines[i + 1 + k].split()[:2]] for k in range(3)])
-        i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+        i = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
     except (ValueError, IndexError, StopIteration):
         raise DemError("dump file '%s' is not a LIGGGHTS custom dump (ITEM: TIMESTEP, "
                        "NUMBER OF ATOMS, BOX BOUNDS, ATOMS)" % path)
@@ -214,11 +214,12 @@ def read_dump(path):
     if missing:
         raise DemError("dump file '%s' lacks the columns %s (expected %s)"
                        % (path, " ".join(missing), " ".join(DUMP_COLUMNS)))
-    body = [l for l in lines[i + 1:i + 1 + natoms] if l.strip()]
+    body = [line for line in lines[i + 1:i + 1 + natoms] if line.strip()]
     if len(body) != natoms:
         raise DemError("dump file '%s' is truncated: %d of %d atoms" % (path, len(body), natoms))
     try:
-        data = np.array([[float(v) for v in l.split()] for l in body]).reshape(natoms, len(cols))
+        data = np.array([[float(v) for v in line.split()] for line in body])
+        data = data.reshape(natoms, len(cols))
     except ValueError:
         raise DemError("dump file '%s' has a malformed atom line" % path)
     snap = {"step": step, "box": box, "path": path}
@@ -441,7 +442,7 @@ def read_csv(path):
     """A CSV written here (or by reduced1d) as {column: array or list of str}."""
     with open(path) as f:
         header = f.readline().strip().split(",")
-        rows = [l.strip().split(",") for l in f if l.strip()]
+        rows = [line.strip().split(",") for line in f if line.strip()]
     out = {}
     for k, name in enumerate(header):
         col = [r[k] for r in rows]

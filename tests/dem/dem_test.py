@@ -153,7 +153,8 @@ def test_layers(dem, args):
     Lb = dem.layer_statistics(r2, z2, vx2, cls2, d, 0.0, 4e-3, area)
     Lb0 = dem.layer_statistics(r, z, vx, cls, d, 0.0, 4e-3, area)
     tot0 = Lb0["solid_fraction"] * area * 4e-3
-    close(Lb["solid_fraction"] * area * 4e-3, tot0 + below, 1e-18, "bottom layer volume with the cut sphere")
+    close(Lb["solid_fraction"] * area * 4e-3, tot0 + below, 1e-18,
+          "bottom layer volume with the cut sphere")
     close(Lb["phi"][6], (Lb0["phi"][6] * tot0 + below) / (tot0 + below), 1e-12,
           "bottom layer 1.4 mm fraction with the cut sphere")
     close(Lb["u"], (Lb0["u"] * tot0 + 2.0 * below) / (tot0 + below), 1e-12,
@@ -255,7 +256,8 @@ def test_quadrature(dem, args):
     close(M[2], 1.6440, 5e-5, "Table 1 M2")
     close(M[3], 2.2346, 5e-5, "Table 1 M3")
     got = dem.two_node_quadrature([1.0, 1.25, 1.25 ** 2, 1.25 ** 3])
-    check(got == (1.25, 1.0, 1.25, 0.0), "one class: one node at M1/M0 with all of M0, got %s" % (got,))
+    check(got == (1.25, 1.0, 1.25, 0.0),
+          "one class: one node at M1/M0 with all of M0, got %s" % (got,))
 
 
 # ---- LIGGGHTS ------------------------------------------------------------------------------
@@ -338,7 +340,7 @@ def test_tiny(dem, args):
 # ---- bad input -------------------------------------------------------------------------------
 
 def one_line_error(p, what):
-    lines = [l for l in p.stderr.strip().splitlines() if l.strip()]
+    lines = [line for line in p.stderr.strip().splitlines() if line.strip()]
     check(p.returncode != 0, "%s: exit status 0" % what)
     check(len(lines) == 1, "%s: %d lines on stderr: %s" % (what, len(lines), lines))
     return lines[0]
@@ -377,7 +379,8 @@ def test_bad(dem, args):
     write_dump(os.path.join(run, "dumps", "dump.%09d.txt" % 50000), s, 50000)
     p = subprocess.run([sys.executable, pp, run, "--psd", psd], capture_output=True, text=True)
     check(p.returncode == 0, "postProcess.py on the complete folder: %s" % p.stderr.strip())
-    check(all(os.path.isfile(os.path.join(run, n)) for n in ("layers.csv", "velocity.csv", "bed.csv", "psd_realised.csv")),
+    check(all(os.path.isfile(os.path.join(run, n))
+              for n in ("layers.csv", "velocity.csv", "bed.csv", "psd_realised.csv")),
           "CSVs of the complete folder")
     for opts, word in ((["--frobnicate"], "unrecognized"), (["--dz", "-1"], "--dz")):
         out2 = os.path.join(args.work, "badOut")
@@ -403,7 +406,8 @@ def write_psd(folder):
 def write_dump(path, s, step):
     n = len(s["z"])
     with open(path, "w") as f:
-        f.write("ITEM: TIMESTEP\n%d\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS pp pp ff\n" % (step, n))
+        f.write("ITEM: TIMESTEP\n%d\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS pp pp ff\n"
+                % (step, n))
         for k in range(3):
             f.write("%.10g %.10g\n" % tuple(s["box"][k]))
         f.write("ITEM: ATOMS id type radius x y z vx vy vz\n")
@@ -418,7 +422,8 @@ TESTS = {"geometry": test_geometry, "layers": test_layers, "surface": test_surfa
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--top", required=True, help="repository root")
     p.add_argument("--work", required=True, help="scratch folder")
     p.add_argument("test", choices=sorted(TESTS))

@@ -145,9 +145,10 @@ def read_series(case, name):
 
 def read_csv_rows(path):
     """A CSV with a header line: list of dicts (keys stripped)."""
-    lines = [l.strip() for l in open(path) if l.strip() and not l.startswith("#")]
+    lines = [line.strip() for line in open(path)
+             if line.strip() and not line.startswith("#")]
     header = [h.strip() for h in lines[0].split(",")]
-    return [dict(zip(header, [v.strip() for v in l.split(",")])) for l in lines[1:]]
+    return [dict(zip(header, [v.strip() for v in line.split(",")])) for line in lines[1:]]
 
 
 def read_layers(case):
@@ -238,7 +239,8 @@ classFlux_%(patch)s
 
 
 def class_fields():
-    return ["weight%d" % (a + 1) for a in range(NODES)] + ["sigma%d" % (a + 1) for a in range(NODES)]
+    return (["weight%d" % (a + 1) for a in range(NODES)]
+            + ["sigma%d" % (a + 1) for a in range(NODES)])
 
 
 def prepare_case(args):
@@ -272,7 +274,7 @@ def run_case(args):
     r = subprocess.run(["./Allrun"], cwd=case, env=dict(os.environ, SEG_TOP=args.top),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
     wall = time.time() - t0
-    sys.stdout.write("".join("  | " + l + "\n" for l in r.stdout.splitlines()))
+    sys.stdout.write("".join("  | " + line + "\n" for line in r.stdout.splitlines()))
     check(r.returncode == 0, "Allrun failed (exit %d): see %s/log.*" % (r.returncode, case))
     log_path = os.path.join(case, "log.interFoam")
     check(os.path.isfile(log_path), "Allrun wrote no log.interFoam")
@@ -304,7 +306,8 @@ def check_log(case, log):
     theta_g = math.degrees(math.atan2(abs(g[0]), -g[2]))
     print("  dqmomSegregation: normal %s, theta %.3f deg (constant/g: %.3f deg)"
           % (m.group(1), theta, theta_g))
-    expect(np.allclose(normal, [0, 0, 1]), "normal %s, expected (0 0 1) (base-aligned mesh)" % normal)
+    expect(np.allclose(normal, [0, 0, 1]),
+           "normal %s, expected (0 0 1) (base-aligned mesh)" % normal)
     expect(abs(theta - theta_g) < 1e-3, "theta %.4f deg, constant/g gives %.4f" % (theta, theta_g))
 
     steps = len(re.findall(r"^deltaT = ", log, flags=re.M))
@@ -347,7 +350,8 @@ def check_volume(case, log):
         F += Fp[:, 0]
     worst, _ = balance_residual(dts, t, V[:, 0], F, V0)
     print("  solid: balance residual %.2e of the volume" % worst)
-    expect(worst <= VOLUME_TOLERANCE, "solid volume balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
+    expect(worst <= VOLUME_TOLERANCE,
+           "solid volume balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
     # the inflow: alpha = 1 and U fixed on the inlet
     inflow = -float(np.sum(dts[-len(t):] * read_series(case, "solidFlux_inlet")[1][:, 0]))
     expected = p["inletVelocity"] * p["bedHeight"] * p["span"] * float(np.sum(dts))
@@ -358,11 +362,13 @@ def check_volume(case, log):
 
     t, C = read_series(case, "classVolume")
     names = class_fields()
-    check(C.shape[1] == len(names), "classVolume: %d columns, expected %d" % (C.shape[1], len(names)))
+    check(C.shape[1] == len(names),
+          "classVolume: %d columns, expected %d" % (C.shape[1], len(names)))
     Fc = np.zeros_like(C)
     for patch in OPEN_PATCHES:
         tp, Fp = read_series(case, "classFlux_" + patch)
-        check(Fp.shape == C.shape, "classFlux_%s: shape %s, classVolume %s" % (patch, Fp.shape, C.shape))
+        check(Fp.shape == C.shape,
+              "classFlux_%s: shape %s, classVolume %s" % (patch, Fp.shape, C.shape))
         Fc += Fp
     # diffusion out through the inlet: -D alpha_f grad(w).S (alpha_f = 1
     # there: the inlet fixes alpha = 1 and its cells are full)
@@ -373,12 +379,14 @@ def check_volume(case, log):
     for a, name in enumerate(names):
         worst, _ = balance_residual(dts, t, C[:, a], Fc[:, a], initial[a])
         print("  alpha %s: balance residual %.2e of its volume" % (name, worst))
-        expect(worst <= VOLUME_TOLERANCE, "%s balance residual %.3g > %g" % (name, worst, VOLUME_TOLERANCE))
+        expect(worst <= VOLUME_TOLERANCE,
+               "%s balance residual %.3g > %g" % (name, worst, VOLUME_TOLERANCE))
     m1 = slice(NODES, 2 * NODES)
     worst, _ = balance_residual(dts, t, C[:, m1].sum(axis=1), Fc[:, m1].sum(axis=1),
                                 V0 * np.sum(w_in * x_in))
     print("  alpha M1 = alpha sum sigma_a: balance residual %.2e" % worst)
-    expect(worst <= VOLUME_TOLERANCE, "alpha M1 balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
+    expect(worst <= VOLUME_TOLERANCE,
+           "alpha M1 balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
 
 
 def reduced1d_layer_difference(args, case, depth, t_end, thickness, outdir, steady):
@@ -394,7 +402,8 @@ def reduced1d_layer_difference(args, case, depth, t_end, thickness, outdir, stea
            "--phi", "%.6g" % (p["rhoBulk"] / p["rhoP"]), "--g", "%.6g" % np.linalg.norm(g),
            "--method", "dqmom", "--nodes", str(NODES), "--out", outdir, "--no-plots"]
     cmd += ["--steady"] if steady else ["--t-end", "%g" % t_end]
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
     check(r.returncode == 0, "reduced1d failed: %s\n%s" % (" ".join(cmd), r.stdout))
     data = np.loadtxt(os.path.join(outdir, "profile.csv"), delimiter=",", skiprows=1, ndmin=2)
     header = open(os.path.join(outdir, "profile.csv")).readline().strip().split(",")
@@ -414,7 +423,8 @@ def check_fines(args, case):
     for name in ("bottom", "middle", "top"):
         check(name in layers, "layers.dat: no %s rows" % name)
     t_end = float(layers["bottom"][-1, 0])
-    check(abs(t_end - p["endTime"]) < 1e-6, "layers.dat ends at %g s, endTime %g" % (t_end, p["endTime"]))
+    check(abs(t_end - p["endTime"]) < 1e-6,
+          "layers.dat ends at %g s, endTime %g" % (t_end, p["endTime"]))
     m1 = {k: float(v[-1, 1]) for k, v in layers.items()}
     d, f = read_psd(case)
     m1_in = 1e3 * float(np.sum(f * d))
@@ -425,9 +435,11 @@ def check_fines(args, case):
           "(inflow %.4f): top - bottom %.4f mm" % (t_end, 1e3 * H, m1["bottom"], m1["middle"],
                                                    m1["top"], m1_in, delta))
     expect(m1["bottom"] < m1_in < m1["top"],
-           "fines did not sink: M1 bottom %.4f, inflow %.4f, top %.4f mm" % (m1["bottom"], m1_in, m1["top"]))
+           "fines did not sink: M1 bottom %.4f, inflow %.4f, top %.4f mm"
+           % (m1["bottom"], m1_in, m1["top"]))
     if not args.reduced1d:
-        expect(delta > 0, "top - bottom M1 %.4g mm not positive (no reduced1d for a margin)" % delta)
+        expect(delta > 0,
+               "top - bottom M1 %.4g mm not positive (no reduced1d for a margin)" % delta)
         return
     thickness = p["layerThickness"]
     lo = reduced1d_layer_difference(args, case, H, t_end, thickness,
