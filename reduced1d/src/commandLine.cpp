@@ -90,7 +90,7 @@ std::string helpText(const std::string& defaultPsd)
           "shear, the flow from rest, or measured kinematics) with size segregation (Marks et\n"
           "al. 2012, or another closure) and diffusive remixing, solved in\n"
           "the bed-normal coordinate z (base z = 0, free surface z = H). Predicts the depth\n"
-          "profile and the bottom/middle/top 4 mm layer moments and two-node quadratures.\n"
+          "profile and the bottom/middle/top layer (4 mm) moments and two-node quadratures.\n"
           "\n"
           "Physics (defaults: the paper's chute):\n"
           "  --psd FILE       PSD as CSV with header diameter_mm,volume_fraction\n"
@@ -144,6 +144,9 @@ std::string helpText(const std::string& defaultPsd)
           "  --dt S           largest implicit time step [s], > 0                (0.01)\n"
           "\n"
           "Output:\n"
+          "  --layer-thickness M  thickness of the bottom (from the base), middle (centred at\n"
+          "                   mid-depth) and top (down from the surface) layers [m],\n"
+          "                   0 < M <= depth; match a CFD's or an experiment's    (0.004)\n"
           "  --out DIR        write layers.csv, profile.csv and figures into DIR\n"
           "                   (written to a temporary folder first: nothing on failure)\n"
           "  --no-plots       CSV files only (figures need /usr/bin/python3 + matplotlib)\n"
@@ -358,6 +361,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
             o.maxStep = a.number(f, "a time step in s");
             require(o.maxStep > 0.0, f, o.maxStep, "a time step > 0 s");
         }
+        else if (f == "--layer-thickness")
+        {
+            o.layerThickness = a.number(f, "a layer thickness in m");
+            require(o.layerThickness > 0.0, f, o.layerThickness, "a layer thickness > 0 m");
+        }
         else if (f == "--out")
         {
             cl.outDir = a.value(f, "a folder");
@@ -449,6 +457,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     const seg::Psd psd = seg::Psd::readCsv(path);
     o.psdDiameterMm = psd.diameters();
     o.psdFraction = psd.fractions();
+    o.psdSource = cl.psdPath.empty() ? path + " (default)" : path;
     return cl;
 }
 

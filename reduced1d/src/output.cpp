@@ -193,7 +193,46 @@ void writeOutputs(const Prediction& p, const std::string& dir)
 void printSummary(const Prediction& p, std::ostream& os)
 {
     const PredictionOptions& o = p.options;
-    os << "reduced1d: method " << methodName(o.method);
+    const ModelParameters& m = o.model;
+    const double degree = M_PI / 180.0;
+    os << std::setprecision(6);
+    // the inputs that define the case
+    os << "reduced1d: theta " << m.chute.theta / degree << " deg, depth " << m.chute.depth << " m, PSD "
+       << (o.psdSource.empty() ? std::string("(given in the options)") : o.psdSource) << " ("
+       << o.psdDiameterMm.size() << " classes, " << o.psdDiameterMm.front() << " to "
+       << o.psdDiameterMm.back() << " mm)\n";
+    os << "  closures: segregationVelocity " << m.segregationVelocity << ", drag " << m.drag;
+    if (m.drag == "power")
+    {
+        os << " (c0 " << m.c << " s^-2, p0 " << m.p0 << " Pa, betaP " << m.betaP << ", Ir " << m.Ir
+           << ", betaI " << m.betaI << ")";
+    }
+    else
+    {
+        os << " (c " << m.c << " s^-2)";
+    }
+    os << ", diffusivity " << m.diffusivityModel;
+    if (m.diffusivityModel == "shearScaled")
+    {
+        os << " (a " << m.diffusivityA << ", D0 " << m.diffusivityFloor << " m^2/s)";
+    }
+    else
+    {
+        os << " (D " << m.diffusivity << " m^2/s)";
+    }
+    os << "\n";
+    const char* flowName = m.flow == FlowModel::bagnold ? "bagnold (steady mu(I))"
+                           : m.flow == FlowModel::startup ? "startup (from rest, regularised mu(I))"
+                                                          : "measured kinematics";
+    os << "  flow " << flowName << ", mu(I): mu_s " << m.muI.muS << ", mu_2 " << m.muI.mu2 << ", I0 "
+       << m.muI.I0 << "; rho_p " << m.chute.rhoP << " kg/m^3, phi " << m.chute.phi << ", g "
+       << m.chute.g << " m/s^2";
+    if (m.shear == ShearModel::bagnoldFixedDiameter)
+    {
+        os << ", fixed d " << m.fixedDiameterMm << " mm in I";
+    }
+    os << "\n";
+    os << "  method " << methodName(o.method);
     if (o.method == Method::dqmom)
     {
         os << " (" << p.members << " nodes)";
@@ -202,20 +241,35 @@ void printSummary(const Prediction& p, std::ostream& os)
     {
         os << " (" << p.members << " classes)";
     }
-    os << ", " << o.cells << " cells, " << (o.steady ? std::string("steady") : "transient to " + number(o.tEnd) + " s");
+    os << ", " << o.cells << " cells, " << (o.steady ? std::string("steady state") : "transient to " + number(o.tEnd) + " s");
     if (o.steady)
     {
         os << " (" << p.steps << " Newton iterations)";
     }
     else
     {
-        os << " (" << p.steps << " implicit steps)";
+        os << " (" << p.steps << " implicit steps, largest " << o.maxStep << " s)";
     }
     os << "\n";
     os << "  solver time " << std::fixed << std::setprecision(2) << 1e3 * p.solverSeconds << " ms\n";
     os.unsetf(std::ios::floatfield);
     const LayerRecord& last = p.history.back();
-    os << "  layer mean diameter M1/M0 [mm] at t = " << number(last.t) << " s:";
+    const std::string when = o.steady ? std::string("at steady state") : "at t = " + number(last.t) + " s";
+    // what an engineer asks first
+    os << std::setprecision(4) << "  flow " << when << ": surface velocity " << p.surfaceVelocity
+       << " m/s, flux per unit width " << p.fluxPerWidth << " m^2/s (bulk; "
+       << p.fluxPerWidth * m.chute.phi * m.chute.rhoP << " kg/(m s) of grains), I_theta ";
+    if (std::isnan(p.inertialNumberTheta))
+    {
+        os << "n/a (measured kinematics)";
+    }
+    else
+    {
+        os << p.inertialNumberTheta;
+    }
+    os << "\n";
+    os << "  layer mean diameter M1/M0 [mm] " << when << " (" << 1e3 * o.layerThickness
+       << " mm layers):";
     for (const LayerStatistics& L : last.layers)
     {
         os << "  " << L.name << " " << std::setprecision(5) << L.meanDiameter();

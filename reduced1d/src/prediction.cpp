@@ -127,7 +127,8 @@ namespace
 {
 
 std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
-                                     const Population& s, const FlowField* flow)
+                                     const Population& s, const FlowField* flow,
+                                     Prediction& out)
 {
     const int N = grid.cells();
     std::vector<double> M1(N);
@@ -169,6 +170,14 @@ std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
             return local ? 1e-3 * M1[i] : fixedD;
         });
     }
+    out.surfaceVelocity = u.back();
+    out.fluxPerWidth = 0.0;
+    for (int i = 0; i < N; ++i)
+    {
+        out.fluxPerWidth += grid.dz() / 6.0 * (u[2 * i] + 4.0 * u[2 * i + 1] + u[2 * i + 2]);
+    }
+    out.inertialNumberTheta = model.hasBagnold() ? model.bagnold().inertialNumber()
+                                                 : std::numeric_limits<double>::quiet_NaN();
     std::vector<ProfileRow> rows(N);
     for (int i = 0; i < N; ++i)
     {
@@ -218,6 +227,19 @@ Prediction predict(const PredictionOptions& o)
            << " implicit steps, expected at most " << TransientSolver::maxSteps + 0.0
            << " (a larger --dt or a shorter --t-end)";
         throw seg::InputError(os.str());
+    }
+    if (!(o.layerThickness > 0.0 && std::isfinite(o.layerThickness)))
+    {
+        std::ostringstream os;
+        os << "--layer-thickness " << o.layerThickness << ": expected a layer thickness > 0 m";
+        throw seg::InputError(os.str());
+    }
+    if (o.layerThickness > o.model.chute.depth)
+    {
+        std::ostringstream os;
+        os << "the layers (" << 1e3 * o.layerThickness << " mm) are thicker than the bed ("
+           << 1e3 * o.model.chute.depth << " mm): each layer is clipped to the whole bed";
+        out.notes.push_back(os.str());
     }
     const seg::Psd psd(o.psdDiameterMm, o.psdFraction);
     const int distinct = static_cast<int>(psd.distinctClasses());
@@ -284,17 +306,17 @@ Prediction predict(const PredictionOptions& o)
         out.steps = r.iterations;
         LayerRecord rec;
         rec.t = std::numeric_limits<double>::infinity();
-        rec.layers = layerStatistics(grid, out.state);
+        rec.layers = layerStatistics(grid, out.state, o.layerThickness);
         out.history.push_back(rec);
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        out.profile = depthProfile(model, grid, out.state, nullptr);
+        out.profile = depthProfile(model, grid, out.state, nullptr, out);
     }
     else
     {
         TransientSolver solver(model, grid, Population::uniform(weights, sizes, o.cells), closure);
         LayerRecord rec;
         rec.t = 0.0;
-        rec.layers = layerStatistics(grid, solver.state());
+        rec.layers = layerStatistics(grid, solver.state(), o.layerThickness);
         out.history.push_back(rec);
         std::vector<double> times = o.outputTimes;
         if (times.empty())
@@ -328,13 +350,13 @@ Prediction predict(const PredictionOptions& o)
         {
             solver.advance(t - solver.time(), o.maxStep);
             rec.t = t;
-            rec.layers = layerStatistics(grid, solver.state());
+            rec.layers = layerStatistics(grid, solver.state(), o.layerThickness);
             out.history.push_back(rec);
         }
         out.state = solver.state();
         out.steps = solver.steps();
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        out.profile = depthProfile(model, grid, out.state, solver.flow());
+        out.profile = depthProfile(model, grid, out.state, solver.flow(), out);
     }
 
     for (int a = 0; a < out.members; ++a)

@@ -44,7 +44,7 @@ r1d_cli(default_transient ok ARGS --out run --no-plots OUT run
         PATTERN "method dqmom \\(2 nodes\\), 200 cells.*conservation")
 r1d_cli(steady_classes ok ARGS --method classes --steady --out run --no-plots OUT run
         FILES layers.csv profile.csv LINES layers.csv:4 HEADER ${R1D_LAYERS_HEADER}
-        PATTERN "at t = inf s")
+        PATTERN "layer mean diameter M1/M0 \\[mm\\] at steady state")
 r1d_cli(profile_rows ok ARGS --cells 50 --steady --out run --no-plots OUT run LINES profile.csv:51)
 r1d_cli(figures ok ARGS --cells 50 --t-end 1 --out run OUT run
         FILES layers.csv profile.csv layers_mean_diameter.png layers_nodes_weights.png profiles.png layer_psd.png)
@@ -84,7 +84,7 @@ r1d_cli(kinematics_negative_time fail ARGS --kinematics ${R1D_DATA}/kinematics_n
         PATTERN "kinematics_negative_time.csv line 2: t_s = -0.5 is negative")
 r1d_cli(huge_step_count fail ARGS --dt 1e-20 --t-end 1 PATTERN "expected at most 1e\\+08")
 # (before: 0 steps per output interval, the well-mixed 1.2535 mm labelled t = 0.5 s)
-r1d_cli(step_longer_than_run ok ARGS --dt 1e9 --t-end 0.5 --cells 40 PATTERN "t = 0.5 s:  bottom 0.9[0-9]")
+r1d_cli(step_longer_than_run ok ARGS --dt 1e9 --t-end 0.5 --cells 40 PATTERN "t = 0.5 s \\(4 mm layers\\):  bottom 0.9[0-9]")
 
 # reduced1d-calibrate: an end-to-end fit of reduced1d's own data (exact:
 # no noise, so the start c = 3e4, D = 3e-5 must return to 6e4, 1.2e-5)
@@ -115,3 +115,15 @@ r1d_cli(t_end_huge fail ARGS --t-end 1e9 PATTERN "--t-end 1e\\+09 with --dt 0.01
 r1d_cli(dt_tiny fail ARGS --dt 1e-12 PATTERN "--t-end 6 with --dt 1e-12")
 r1d_cli(depth_huge fail ARGS --depth 1e300 PATTERN "--depth 1e\\+300: expected a bed depth in \\(0, 10\\] m")
 r1d_cli(c_tiny fail ARGS --c 1e-300 --t-end 0.1 PATTERN "too stiff.*--c")
+# issue 13 section 3: layers of a CFD's or an experiment's thickness
+r1d_cli(layer_thickness_too_thick ok ARGS --layer-thickness 0.02 --cells 30 --t-end 0.1
+        PATTERN "layers \\(20 mm\\) are thicker than the bed \\(15 mm\\)")
+r1d_cli(layer_thickness_bad fail ARGS --layer-thickness -1 PATTERN "--layer-thickness -1: expected a layer thickness > 0 m")
+# issue 13 section 3: the summary echoes the case and gives the flow; with a
+# fixed d in I the Bagnold profile is closed-form: I_theta = I0 (tan 30 -
+# mu_s) / (mu_2 - tan 30) = 1.7057, u_s = (2/3) (I/d) sqrt(phi g cos) H^1.5 =
+# 3.8663 m/s, q = (3/5) u_s H = 0.034797 m^2/s (Simpson's rule: 4 digits)
+r1d_cli(summary_echo ok ARGS --fixed-d 1.25 --steady --method classes --layer-thickness 0.003
+        PATTERN "theta 30 deg, depth 0.015 m, PSD .*seed_psd_10class.csv \\(default\\) \\(10 classes, 0.5 to 1.85 mm\\).*segregationVelocity marks2012, drag constant \\(c 60000 s\\^-2\\), diffusivity constant \\(D 1.2e-05 m\\^2/s\\).*mu_s 0.176, mu_2 0.643, I0 0.279.*method classes \\(10 classes\\), 200 cells, steady state.*flow at steady state: surface velocity 3.866 m/s, flux per unit width 0.0348 m\\^2/s.*I_theta 1.706.*at steady state \\(3 mm layers\\)")
+r1d_cli(summary_power_drag ok ARGS --drag power --c0 5e4 --beta-p 0.3 --diffusivity shearScaled --D-a 0.05 --D0 1e-6
+        --cells 40 --t-end 0.2 PATTERN "drag power \\(c0 50000 s\\^-2, p0 100 Pa, betaP 0.3, Ir 1, betaI 0\\), diffusivity shearScaled \\(a 0.05, D0 1e-06 m\\^2/s\\).*flow at t = 0.2 s: surface velocity")

@@ -1,8 +1,11 @@
 // Layer statistics (paper section 6) against hand-computed averages.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "helpers.hpp"
 #include "r1d/layers.hpp"
+#include "r1d/prediction.hpp"
 #include "seg/quadrature.hpp"
 
 using namespace r1d;
@@ -74,4 +77,69 @@ TEST_CASE("layers: a monodisperse layer has one node", "[layers]")
         CHECK(s.w[0] == Approx(1.0));
         CHECK(s.w[1] == 0.0);
     }
+}
+
+TEST_CASE("layers: a given layer thickness averages a known profile over that thickness", "[layers]")
+{
+    // Small-grain fraction f(z) = exp(-z / lambda) on 1000 cells of 15 um,
+    // each cell holding its exact cell average; layers of h = 2.5 mm (edges
+    // inside cells). Exact layer averages of f over [a, b]:
+    //   lambda (exp(-a / lambda) - exp(-b / lambda)) / (b - a).
+    // The only error is the partial cells' piecewise-constant value:
+    // at most dz |f'| dz / h ~ 6e-6 relative; tolerance 2e-5.
+    const double H = 0.015, lambda = 0.004, h = 0.0025;
+    const int N = 1000;
+    const Grid grid(H, N);
+    Population p(2, N);
+    for (int i = 0; i < N; ++i)
+    {
+        const double a = grid.face(i), b = grid.face(i + 1);
+        const double f = lambda * (std::exp(-a / lambda) - std::exp(-b / lambda)) / (b - a);
+        p.w(0, i) = f;
+        p.w(1, i) = 1.0 - f;
+        p.xi(0, i) = 1.0;
+        p.xi(1, i) = 2.0;
+    }
+    const auto exact = [&](double a, double b) {
+        return lambda * (std::exp(-a / lambda) - std::exp(-b / lambda)) / (b - a);
+    };
+    const std::vector<LayerStatistics> L = layerStatistics(grid, p, h);
+    CHECK(L[0].zHigh == Approx(h));
+    CHECK(L[1].zLow == Approx(0.5 * (H - h)));
+    CHECK(L[2].zLow == Approx(H - h));
+    const double fb = exact(0.0, h), fm = exact(0.5 * (H - h), 0.5 * (H + h)), ft = exact(H - h, H);
+    CHECK(L[0].memberFraction[0] == Approx(fb).epsilon(2e-5));
+    CHECK(L[1].memberFraction[0] == Approx(fm).epsilon(2e-5));
+    CHECK(L[2].memberFraction[0] == Approx(ft).epsilon(2e-5));
+    // M1 = f * 1 + (1 - f) * 2 mm
+    CHECK(L[0].M[1] == Approx(2.0 - fb).epsilon(2e-5));
+    CHECK(L[2].M[1] == Approx(2.0 - ft).epsilon(2e-5));
+    // the paper's 4 mm layers give a different (smaller) bottom fraction
+    CHECK(layerStatistics(grid, p)[0].memberFraction[0] == Approx(exact(0.0, 0.004)).epsilon(2e-5));
+}
+
+TEST_CASE("layers: --layer-thickness reaches the prediction (a layer of the whole depth is the PSD)",
+          "[layers]")
+{
+    // After 1 s of segregation a layer as thick as the bed is the whole bed,
+    // whose moments are the PSD's by conservation (to the solver's 1e-12).
+    PredictionOptions o;
+    const seg::Psd psd = paperPsd();
+    o.psdDiameterMm = psd.diameters();
+    o.psdFraction = psd.fractions();
+    o.method = Method::classes;
+    o.cells = 60;
+    o.tEnd = 1.0;
+    o.layerThickness = o.model.chute.depth;
+    const Prediction p = predict(o);
+    const LayerStatistics& bottom = p.history.back().layers[0];
+    CHECK(bottom.zHigh == Approx(o.model.chute.depth));
+    CHECK(bottom.M[1] == Approx(psd.moment(1)).epsilon(1e-10));
+    CHECK(bottom.M[3] == Approx(psd.moment(3)).epsilon(1e-10));
+    // and a 2 mm bottom layer is finer than the 4 mm one (fines sink)
+    o.layerThickness = 0.002;
+    const double thin = predict(o).history.back().layers[0].meanDiameter();
+    o.layerThickness = 0.004;
+    const double paper = predict(o).history.back().layers[0].meanDiameter();
+    CHECK(thin < paper - 1e-3);
 }

@@ -35,9 +35,13 @@ struct PredictionOptions
     double tEnd = 6.0;           // [s]
     double maxStep = 0.01;       // [s]
     double outputInterval = 0.1; // [s] (grows to tEnd / maxOutputTimes for long runs)
+    // Thickness of the bottom, middle and top layers [m] (the paper's 4 mm;
+    // set it to a CFD's or an experiment's sampling layers).
+    double layerThickness = paperLayerThickness;
     // If not empty: record the layers at these times (ascending, > 0,
     // <= tEnd) instead of every outputInterval (calibration data times).
     std::vector<double> outputTimes;
+    std::string psdSource;       // the PSD file's name, echoed in the summary
 };
 
 // Largest number of layer records of a transient run.
@@ -69,6 +73,12 @@ struct Prediction
     double conservationError = 0.0;    // max_a |total_a / initial_a - 1|
     double maxM0Error = 0.0;           // max_i |M0_i - 1| at the end
     std::vector<std::string> notes;
+    // The flow at the end: u(H) [m/s], q = int_0^H u dz [m^2/s] (bulk volume
+    // flux per unit width, Simpson's rule per cell), and I_theta, the
+    // inertial number of mu(I) = tan(theta) (NaN for measured kinematics).
+    double surfaceVelocity = 0.0;
+    double fluxPerWidth = 0.0;
+    double inertialNumberTheta = 0.0;
 };
 
 // Throws seg::InputError (bad option values, naming the flag) or
