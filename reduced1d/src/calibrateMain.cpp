@@ -2,6 +2,7 @@
 // (see reduced1d-calibrate --help, README.md).
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,19 +21,33 @@ int main(int argc, char** argv)
             std::cout << r1d::calibrateHelpText();
             return 0;
         }
-        const r1d::CalibrationResult r = r1d::calibrate(cl.data, cl.options);
+        std::unique_ptr<r1d::StagedOutput> out;
         if (!cl.outDir.empty())
         {
-            r1d::writeFilesAtomically(cl.outDir, r1d::calibrationFiles(r, cl.data), "--out");
+            out.reset(new r1d::StagedOutput(cl.outDir, "--out"));
         }
-        r1d::printCalibration(r, cl.data, std::cout);
-        if (!cl.outDir.empty())
+        const r1d::CalibrationResult r = r1d::calibrate(cl.data, cl.options);
+        std::string figures;
+        if (out)
         {
-            std::cout << "  wrote " << cl.outDir << "/fit.csv, correlation.csv, fit_layers.csv, fit_velocity.csv\n";
+            for (const auto& f : r1d::calibrationFiles(r, cl.data))
+            {
+                out->write(f.first, f.second);
+            }
             if (cl.plots)
             {
-                const std::string why = r1d::makeFigures(R1D_PYTHON, R1D_CALIBRATION_PLOT_SCRIPT, cl.outDir);
-                std::cout << "  " << (why.empty() ? "figures written to " + cl.outDir : why) << "\n";
+                figures = r1d::makeFigures(R1D_PYTHON, R1D_CALIBRATION_PLOT_SCRIPT, out->path());
+            }
+            out->commit();
+        }
+        r1d::printCalibration(r, cl.data, std::cout);
+        if (out)
+        {
+            const std::string& dir = out->target();
+            std::cout << "  wrote " << dir << "/fit.csv, correlation.csv, fit_layers.csv, fit_velocity.csv\n";
+            if (cl.plots)
+            {
+                std::cout << "  " << (figures.empty() ? "figures written to " + dir : figures) << "\n";
             }
         }
         return 0;

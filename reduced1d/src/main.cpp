@@ -1,6 +1,7 @@
 // reduced1d: the quick 1D chute prediction (see reduced1d --help, README.md).
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,19 +21,31 @@ int main(int argc, char** argv)
             std::cout << r1d::helpText(R1D_DEFAULT_PSD);
             return 0;
         }
-        const r1d::Prediction p = r1d::predict(cl.options);
+        // the output folder checked before the solve, written whole after it
+        std::unique_ptr<r1d::StagedOutput> out;
         if (!cl.outDir.empty())
         {
-            r1d::writeOutputs(p, cl.outDir);
+            out.reset(new r1d::StagedOutput(cl.outDir, "--out"));
         }
-        r1d::printSummary(p, std::cout);
-        if (!cl.outDir.empty())
+        const r1d::Prediction p = r1d::predict(cl.options);
+        std::string figures;
+        if (out)
         {
-            std::cout << "  wrote " << cl.outDir << "/layers.csv, " << cl.outDir << "/profile.csv\n";
+            r1d::writeOutputs(p, *out);
             if (cl.plots)
             {
-                const std::string why = r1d::makeFigures(R1D_PYTHON, R1D_PLOT_SCRIPT, cl.outDir);
-                std::cout << "  " << (why.empty() ? "figures written to " + cl.outDir : why) << "\n";
+                figures = r1d::makeFigures(R1D_PYTHON, R1D_PLOT_SCRIPT, out->path());
+            }
+            out->commit();
+        }
+        r1d::printSummary(p, std::cout);
+        if (out)
+        {
+            const std::string& dir = out->target();
+            std::cout << "  wrote " << dir << "/layers.csv, " << dir << "/profile.csv\n";
+            if (cl.plots)
+            {
+                std::cout << "  " << (figures.empty() ? "figures written to " + dir : figures) << "\n";
             }
         }
         return 0;

@@ -9,6 +9,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -126,68 +128,171 @@ void writeProfileCsv(const Prediction& p, std::ostream& os)
     }
 }
 
-void writeFilesAtomically(const std::string& dir,
-                          const std::vector<std::pair<std::string, std::string>>& files,
-                          const std::string& flag)
+namespace
 {
-    if (exists(dir) && !isDirectory(dir))
+
+std::string withoutTrailingSlash(const std::string& path)
+{
+    std::string p = path;
+    while (p.size() > 1 && p[p.size() - 1] == '/')
+    {
+        p.erase(p.size() - 1);
+    }
+    return p;
+}
+
+// The entries of a folder (without . and ..).
+std::vector<std::string> entries(const std::string& dir)
+{
+    std::vector<std::string> names;
+    DIR* d = ::opendir(dir.c_str());
+    if (!d)
+    {
+        return names;
+    }
+    while (const dirent* e = ::readdir(d))
+    {
+        const std::string n = e->d_name;
+        if (n != "." && n != "..")
+        {
+            names.push_back(n);
+        }
+    }
+    ::closedir(d);
+    return names;
+}
+
+bool isRegularFile(const std::string& path)
+{
+    struct stat st;
+    return ::lstat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool endsWith(const std::string& s, const std::string& tail)
+{
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Removes a folder holding regular files only (a staging folder, or an
+// earlier result checked by StagedOutput).
+void removeFilesAndFolder(const std::string& dir)
+{
+    for (const std::string& n : entries(dir))
+    {
+        ::unlink((dir + "/" + n).c_str());
+    }
+    ::rmdir(dir.c_str());
+}
+
+} // namespace
+
+StagedOutput::StagedOutput(const std::string& dir, const std::string& flag)
+    : dir_(withoutTrailingSlash(dir)), flag_(flag), committed_(false)
+{
+    if (exists(dir_) && !isDirectory(dir_))
     {
         throw seg::InputError(flag + " " + dir + ": exists and is not a folder, expected a folder path");
     }
-    const std::string parent = parentOf(dir);
+    const std::string parent = parentOf(dir_);
     if (!isDirectory(parent))
     {
         throw seg::InputError(flag + " " + dir + ": parent folder " + parent + " does not exist");
     }
-    std::ostringstream tmpName;
-    tmpName << dir << ".tmp-" << ::getpid();
-    const std::string tmp = tmpName.str();
-    if (::mkdir(tmp.c_str(), 0755) != 0)
+    if (isDirectory(dir_))
     {
-        throw seg::InputError(flag + " " + dir + ": cannot create " + tmp + " (" + std::strerror(errno) + ")");
-    }
-    bool ok = true;
-    for (std::size_t k = 0; k < files.size() && ok; ++k)
-    {
-        std::ofstream f((tmp + "/" + files[k].first).c_str());
-        f << files[k].second;
-        f.close();
-        ok = static_cast<bool>(f);
-    }
-    if (ok)
-    {
-        if (!exists(dir))
+        // An earlier result is replaced whole; anything else in the folder
+        // (a subfolder, a link, a file of another kind) is the user's: refuse.
+        for (const std::string& n : entries(dir_))
         {
-            ok = ::rename(tmp.c_str(), dir.c_str()) == 0;
-        }
-        else
-        {
-            for (std::size_t k = 0; k < files.size() && ok; ++k)
+            const std::string e = dir_ + "/" + n;
+            if (!isRegularFile(e) || !(endsWith(n, ".csv") || endsWith(n, ".png")))
             {
-                ok = ::rename((tmp + "/" + files[k].first).c_str(),
-                              (dir + "/" + files[k].first).c_str()) == 0;
+                throw seg::InputError(flag + " " + dir + ": " + e
+                                      + (isDirectory(e) ? " is a folder" : " is not a .csv or .png file")
+                                      + ", expected an empty folder or an earlier result (nothing replaced)");
             }
-            ::rmdir(tmp.c_str());
         }
     }
-    if (!ok)
+    std::ostringstream tmpName;
+    tmpName << dir_ << ".tmp-" << ::getpid();
+    staging_ = tmpName.str();
+    if (::mkdir(staging_.c_str(), 0755) != 0)
     {
-        const std::string why = std::strerror(errno);
-        for (std::size_t k = 0; k < files.size(); ++k)
-        {
-            ::unlink((tmp + "/" + files[k].first).c_str());
-        }
-        ::rmdir(tmp.c_str());
-        throw seg::InputError(flag + " " + dir + ": writing the CSV files failed (" + why + ")");
+        throw seg::InputError(flag + " " + dir + ": cannot create " + staging_ + " (" + std::strerror(errno) + ")");
     }
 }
 
-void writeOutputs(const Prediction& p, const std::string& dir)
+StagedOutput::~StagedOutput()
+{
+    if (!committed_)
+    {
+        removeFilesAndFolder(staging_);
+    }
+}
+
+void StagedOutput::write(const std::string& name, const std::string& content)
+{
+    std::ofstream f((staging_ + "/" + name).c_str());
+    f << content;
+    f.close();
+    if (!f)
+    {
+        throw seg::InputError(flag_ + " " + dir_ + ": writing " + name + " failed (" + std::strerror(errno) + ")");
+    }
+}
+
+void StagedOutput::commit()
+{
+    if (!exists(dir_))
+    {
+        if (::rename(staging_.c_str(), dir_.c_str()) != 0)
+        {
+            throw seg::InputError(flag_ + " " + dir_ + ": moving the result into place failed ("
+                                  + std::strerror(errno) + ")");
+        }
+        committed_ = true;
+        return;
+    }
+    // One atomic exchange of the new and the old folder (Linux renameat2);
+    // where the file system lacks it, two renames (the old result is moved
+    // aside first, so one of them is always complete).
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0)
+    {
+        const std::string aside = staging_ + "-old";
+        if (::rename(dir_.c_str(), aside.c_str()) != 0 || ::rename(staging_.c_str(), dir_.c_str()) != 0)
+        {
+            const std::string why = std::strerror(errno);
+            ::rename(aside.c_str(), dir_.c_str());
+            throw seg::InputError(flag_ + " " + dir_ + ": replacing the earlier result failed (" + why
+                                  + "), nothing replaced");
+        }
+        committed_ = true;
+        removeFilesAndFolder(aside);
+        return;
+    }
+    committed_ = true;
+    removeFilesAndFolder(staging_);   // now the old result
+}
+
+void writeFilesAtomically(const std::string& dir,
+                          const std::vector<std::pair<std::string, std::string>>& files,
+                          const std::string& flag)
+{
+    StagedOutput out(dir, flag);
+    for (const auto& f : files)
+    {
+        out.write(f.first, f.second);
+    }
+    out.commit();
+}
+
+void writeOutputs(const Prediction& p, StagedOutput& out)
 {
     std::ostringstream layers, profile;
     writeLayersCsv(p, layers);
     writeProfileCsv(p, profile);
-    writeFilesAtomically(dir, {{"layers.csv", layers.str()}, {"profile.csv", profile.str()}}, "--out");
+    out.write("layers.csv", layers.str());
+    out.write("profile.csv", profile.str());
 }
 
 void printSummary(const Prediction& p, std::ostream& os)

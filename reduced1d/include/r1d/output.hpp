@@ -18,9 +18,33 @@ namespace r1d
 void writeLayersCsv(const Prediction& p, std::ostream& os);
 void writeProfileCsv(const Prediction& p, std::ostream& os);
 
-// Writes both CSVs into dir (created if missing; existing files of the same
-// names replaced). Throws seg::InputError naming the path on failure.
-void writeOutputs(const Prediction& p, const std::string& dir);
+// A result folder built beside its target (DIR.tmp-PID) and swapped in
+// whole by commit(): an earlier result in DIR is replaced at once (atomic
+// rename exchange) or not at all; without commit() (an error) the staging
+// folder is removed. The constructor refuses a DIR holding anything but
+// regular .csv/.png files (a subfolder, a link: the user's, not an earlier
+// result). A trailing slash in DIR is accepted. Errors: seg::InputError
+// naming flag and DIR.
+class StagedOutput
+{
+public:
+    StagedOutput(const std::string& dir, const std::string& flag);
+    ~StagedOutput();
+    StagedOutput(const StagedOutput&) = delete;
+    StagedOutput& operator=(const StagedOutput&) = delete;
+    // the staging folder (figures are drawn into it before commit)
+    const std::string& path() const { return staging_; }
+    const std::string& target() const { return dir_; }
+    void write(const std::string& name, const std::string& content);
+    void commit();
+
+private:
+    std::string dir_, flag_, staging_;
+    bool committed_;
+};
+
+// Writes layers.csv and profile.csv into the staged result.
+void writeOutputs(const Prediction& p, StagedOutput& out);
 
 // Writes the (name, content) files into dir through a temporary folder
 // beside it (nothing written on failure); flag names the option in errors.
