@@ -9,6 +9,8 @@
 #include <sstream>
 #include <utility>
 
+#include <sys/stat.h>
+
 #include "seg/errors.hpp"
 #include "seg/numberText.hpp"
 
@@ -17,6 +19,33 @@ namespace seg
 
 namespace
 {
+
+// A line as it can appear in a one-line message: bytes outside printable
+// ASCII shown as \xNN, cut after 60 characters.
+std::string printable(const std::string& s)
+{
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+        if (out.size() >= 60)
+        {
+            return out + "...";
+        }
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c >= 32 && c < 127)
+        {
+            out += s[i];
+        }
+        else
+        {
+            static const char hex[] = "0123456789ABCDEF";
+            out += "\\x";
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        }
+    }
+    return out;
+}
 
 std::string trim(const std::string& s)
 {
@@ -119,11 +148,30 @@ Psd::Psd(const std::vector<double>& diameters,
 
 Psd Psd::readCsv(const std::string& path, double sumTolerance)
 {
-    std::ifstream in(path.c_str());
-    if (!in)
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    {
+        throw InputError("PSD file " + path + ": is a folder, expected a CSV file");
+    }
+    std::ifstream file(path.c_str());
+    if (!file)
     {
         throw InputError("PSD file " + path + ": cannot open it for reading");
     }
+    std::ostringstream whole;
+    whole << file.rdbuf();
+    if (file.bad())
+    {
+        throw InputError("PSD file " + path + ": read error");
+    }
+    const std::string content = whole.str();
+    const std::size_t nul = content.find('\0');
+    if (nul != std::string::npos)
+    {
+        throw InputError("PSD file " + path + ": binary content (a NUL byte at byte " + std::to_string(nul)
+                         + "), expected a text CSV file");
+    }
+    std::istringstream in(content);
 
     const std::string expectedHeader = "diameter_mm,volume_fraction";
     bool headerSeen = false;
@@ -134,6 +182,10 @@ Psd Psd::readCsv(const std::string& path, double sumTolerance)
     while (std::getline(in, line))
     {
         ++lineNo;
+        if (lineNo == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        {
+            line.erase(0, 3);   // a UTF-8 byte-order mark (spreadsheet export)
+        }
         const std::string t = trim(line);
         if (t.empty() || t[0] == '#')
         {
@@ -153,7 +205,7 @@ Psd Psd::readCsv(const std::string& path, double sumTolerance)
             }
             if (compact != expectedHeader)
             {
-                throw InputError(where + "header '" + t + "' (expected '" + expectedHeader + "')");
+                throw InputError(where + "header '" + printable(t) + "' (expected '" + expectedHeader + "')");
             }
             headerSeen = true;
             continue;
@@ -161,18 +213,18 @@ Psd Psd::readCsv(const std::string& path, double sumTolerance)
         const std::size_t comma = t.find(',');
         if (comma == std::string::npos || t.find(',', comma + 1) != std::string::npos)
         {
-            throw InputError(where + "'" + t + "' (expected two comma-separated numbers)");
+            throw InputError(where + "'" + printable(t) + "' (expected two comma-separated numbers)");
         }
         double d = 0.0;
         double f = 0.0;
         if (!parseNumber(t.substr(0, comma), d))
         {
-            throw InputError(where + "diameter '" + trim(t.substr(0, comma))
+            throw InputError(where + "diameter '" + printable(trim(t.substr(0, comma)))
                              + "' is not a finite number");
         }
         if (!parseNumber(t.substr(comma + 1), f))
         {
-            throw InputError(where + "volume fraction '" + trim(t.substr(comma + 1))
+            throw InputError(where + "volume fraction '" + printable(trim(t.substr(comma + 1)))
                              + "' is not a finite number");
         }
         if (!(d > 0.0))

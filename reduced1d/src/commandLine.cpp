@@ -44,6 +44,13 @@ public:
         {
             throw seg::InputError(flag + ": missing value, expected " + expected);
         }
+        // "--psd --out DIR": the next flag is no value (no value of ours
+        // starts with "--"; negative numbers have one dash)
+        if (a_[k_].compare(0, 2, "--") == 0)
+        {
+            throw seg::InputError(flag + ": missing value (" + a_[k_] + " is the next option), expected "
+                                  + expected);
+        }
         return next();
     }
 

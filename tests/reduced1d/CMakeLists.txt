@@ -147,3 +147,13 @@ r1d_cli(out_trailing_slash ok ARGS --cells 30 --t-end 0.1 --out newdir/ --no-plo
 r1d_cli(calibrate_out_replaces_earlier ok TOOL reduced1d-calibrate
         ARGS --cells 60 --dt 0.02 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --out fit --no-plots OUT fit
         PREPDIRS fit PREPFILES fit/fit.csv fit/fit_layers.png FILES fit.csv correlation.csv ABSENT fit/fit_layers.png)
+# issue 12 item 7 (reduced1d): PSD files and flags a user gets wrong
+# a spreadsheet's UTF-8 byte-order mark is accepted (2 classes 1 and 2 mm, 50/50: M1 1.5 mm)
+r1d_cli(psd_utf8_bom ok ARGS --psd ${R1D_DATA}/psd_bom.csv --method classes --cells 30 --t-end 0.1
+        PATTERN "psd_bom.csv \\(2 classes, 1 to 2 mm\\).*well mixed at t = 0: 1.5 mm")
+r1d_cli(psd_binary fail ARGS --psd ${R1D_DATA}/psd_binary.png
+        PATTERN "psd_binary.png: binary content \\(a NUL byte at byte 8\\), expected a text CSV file")
+r1d_cli(psd_non_ascii_header fail ARGS --psd ${R1D_DATA}/psd_latin1.csv PATTERN "header 'diam\\\\xE8tre_mm,fraction'")
+r1d_cli(psd_folder fail ARGS --psd ${R1D_DATA} PATTERN "PSD file .*data: is a folder, expected a CSV file")
+r1d_cli(psd_flag_as_file fail ARGS --psd --out run OUT run
+        PATTERN "--psd: missing value \\(--out is the next option\\), expected a CSV file")
