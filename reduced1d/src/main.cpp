@@ -42,7 +42,7 @@ int main(int argc, char** argv)
         if (out)
         {
             const std::string& dir = out->target();
-            std::cout << "  wrote " << dir << "/layers.csv, " << dir << "/profile.csv\n";
+            std::cout << "  wrote " << dir << "/layers.csv, profile.csv, case.csv, input_psd.csv\n";
             if (cl.plots)
             {
                 std::cout << "  " << (figures.empty() ? "figures written to " + dir : figures) << "\n";

@@ -293,6 +293,39 @@ void writeOutputs(const Prediction& p, StagedOutput& out)
     writeProfileCsv(p, profile);
     out.write("layers.csv", layers.str());
     out.write("profile.csv", profile.str());
+    out.write("case.csv", caseCsv(p));
+    std::ostringstream psd;
+    psd << "diameter_mm,volume_fraction\n";
+    for (std::size_t k = 0; k < p.options.psdDiameterMm.size(); ++k)
+    {
+        psd << number(p.options.psdDiameterMm[k]) << ',' << number(p.options.psdFraction[k]) << '\n';
+    }
+    out.write("input_psd.csv", psd.str());
+}
+
+std::string caseCsv(const Prediction& p)
+{
+    const PredictionOptions& o = p.options;
+    const ModelParameters& m = o.model;
+    std::ostringstream os;
+    os << "key,value\n"
+       << "theta_deg," << number(m.chute.theta * 180.0 / M_PI) << '\n'
+       << "depth_m," << number(m.chute.depth) << '\n'
+       << "psd," << o.psdSource << '\n'
+       << "method," << methodName(o.method) << '\n'
+       << "members," << p.members << '\n'
+       << "cells," << o.cells << '\n'
+       << "t_end_s," << (o.steady ? std::string("inf") : number(o.tEnd)) << '\n'
+       << "layer_thickness_m," << number(o.layerThickness) << '\n'
+       << "segregation_velocity," << m.segregationVelocity << '\n'
+       << "drag," << m.drag << '\n'
+       << "c_1_s2," << number(m.c) << '\n'
+       << "diffusivity," << m.diffusivityModel << '\n'
+       << "D_m2_s," << number(m.diffusivity) << '\n'
+       << "surface_velocity_m_s," << number(p.surfaceVelocity) << '\n'
+       << "flux_per_width_m2_s," << number(p.fluxPerWidth) << '\n'
+       << "I_theta," << number(p.inertialNumberTheta) << '\n';
+    return os.str();
 }
 
 void printSummary(const Prediction& p, std::ostream& os)

@@ -48,8 +48,11 @@ r1d_cli(steady_classes ok ARGS --method classes --steady --out run --no-plots OU
         FILES layers.csv profile.csv LINES layers.csv:4 HEADER ${R1D_LAYERS_HEADER}
         PATTERN "layer mean diameter M1/M0 \\[mm\\] at steady state")
 r1d_cli(profile_rows ok ARGS --cells 50 --steady --out run --no-plots OUT run LINES profile.csv:51)
-r1d_cli(figures ok ARGS --cells 50 --t-end 1 --out run OUT run
-        FILES layers.csv profile.csv layers_mean_diameter.png layers_nodes_weights.png profiles.png layer_psd.png)
+# the figures read case.csv (titles: time, angle, depth, PSD) and input_psd.csv
+# (the input PSD's bars: the shipped 10 classes + header = 11 lines)
+r1d_cli(figures ok ARGS --cells 50 --t-end 1 --out run OUT run LINES input_psd.csv:11
+        FILES layers.csv profile.csv case.csv input_psd.csv layers_mean_diameter.png layers_nodes_weights.png
+        profiles.png layer_psd.png)
 r1d_cli(monodisperse ok ARGS --psd ${R1D_DATA}/monodisperse.csv --t-end 0.5 PATTERN "nothing to segregate")
 r1d_cli(near_monodisperse ok ARGS --psd ${R1D_DATA}/near_monodisperse.csv --t-end 0.5 PATTERN "Stieltjes")
 r1d_cli(bimodal ok ARGS --psd ${R1D_DATA}/bimodal_ratio10.csv --method classes --steady)

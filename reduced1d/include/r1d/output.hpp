@@ -43,7 +43,13 @@ private:
     bool committed_;
 };
 
-// Writes layers.csv and profile.csv into the staged result.
+// case.csv: key,value rows of the inputs that define the run and the flow
+// (theta_deg, depth_m, psd, method, t_end_s, layer_thickness_m, closures,
+// surface velocity, flux per width, I_theta), read by the figures.
+std::string caseCsv(const Prediction& p);
+
+// Writes layers.csv, profile.csv, case.csv and input_psd.csv into the
+// staged result.
 void writeOutputs(const Prediction& p, StagedOutput& out);
 
 // Writes the (name, content) files into dir through a temporary folder
