@@ -268,9 +268,16 @@ def section_chute_profiles(rep, run, plt):
         return
     p = run.params
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
+    # one colour per time from a sequential map, ordered by time (the default
+    # cycle repeats after 10 times: t = 0.5 and 5.5 s were both blue)
+    times = sorted(t_c for t_c, _, _, _, _ in run.chute)
+    cmap = plt.get_cmap("viridis")
+
+    def colour(t_c):
+        return cmap(times.index(t_c) / max(1, len(times) - 1))
     for t_c, x_c, H_c, us_c, um_c in run.chute:
-        ax[0].plot(x_c, 1e3 * H_c, "-", label="t = %g s" % t_c)
-        ax[1].plot(x_c, us_c, "-", label="t = %g s" % t_c)
+        ax[0].plot(x_c, 1e3 * H_c, "-", color=colour(t_c), label="t = %g s" % t_c)
+        ax[1].plot(x_c, us_c, "-", color=colour(t_c), label="t = %g s" % t_c)
     for a in ax:
         a.axvspan(p["windowCentre"] - p["windowHalfWidth"],
                   p["windowCentre"] + p["windowHalfWidth"], color="0.9")
