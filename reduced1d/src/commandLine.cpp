@@ -154,14 +154,17 @@ std::string helpText(const std::string& defaultPsd)
           "  --layer-thickness M  thickness of the bottom (from the base), middle (centred at\n"
           "                   mid-depth) and top (down from the surface) layers [m],\n"
           "                   0 < M <= depth; match a CFD's or an experiment's    (0.004)\n"
-          "  --out DIR        write layers.csv, profile.csv and figures into DIR\n"
-          "                   (written to a temporary folder first: nothing on failure)\n"
+          "  --out DIR        write layers.csv, profile.csv, case.csv, input_psd.csv and\n"
+          "                   figures into DIR, built in DIR.tmp-PID and swapped in whole:\n"
+          "                   an earlier result is replaced at once, or not at all on\n"
+          "                   failure; a DIR holding other than .csv/.png files is refused\n"
           "  --no-plots       CSV files only (figures need /usr/bin/python3 + matplotlib)\n"
           "  --help           this text\n"
           "\n"
           "layers.csv: t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2 (every 0.1 s, or\n"
           "t_s = inf for --steady). profile.csv: z_m,u_m_s,gammaDot_1_s,p_Pa,I,M0,M1_mm,\n"
           "M2_mm2,M3_mm3 and per class phi_<d>mm or per node w<a>,xi<a>_mm, at the end.\n"
+          "case.csv: key,value of the inputs and the flow (u_s, q, I_theta); input_psd.csv.\n"
           "Exit status 0 on success, 1 with one line on stderr on any error.\n";
     return os.str();
 }
