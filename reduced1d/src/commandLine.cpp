@@ -44,6 +44,13 @@ public:
         {
             throw seg::InputError(flag + ": missing value, expected " + expected);
         }
+        // "--psd --out DIR": the next flag is no value (no value of ours
+        // starts with "--"; negative numbers have one dash)
+        if (a_[k_].compare(0, 2, "--") == 0)
+        {
+            throw seg::InputError(flag + ": missing value (" + a_[k_] + " is the next option), expected "
+                                  + expected);
+        }
         return next();
     }
 
@@ -90,7 +97,7 @@ std::string helpText(const std::string& defaultPsd)
           "shear, the flow from rest, or measured kinematics) with size segregation (Marks et\n"
           "al. 2012, or another closure) and diffusive remixing, solved in\n"
           "the bed-normal coordinate z (base z = 0, free surface z = H). Predicts the depth\n"
-          "profile and the bottom/middle/top 4 mm layer moments and two-node quadratures.\n"
+          "profile and the bottom/middle/top layer (4 mm) moments and two-node quadratures.\n"
           "\n"
           "Physics (defaults: the paper's chute):\n"
           "  --psd FILE       PSD as CSV with header diameter_mm,volume_fraction\n"
@@ -144,14 +151,20 @@ std::string helpText(const std::string& defaultPsd)
           "  --dt S           largest implicit time step [s], > 0                (0.01)\n"
           "\n"
           "Output:\n"
-          "  --out DIR        write layers.csv, profile.csv and figures into DIR\n"
-          "                   (written to a temporary folder first: nothing on failure)\n"
+          "  --layer-thickness M  thickness of the bottom (from the base), middle (centred at\n"
+          "                   mid-depth) and top (down from the surface) layers [m],\n"
+          "                   0 < M <= depth; match a CFD's or an experiment's    (0.004)\n"
+          "  --out DIR        write layers.csv, profile.csv, case.csv, input_psd.csv and\n"
+          "                   figures into DIR, built in DIR.tmp-PID and swapped in whole:\n"
+          "                   an earlier result is replaced at once, or not at all on\n"
+          "                   failure; a DIR holding other than .csv/.png files is refused\n"
           "  --no-plots       CSV files only (figures need /usr/bin/python3 + matplotlib)\n"
           "  --help           this text\n"
           "\n"
           "layers.csv: t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2 (every 0.1 s, or\n"
           "t_s = inf for --steady). profile.csv: z_m,u_m_s,gammaDot_1_s,p_Pa,I,M0,M1_mm,\n"
           "M2_mm2,M3_mm3 and per class phi_<d>mm or per node w<a>,xi<a>_mm, at the end.\n"
+          "case.csv: key,value of the inputs and the flow (u_s, q, I_theta); input_psd.csv.\n"
           "Exit status 0 on success, 1 with one line on stderr on any error.\n";
     return os.str();
 }
@@ -358,6 +371,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
             o.maxStep = a.number(f, "a time step in s");
             require(o.maxStep > 0.0, f, o.maxStep, "a time step > 0 s");
         }
+        else if (f == "--layer-thickness")
+        {
+            o.layerThickness = a.number(f, "a layer thickness in m");
+            require(o.layerThickness > 0.0, f, o.layerThickness, "a layer thickness > 0 m");
+        }
         else if (f == "--out")
         {
             cl.outDir = a.value(f, "a folder");
@@ -449,6 +467,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     const seg::Psd psd = seg::Psd::readCsv(path);
     o.psdDiameterMm = psd.diameters();
     o.psdFraction = psd.fractions();
+    o.psdSource = cl.psdPath.empty() ? path + " (default)" : path;
     return cl;
 }
 
