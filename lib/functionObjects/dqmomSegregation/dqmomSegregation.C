@@ -224,6 +224,168 @@ void Foam::functionObjects::dqmomSegregation::createLayerFiles()
 }
 
 
+void Foam::functionObjects::dqmomSegregation::checkKnownEntries
+(
+    const dictionary& dict
+) const
+{
+    // Entries of this function object, of its closures (coefficients at the
+    // top level) and of every function object (functionObject, writeFile,
+    // fvMeshFunctionObject, the execute and write controls)
+    static const wordHashSet known
+    ({
+        "alpha", "U", "alphaPhi", "method", "nodes", "psdFile", "psd",
+        "segregationVelocity", "dragCoefficient", "diffusivityModel",
+        "c", "c0", "p0", "betaP", "Ir", "betaI", "rhoP", "p", "pRef", "pMin",
+        "IMin", "D", "a", "D0",
+        "normal", "gravity", "flowDirection", "layers",
+        "segregationScheme", "maxSegregationCo", "maxSegregationSubCycles",
+        "alphaMin", "alphaRegularisation", "collapseTolerance",
+        "transportInterval", "shareOperator", "mallocTuning",
+        "initialiseMissing", "pRefTolerance",
+        "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
+        "executeControl", "executeInterval", "writeControl", "writeInterval",
+        "writePrecision", "writeToFile", "useUserTime", "updateHeader"
+    });
+
+    wordList unknown;
+    for (const word& key : dict.toc())
+    {
+        if (!known.found(key))
+        {
+            unknown.append(key);
+        }
+    }
+
+    if (!unknown.empty())
+    {
+        wordList valid(known.sortedToc());
+        FatalIOErrorInFunction(dict)
+            << "Unknown entr" << (unknown.size() == 1 ? "y " : "ies ")
+            << unknown << " (misspelt? an unknown entry would be ignored and"
+            << " its default used); valid entries: " << valid
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::readAmbientPressure
+(
+    const dictionary& dict,
+    const word& phaseName
+)
+{
+    pRefTolerance_ = dict.getOrDefault<scalar>("pRefTolerance", 0.05);
+    if (!(pRefTolerance_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'pRefTolerance' " << pRefTolerance_
+            << ": expected a fraction of the bed's overburden >= 0"
+            << exit(FatalIOError);
+    }
+
+    // pRef of the granular phase's muI viscosity (constant/transportProperties,
+    // which interFoam's mixture registers as an IOdictionary)
+    muIPRef_.clear();
+    if (!mesh_.foundObject<IOdictionary>("transportProperties"))
+    {
+        return;
+    }
+    const dictionary& transport =
+        mesh_.lookupObject<IOdictionary>("transportProperties");
+    const dictionary* phaseDict = transport.findDict(phaseName);
+    if
+    (
+        phaseDict
+     && phaseDict->getOrDefault<word>("transportModel", word::null) == "muI"
+    )
+    {
+        const dictionary& coeffs = phaseDict->optionalSubDict("muICoeffs");
+        muIPRef_.append
+        (
+            dimensionedScalar("pRef", dimPressure, coeffs).value()
+        );
+        Info<< "    muI pRef " << muIPRef_.first() << " Pa (phase "
+            << phaseName << "): checked against the pressure of the air above"
+            << " the bed, tolerance pRefTolerance " << pRefTolerance_
+            << " of the bed's overburden (at least 1 Pa)" << endl;
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkAmbientPressure() const
+{
+    if (muIPRef_.empty() || !mesh_.foundObject<volScalarField>("p"))
+    {
+        return;
+    }
+    const scalar pRef = muIPRef_.first();
+    const scalarField& p = mesh_.lookupObject<volScalarField>("p");
+    const scalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_).primitiveField();
+    const scalarField& V = mesh_.V();
+
+    // The air (alpha < 0.01): its pressure is the ambient one to within its
+    // own weight (rho_air g h, 0.06 Pa over 5 mm); the granular cells
+    // (alpha > 0.5): their mean pressure gives the bed's overburden
+    scalar airPV = 0, airV = 0, granularPV = 0, granularV = 0;
+    label nGranular = 0;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] < 0.01)
+        {
+            airPV += p[celli]*V[celli];
+            airV += V[celli];
+        }
+        else if (alpha[celli] > 0.5)
+        {
+            granularPV += p[celli]*V[celli];
+            granularV += V[celli];
+            ++nGranular;
+        }
+    }
+    reduce(airPV, sumOp<scalar>());
+    reduce(airV, sumOp<scalar>());
+    reduce(granularPV, sumOp<scalar>());
+    reduce(granularV, sumOp<scalar>());
+    reduce(nGranular, sumOp<label>());
+    if (!(airV > 0) || nGranular == 0)
+    {
+        return;
+    }
+    const scalar pAmbient = airPV/airV;
+    // The bed's mean overburden (half the base pressure of a uniform bed)
+    const scalar overburden = granularPV/granularV - pAmbient;
+    const scalar tolerance = max(1.0, pRefTolerance_*mag(overburden));
+
+    label nBelow = 0;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] > 0.5 && p[celli] < pRef - tolerance)
+        {
+            ++nBelow;
+        }
+    }
+    reduce(nBelow, sumOp<label>());
+    const scalar shareBelow = scalar(nBelow)/nGranular;
+
+    if (mag(pAmbient - pRef) > tolerance || shareBelow > 0.01)
+    {
+        FatalErrorInFunction
+            << "pRef " << pRef << " Pa of the muI viscosity (constant/"
+            << "transportProperties) differs from the measured ambient"
+            << " pressure " << pAmbient << " Pa (mean p of the air cells)"
+            << " by more than " << tolerance << " Pa (pRefTolerance "
+            << pRefTolerance_ << " of the bed's mean overburden "
+            << overburden << " Pa, at least 1 Pa); "
+            << 100*shareBelow << " % of the granular cells have p < pRef."
+            << " The granular pressure is p - pRef: set pRef to the"
+            << " pressure the atmosphere imposes (0/p_rgh)"
+            << exit(FatalError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::dqmomSegregation::dqmomSegregation
@@ -236,7 +398,8 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(obr_, name),
     transportInterval_(1),
-    stepStartTime_(0)
+    stepStartTime_(0),
+    pRefTolerance_(0.05)
 {
     read(dict);
 }
@@ -264,6 +427,8 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
     writeFile::read(dict);
 
     Info<< type() << ' ' << name() << ':' << nl;
+
+    checkKnownEntries(dict);
 
     // The heap policy before the time loop's allocations
     mallocTuning::apply(dict);
@@ -348,6 +513,8 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
     drag_ = dragCoefficient::New(dict, mesh_);
     diffusivity_ = diffusivityModel::New(dict);
 
+    readAmbientPressure(dict, alpha.group());
+
     inflow_.reset(new inflowDistribution(dict, dqmom ? nodes : 0));
     axes_.reset(new chuteAxes(mesh_, dict));
 
@@ -403,7 +570,13 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
         Info<< "    no 'layers' dictionary: no layer statistics" << endl;
     }
 
-    fields_.reset(new sizeDistributionFields(mesh_, alpha, method, *inflow_));
+    fields_.reset
+    (
+        new sizeDistributionFields
+        (
+            mesh_, alpha, method, *inflow_, dict
+        )
+    );
 
     Info<< endl;
 
@@ -419,6 +592,13 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     const surfaceScalarField& alphaPhi =
         mesh_.lookupObject<surfaceScalarField>(alphaPhiName_);
     const scalar deltaT = runTime.deltaTValue();
+
+    // pRef against the air's pressure at write times (not at the first
+    // step: the start from rest has pressure transients of kPa in the bed)
+    if (runTime.writeTime())
+    {
+        checkAmbientPressure();
+    }
 
     if (transportInterval_ == 1)
     {

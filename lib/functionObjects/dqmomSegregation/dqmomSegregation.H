@@ -112,6 +112,9 @@ Usage
         layers       | layer statistics (centre, halfWidth, thickness, base) | dict | no | -
         segregationScheme | upwind, vanLeer or Minmod       | word | no    | divSchemes div(segregation,dqmom)
         maxSegregationCo | sub-cycling limit of the segregation | scalar | no | 0.5
+        maxSegregationSubCycles | bound on the sub-cycles per step | label | no | 1000
+        initialiseMissing | PSD start of fields missing at a restart | bool | no | false
+        pRefTolerance | muI pRef vs the air's pressure, share of overburden | scalar | no | 0.05
         alphaMin     | phase fraction of the granular faces | scalar | no    | 1e-3
         alphaRegularisation | inertia added where alpha -> 0 | scalar | no  | 1e-10
         collapseTolerance | node collapse in the sources    | scalar | no    | 1e-6
@@ -259,6 +262,11 @@ class dqmomSegregation
         //- Start time of the population-balance step being taken [s]
         scalar stepStartTime_;
 
+        //- pRef of the muI viscosity (empty without muI) and the check's
+        //  tolerance, a fraction of the bed's overburden
+        DynamicList<scalar> muIPRef_;
+        scalar pRefTolerance_;
+
         //- Shear rate [1/s], kept between steps
         shearRate gammaDot_;
 
@@ -277,6 +285,18 @@ class dqmomSegregation
 
         //- Take the step of the pending interval, if any
         void advancePending();
+
+        //- FatalIOError listing the entries this function object does not
+        //  know (a misspelt 'nodse 3' would otherwise be ignored)
+        void checkKnownEntries(const dictionary& dict) const;
+
+        //- pRef of the granular phase's muI viscosity, if it has one
+        void readAmbientPressure(const dictionary& dict, const word& phase);
+
+        //- FatalError when pRef differs from the pressure of the air above
+        //  the bed or granular cells lie below pRef (a wrong pRef gives a
+        //  wrong flow without another symptom)
+        void checkAmbientPressure() const;
 
         //- Open layers.dat and depth.dat
         void createLayerFiles();

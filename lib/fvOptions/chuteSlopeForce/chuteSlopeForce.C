@@ -68,11 +68,15 @@ void Foam::fv::chuteSlopeForce::readCoeffs(const dictionary& dict)
     }
     flowDirection_ = direction/mag(direction);
 
-    thetaDeg_ = dict.getCheck<scalar>
-    (
-        "theta",
-        [](const scalar deg) { return deg > 0 && deg < 90; }
-    );
+    // getCheck's "invalid input" names neither the value nor the range
+    thetaDeg_ = dict.get<scalar>("theta");
+    if (!(thetaDeg_ > 0 && thetaDeg_ < 90))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'theta' " << thetaDeg_ << " in dictionary "
+            << dict.name() << ": expected a slope angle in degrees,"
+            << " 0 < theta < 90" << exit(FatalIOError);
+    }
 
     const vector g = meshObjects::gravity::New(mesh_.time()).value();
     const scalar magG = mag(g);
@@ -92,11 +96,14 @@ void Foam::fv::chuteSlopeForce::readCoeffs(const dictionary& dict)
 
     acceleration_ = magG*Foam::tan(degToRad(thetaDeg_))*flowDirection_;
 
-    referenceDensity_ = dict.getCheck<scalar>
-    (
-        "referenceDensity",
-        [](const scalar rho) { return rho >= 0; }
-    );
+    referenceDensity_ = dict.get<scalar>("referenceDensity");
+    if (!(referenceDensity_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'referenceDensity' " << referenceDensity_
+            << " in dictionary " << dict.name() << ": expected a density"
+            << " >= 0 [kg/m^3]" << exit(FatalIOError);
+    }
 
     Info<< "Selecting fvOption chuteSlopeForce '" << name_
         << "': downslope acceleration " << acceleration_

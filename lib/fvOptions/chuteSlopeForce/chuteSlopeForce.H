@@ -166,6 +166,12 @@ public:
     // Member Functions
 
         //- The downslope acceleration [m/s^2]
+        //- Inclination of the chute [deg]
+        scalar thetaDeg() const
+        {
+            return thetaDeg_;
+        }
+
         const vector& acceleration() const
         {
             return acceleration_;

@@ -54,3 +54,14 @@ foreach(test unknownTypes harmonic logRatio powerZero)
             --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/closures" ${test})
     set_tests_properties(case.dqmom.closures.${test} PROPERTIES TIMEOUT 300 LABELS case)
 endforeach()
+
+# Robustness: restarts from half-written folders, unbounded sub-cycling
+# (robustness_test.py)
+foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
+        wrongPRef tiltedNormal shippedInclined)
+    add_test(NAME case.dqmom.robust.${test}
+        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+            "${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.py"
+            --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/robust" ${test})
+    set_tests_properties(case.dqmom.robust.${test} PROPERTIES TIMEOUT 300 LABELS case)
+endforeach()

@@ -31,6 +31,7 @@ License
 #include "fvOptions.H"
 #include "chuteSlopeForce.H"
 #include "unitConversion.H"
+#include "wallPolyPatch.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -161,12 +162,98 @@ Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const dictionary& dict)
             << " has no downslope component" << exit(FatalIOError);
     }
 
+    const scalar thetaDeg = radToDeg(std::atan2(mag(gTangential), gNormal));
+    checkBaseNormal(dict, slope ? slope->thetaDeg() : -1, thetaDeg);
+
     // |g| (sin(theta) e_f + cos(theta) e_n): gravity reflected in the base
     segregationAcceleration_ = gTangential + gNormal*normal_;
 
     Info<< "    chute: normal " << normal_ << ", flow direction "
-        << flowDirection_ << ", theta "
-        << radToDeg(std::atan2(mag(gTangential), gNormal)) << " deg" << endl;
+        << flowDirection_ << ", theta " << thetaDeg << " deg" << endl;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::chuteAxes::checkBaseNormal
+(
+    const dictionary& dict,
+    const scalar statedThetaDeg,
+    const scalar thetaDeg
+) const
+{
+    const char* convention =
+        "the convention: the mesh is aligned with the base (its base wall"
+        " in a coordinate plane), gravity is tilted (constant/g normal to"
+        " the base plus a chuteSlopeForce fvOption, or the 'gravity' entry),"
+        " and 'normal' is the base's upward normal in mesh coordinates";
+
+    // The angle the axes imply against the chuteSlopeForce's theta
+    if (statedThetaDeg > 0 && mag(thetaDeg - statedThetaDeg) > 0.1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'normal' " << normal_ << " and gravity " << gravity_
+            << " imply theta " << thetaDeg << " deg, but the chuteSlopeForce"
+            << " states theta " << statedThetaDeg << " deg; " << convention
+            << exit(FatalIOError);
+    }
+
+    // The base: the planar wall patch of largest area that gravity presses
+    // the grains onto (walls across the flow, like a feed gate, have a
+    // smaller area or gravity pointing out of them; side walls have
+    // g & n = 0)
+    label basePatch = -1;
+    scalar baseArea = 0;
+    vector baseNormal(Zero);
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+        const vectorField Sf(pp.faceAreas());
+        vector sumSf = gSum(Sf);
+        const scalar area = gSum(mag(Sf));
+        if (!(area > VSMALL))
+        {
+            continue;
+        }
+        // Planar: the face normals' mean has (nearly) unit length
+        if (mag(sumSf) < (1 - 1e-6)*area)
+        {
+            continue;
+        }
+        const vector inward = -sumSf/mag(sumSf);
+        if ((gravity_ & inward) < 0 && area > baseArea)
+        {
+            basePatch = pp.index();
+            baseArea = area;
+            baseNormal = inward;
+        }
+    }
+
+    if (basePatch < 0)
+    {
+        Info<< "    no planar wall patch under the bed: 'normal' not checked"
+            << " against the base" << endl;
+        return;
+    }
+
+    const scalar angleDeg =
+        radToDeg(std::acos(min(1.0, max(-1.0, normal_ & baseNormal))));
+    if (angleDeg > 0.5)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'normal' " << normal_ << " is " << angleDeg
+            << " deg from the normal " << baseNormal << " of the base wall"
+            << " patch '" << mesh_.boundaryMesh()[basePatch].name() << "'"
+            << " (a tilted, real-world normal on a base-aligned mesh?); "
+            << convention << ": here normal " << baseNormal
+            << exit(FatalIOError);
+    }
+    Info<< "    normal matches the base patch '"
+        << mesh_.boundaryMesh()[basePatch].name() << "' to " << angleDeg
+        << " deg" << endl;
 }
 
 

@@ -102,6 +102,19 @@ class chuteAxes
         mutable std::unique_ptr<surfaceScalarField> areaFlux_;
 
 
+    // Private Member Functions
+
+        //- FatalIOError when the axes imply another angle than the
+        //  chuteSlopeForce's (statedThetaDeg > 0) or 'normal' is not the
+        //  normal of the base wall patch, explaining the convention
+        void checkBaseNormal
+        (
+            const dictionary& dict,
+            const scalar statedThetaDeg,
+            const scalar thetaDeg
+        ) const;
+
+
 public:
 
     // Constructors

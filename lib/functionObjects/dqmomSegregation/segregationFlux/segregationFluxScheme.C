@@ -364,9 +364,21 @@ Foam::segregationFluxScheme::segregationFluxScheme
     granular_(granular),
     limiter_(limiterType::upwind),
     maxCo_(dict.getOrDefault<scalar>("maxSegregationCo", 0.5)),
-    Co_(0)
+    Co_(0),
+    maxSubCycles_
+    (
+        dict.getOrDefault<label>("maxSegregationSubCycles", 1000)
+    ),
+    minDrag_(0)
 {
     readLimiter(dict);
+
+    if (maxSubCycles_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxSegregationSubCycles' " << maxSubCycles_
+            << ": expected a number of sub-cycles >= 1" << exit(FatalIOError);
+    }
 
     if (!(maxCo_ > 0 && maxCo_ <= 1))
     {
@@ -388,6 +400,8 @@ Foam::segregationFluxScheme::faceCoefficient
     const surfaceScalarField& segregationAreaFlux
 ) const
 {
+    minDrag_ = gMin(dragCoefficient.primitiveField());
+
     tmp<surfaceScalarField> tkappa(fvc::interpolate(gammaDot));
     surfaceScalarField& kappa = tkappa.ref();
     kappa.dimensions().reset(dimVolume/dimTime);
@@ -497,6 +511,23 @@ Foam::label Foam::segregationFluxScheme::segregate
             }
             reduce(Co, maxOp<scalar>());
             Co_ = Co;
+
+            // A bound before the count: a tiny c gives millions of
+            // sub-cycles or overflows the label (NaN or inf fails too)
+            if (!(Co <= maxCo_*maxSubCycles_))
+            {
+                FatalErrorInFunction
+                    << "Segregation Courant number " << Co << " at time "
+                    << mesh_.time().timeName() << " (time step " << deltaT
+                    << " s) needs more than maxSegregationSubCycles "
+                    << maxSubCycles_ << " sub-cycles of maxSegregationCo "
+                    << maxCo_ << ": the drag coefficient c (dragCoefficient,"
+                    << " smallest face value " << minDrag_ << " s^-2) is too"
+                    << " small for this flow (segregation velocity ~ 1/c);"
+                    << " check c (the documented example uses 6e4), or raise"
+                    << " maxSegregationSubCycles / reduce the time step"
+                    << exit(FatalError);
+            }
 
             nSub = max(1, label(std::ceil(Co/maxCo_)));
             dt = deltaT/nSub;

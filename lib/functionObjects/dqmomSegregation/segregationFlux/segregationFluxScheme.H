@@ -133,6 +133,13 @@ private:
         scalar maxCo_;
         scalar Co_;
 
+        //- Bound on the sub-cycles of one step (a FatalError beyond)
+        label maxSubCycles_;
+
+        //- Smallest face drag coefficient of the last faceCoefficient call
+        //  [s^-2], named by the sub-cycle bound's error
+        mutable scalar minDrag_;
+
 
     // Private Member Functions
 

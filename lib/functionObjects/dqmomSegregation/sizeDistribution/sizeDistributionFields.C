@@ -115,6 +115,73 @@ Foam::sizeDistributionFields::newTransportedField
 }
 
 
+void Foam::sizeDistributionFields::checkRestartFields
+(
+    const dictionary& dict
+) const
+{
+    const Time& runTime = mesh_.time();
+
+    // The case's first time folder ('constant' excluded)
+    scalar firstTime = GREAT;
+    for (const instant& t : runTime.times())
+    {
+        if (t.name() != runTime.constant())
+        {
+            firstTime = min(firstTime, t.value());
+        }
+    }
+    const bool firstStart =
+        runTime.value() <= firstTime + 0.5*runTime.deltaTValue()
+     || firstTime == GREAT;
+
+    wordList names;
+    for (label a = 0; a < inflow_.size(); ++a)
+    {
+        const word index(Foam::name(a + 1));
+        names.append("weight" + index);
+        if (withSigma())
+        {
+            names.append("sigma" + index);
+        }
+    }
+
+    wordList missing;
+    for (const word& name : names)
+    {
+        IOobject io(name, runTime.timeName(), mesh_, IOobject::MUST_READ);
+        if (!returnReduce(io.typeHeaderOk<volScalarField>(true), andOp<bool>()))
+        {
+            missing.append(name);
+        }
+    }
+
+    if (missing.empty() || firstStart)
+    {
+        return;
+    }
+
+    if (initialiseMissing_)
+    {
+        WarningInFunction
+            << "Time folder " << runTime.timeName() << " (not the first, "
+            << firstTime << "): " << missing << " missing or unreadable,"
+            << " initialised from the PSD (initialiseMissing true)" << endl;
+        return;
+    }
+
+    // An IOerror: functionObjectList turns a FatalError of a function
+    // object's construction into a warning and runs on without it
+    FatalIOErrorInFunction(dict)
+        << "Restart from time folder '" << runTime.timeName()
+        << "' (after the first time " << firstTime << "): the field(s) "
+        << missing << " are missing or unreadable (a half-written time"
+        << " folder?). Restart from an earlier complete time, or set"
+        << " 'initialiseMissing true;' in the function object to start them"
+        << " from the PSD" << exit(FatalIOError);
+}
+
+
 void Foam::sizeDistributionFields::createFields()
 {
     const label n = inflow_.size();
@@ -212,14 +279,17 @@ Foam::sizeDistributionFields::sizeDistributionFields
     const fvMesh& mesh,
     const volScalarField& alpha,
     const methodType method,
-    const inflowDistribution& inflow
+    const inflowDistribution& inflow,
+    const dictionary& dict
 )
 :
     mesh_(mesh),
     alpha_(alpha),
     method_(method),
-    inflow_(inflow)
+    inflow_(inflow),
+    initialiseMissing_(dict.getOrDefault<bool>("initialiseMissing", false))
 {
+    checkRestartFields(dict);
     createFields();
 }
 

@@ -111,6 +111,10 @@ private:
 
         const inflowDistribution& inflow_;
 
+        //- Initialise missing transported fields from the PSD at a start
+        //  time after the first (otherwise a FatalError)
+        const bool initialiseMissing_;
+
         //- Transported weights, weighted nodes (dqmom), nodes [m]
         PtrList<volScalarField> weights_;
         PtrList<volScalarField> sigmas_;
@@ -135,6 +139,13 @@ private:
             const scalar inflowValue
         ) const;
 
+        //- At a start time after the case's first time folder every
+        //  transported field must be readable (a half-written restart
+        //  folder otherwise corrupts the population balance silently):
+        //  FatalError naming the missing fields and the folder, unless
+        //  initialiseMissing_
+        void checkRestartFields(const dictionary& dict) const;
+
         //- Create (or read) the fields
         void createFields();
 
@@ -148,7 +159,8 @@ public:
             const fvMesh& mesh,
             const volScalarField& alpha,
             const methodType method,
-            const inflowDistribution& inflow
+            const inflowDistribution& inflow,
+            const dictionary& dict
         );
 
 
