@@ -217,8 +217,12 @@ void Foam::functionObjects::dqmomSegregation::createLayerFiles()
     resetFile("layers");
     if (Pstream::master())
     {
+        // writeFile pads the first item to its column width: no leading
+        // spaces in a CSV header (Python's csv would read '    t_s')
+        file().width(0);
         file() << layerStatistics::csvHeader << endl;
         depthFilePtr_ = createFile("depth");
+        depthFilePtr_().width(0);
         depthFilePtr_() << "t_s,depth_mm" << endl;
     }
 }
@@ -386,6 +390,85 @@ void Foam::functionObjects::dqmomSegregation::checkAmbientPressure() const
 }
 
 
+void Foam::functionObjects::dqmomSegregation::checkSchemesAndSolvers
+(
+    const dictionary& dict,
+    const bool dqmom
+) const
+{
+    // Every missing entry in one message (OpenFOAM finds them one at a
+    // time, the solver entry only at the first time step)
+    auto schemeFound = [&](const word& group, const word& key)
+    {
+        const dictionary& schemes = mesh_.schemesDict();
+        const dictionary* d = schemes.findDict(group);
+        if (!d)
+        {
+            return false;
+        }
+        if (d->found(key))
+        {
+            return true;
+        }
+        if (d->found("default"))
+        {
+            const ITstream& is = d->lookup("default");
+            return !(is.size() && is[0].isWord() && is[0].wordToken() == "none");
+        }
+        return false;
+    };
+
+    DynamicList<string> missing;
+    const word bulkScheme("div(" + alphaPhiName_ + ",dqmom)");
+    if (!schemeFound("divSchemes", bulkScheme))
+    {
+        missing.append("system/fvSchemes divSchemes " + bulkScheme);
+    }
+    if
+    (
+        !dict.found("segregationScheme")
+     && !schemeFound("divSchemes", "div(segregation,dqmom)")
+    )
+    {
+        missing.append
+        (
+            "system/fvSchemes divSchemes div(segregation,dqmom)"
+            " (or the function object's segregationScheme)"
+        );
+    }
+    if
+    (
+        !diffusivity_->isZero()
+     && !schemeFound("laplacianSchemes", "laplacian(Dalpha,dqmom)")
+    )
+    {
+        missing.append("system/fvSchemes laplacianSchemes laplacian(Dalpha,dqmom)");
+    }
+    const dictionary* solversPtr = mesh_.solutionDict().findDict("solvers");
+    const dictionary solvers(solversPtr ? *solversPtr : dictionary::null);
+    if (!solvers.found("weight1"))
+    {
+        missing.append("system/fvSolution solvers \"(weight|sigma).*\" (weight1)");
+    }
+    if (dqmom && !solvers.found("sigma1"))
+    {
+        missing.append("system/fvSolution solvers \"(weight|sigma).*\" (sigma1)");
+    }
+
+    if (missing.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << type() << ' ' << name() << " needs " << missing.size()
+            << " missing entr" << (missing.size() == 1 ? "y" : "ies") << ": ";
+        forAll(missing, i)
+        {
+            FatalIOError<< (i ? "; " : "") << missing[i].c_str();
+        }
+        FatalIOError<< exit(FatalIOError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::dqmomSegregation::dqmomSegregation
@@ -517,6 +600,8 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
 
     inflow_.reset(new inflowDistribution(dict, dqmom ? nodes : 0));
     axes_.reset(new chuteAxes(mesh_, dict));
+
+    checkSchemesAndSolvers(dict, dqmom);
 
     // Numerics, each reading its own controls
     granular_.reset(new granularFaces(mesh_, dict));

@@ -290,6 +290,13 @@ class dqmomSegregation
         //  know (a misspelt 'nodse 3' would otherwise be ignored)
         void checkKnownEntries(const dictionary& dict) const;
 
+        //- One FatalIOError listing every missing scheme and solver entry
+        void checkSchemesAndSolvers
+        (
+            const dictionary& dict,
+            const bool dqmom
+        ) const;
+
         //- pRef of the granular phase's muI viscosity, if it has one
         void readAmbientPressure(const dictionary& dict, const word& phase);
 

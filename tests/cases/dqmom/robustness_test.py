@@ -20,9 +20,13 @@ bad start or a bad input stops with a message naming the cause:
                   measured ambient pressure.
   tiltedNormal    cases/inclinedPlane with the real-world (tilted) normal:
                   FatalIOError naming 'normal' and explaining the convention.
-  shippedInclined the shipped cases/inclinedPlane: both checks run quietly.
+  shippedInclined the shipped cases/inclinedPlane: both checks run quietly;
+                  depth.dat and layers.dat headers read by Python's csv
+                  module without leading spaces.
   unknownEntry    'nodse 3' in the function object: FatalIOError listing
                   the unknown entry and the valid ones.
+  missingSchemes  the bulk and segregation divSchemes and the solver entry
+                  removed: one FatalIOError naming all four.
   badTheta, badReferenceDensity
                   chuteSlopeForce theta 95, referenceDensity -1: the error
                   names the value and the valid range.
@@ -32,6 +36,7 @@ Usage:
 """
 
 import argparse
+import csv
 import glob
 import os
 import re
@@ -143,6 +148,10 @@ def prepare_inclined(args, name):
         shutil.rmtree(case)
     shutil.copytree(os.path.join(args.top, "cases", "inclinedPlane"), case)
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    libs = '("%s")' % args.lib
+    control = os.path.join(case, "system", "controlDict")
+    set_entry(control, "libs", libs)
+    set_entry(control, "functions/segregation/libs", libs)
     set_entry(os.path.join(case, "constant", "chuteParameters"), "endTime", "0.05")
     set_entry(os.path.join(case, "constant", "chuteParameters"), "writeInterval", "0.05")
     dq.run(["blockMesh"], case, "log.blockMesh")
@@ -180,6 +189,28 @@ def test_shipped_inclined(args):
     check("FOAM FATAL" not in log and "FOAM Warning" not in log.split("Starting time loop")[-1],
           "shipped: an error or warning in the time loop")
     print("  shipped inclinedPlane: pRef and normal checks quiet")
+    # depth.dat and layers.dat: CSV headers Python's csv module reads as is
+    for name, first in (("depth.dat", ["t_s", "depth_mm"]), ("layers.dat", ["t_s", "layer"])):
+        with open(os.path.join(case, "postProcessing", "segregation", "0", name)) as f:
+            rows = list(csv.reader(f))
+        check(rows[0][:2] == first, "%s: header %s, expected %s" % (name, rows[0][:2], first))
+        check(len(rows) >= 2 and all(abs(float(r[0]) - 0.05) < 1e-9 for r in rows[1:]),
+              "%s: expected rows of t = 0.05 s only" % name)
+    print("  depth.dat, layers.dat headers read by csv: t_s,...")
+
+
+def remove_schemes_and_solvers(case):
+    """The function object's bulk and segregation divSchemes and its solver
+    entry gone (the key renamed so that it matches no field). (The
+    laplacian cannot go too: interFoam needs laplacianSchemes default for
+    pcorr before the function objects are constructed.)"""
+    schemes = os.path.join(case, "system", "fvSchemes")
+    for key in ("divSchemes/div(alphaPhi0.solid,dqmom)", "divSchemes/div(segregation,dqmom)"):
+        dq.foamdict.remove_entry(schemes, key)
+    solution = os.path.join(case, "system", "fvSolution")
+    text = open(solution).read()
+    check('"(weight|sigma).*"' in text, "fvSolution: no (weight|sigma).* entry")
+    open(solution, "w").write(text.replace('"(weight|sigma).*"', "notAField"))
 
 
 def fv_option(key, value):
@@ -208,6 +239,11 @@ TESTS = {
     "unknownEntry": start_up_error(
         "unknownEntry", lambda case: add_function_entry(case, "nodse", "3"),
         ["Unknown entry", "nodse", "nodes", "valid entries"]),
+    # every missing scheme and solver entry in one message
+    "missingSchemes": start_up_error(
+        "missingSchemes", remove_schemes_and_solvers,
+        ["4 missing entries", "div(alphaPhi0.solid,dqmom)", "div(segregation,dqmom)",
+         "(weight1)", "(sigma1)"]),
     "badTheta": start_up_error(
         "badTheta", fv_option("theta", "95"), ["Entry 'theta' 95", "0 < theta < 90"]),
     "badReferenceDensity": start_up_error(
