@@ -39,20 +39,17 @@ import dqmom_test as column
 check = column.check
 
 UNKNOWN = (
-    ("segregationVelocity", "segregationVelocity bogus;",
-     ("harmonic", "logRatio", "marks2012")),
-    ("dragCoefficient", "dragCoefficient { type bogus; }",
-     ("constant", "power")),
-    ("diffusivityModel", "diffusivityModel bogus;",
-     ("constant", "shearScaled")),
+    ("segregationVelocity", "bogus", ("harmonic", "logRatio", "marks2012")),
+    ("dragCoefficient", "{ type bogus; }", ("constant", "power")),
+    ("diffusivityModel", "bogus", ("constant", "shearScaled")),
 )
 
 
 def test_unknown_types(args):
-    for entry, line, valid in UNKNOWN:
+    for entry, value, valid in UNKNOWN:
         edits = {"c": None} if entry == "dragCoefficient" else {}
         case = column.prepare(args, "unknown_" + entry, 0.002, edits)
-        column.add_function_entry(case, line)
+        column.add_function_entry(case, entry, value)
         rc = column.interfoam(case, allow_failure=True)
         log = column.log_text(case)
         check(rc != 0, "%s: interFoam exited 0, expected a fatal error" % entry)
@@ -71,7 +68,7 @@ def test_unknown_types(args):
 
 def segregation_test(args, closure):
     case = column.prepare(args, closure, 1.0, {"method": "classes"})
-    column.add_function_entry(case, "segregationVelocity %s;" % closure)
+    column.add_function_entry(case, "segregationVelocity", closure)
     column.interfoam(case)
     column.check_log(case, 1000)
     check("segregation velocity %s" % closure in column.log_text(case),
@@ -108,8 +105,8 @@ def test_power_zero(args):
     def power_run(name, beta_p):
         case = column.prepare(args, name, end, {"c": None})
         column.add_function_entry(
-            case, "dragCoefficient { type power; c0 6e4; p0 100; betaP %s; "
-            "Ir 0.1; betaI 0; }" % beta_p)
+            case, "dragCoefficient",
+            "{ type power; c0 6e4; p0 100; betaP %s; Ir 0.1; betaI 0; }" % beta_p)
         write_at_end(case)
         column.interfoam(case)
         check("drag coefficient power" in column.log_text(case),
