@@ -795,18 +795,18 @@ TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "fused": test_fused, "deferred": test_deferred}
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def parse_arguments(doc, tests, add_arguments=None):
+    """The command line shared by the column's test scripts: --top, --work,
+    --lib and TEST (plus what add_arguments adds); resolves the library and
+    initBagnold.py. Returns the arguments, or None after a one-line error."""
+    parser = argparse.ArgumentParser(description=doc.split("\n")[0])
     parser.add_argument("--top", required=True, help="repository root")
     parser.add_argument("--work", required=True, help="work folder (created)")
     parser.add_argument("--lib", help="library with dqmomSegregation "
                         "(default $FOAM_USER_LIBBIN/libgranularSegregation.so)")
-    parser.add_argument("--reduced1d", help="reduced1d executable (default: "
-                        "$REDUCED1D or build/*/reduced1d/reduced1d)")
-    parser.add_argument("--variant", choices=sorted(BAD), help="bad dictionary (test bad)")
-    parser.add_argument("--source-tolerance", type=float, default=2e-3,
-                        help=argparse.SUPPRESS)
-    parser.add_argument("test", choices=sorted(TESTS))
+    if add_arguments:
+        add_arguments(parser)
+    parser.add_argument("test", choices=sorted(tests))
     args = parser.parse_args()
 
     args.top = os.path.abspath(args.top)
@@ -815,14 +815,41 @@ def main():
         libbin = os.environ.get("FOAM_USER_LIBBIN")
         if not libbin:
             sys.stderr.write("error: FOAM_USER_LIBBIN not set: source scripts/foam-env.sh\n")
-            return 1
+            return None
         args.lib = os.path.join(libbin, "libgranularSegregation.so")
     if not os.path.isfile(args.lib):
         sys.stderr.write("error: library %s not found\n" % args.lib)
-        return 1
+        return None
     args.init_bagnold = os.path.join(args.top, "cases", "periodicChute", "initBagnold.py")
     if not os.path.isfile(args.init_bagnold):
         sys.stderr.write("error: %s not found\n" % args.init_bagnold)
+        return None
+    return args
+
+
+def run_test(tests, args, label=None):
+    """Run one test: PASS/FAIL line, exit status 0/1."""
+    os.makedirs(args.work, exist_ok=True)
+    try:
+        tests[args.test](args)
+    except ERRORS as f:
+        print("FAIL %s: %s" % (args.test, f))
+        return 1
+    print("PASS %s" % (label or args.test))
+    return 0
+
+
+def main():
+    def extra(parser):
+        parser.add_argument("--reduced1d", help="reduced1d executable (default: "
+                            "$REDUCED1D or build/*/reduced1d/reduced1d)")
+        parser.add_argument("--variant", choices=sorted(BAD),
+                            help="bad dictionary (test bad)")
+        parser.add_argument("--source-tolerance", type=float, default=2e-3,
+                            help=argparse.SUPPRESS)
+
+    args = parse_arguments(__doc__, TESTS, extra)
+    if args is None:
         return 1
     if args.test in ("column", "classes"):
         args.reduced1d = reduced1d.find(args.top, args.reduced1d)
@@ -832,15 +859,7 @@ def main():
     if args.test == "bad" and not args.variant:
         sys.stderr.write("error: test bad needs --variant\n")
         return 1
-    os.makedirs(args.work, exist_ok=True)
-
-    try:
-        TESTS[args.test](args)
-    except ERRORS as f:
-        print("FAIL %s: %s" % (args.test, f))
-        return 1
-    print("PASS %s%s" % (args.test, " " + args.variant if args.variant else ""))
-    return 0
+    return run_test(TESTS, args, args.test + (" " + args.variant if args.variant else ""))
 
 
 if __name__ == "__main__":

@@ -35,7 +35,6 @@ Usage:
   robustness_test.py --top REPO --work DIR [--lib LIB] TEST
 """
 
-import argparse
 import csv
 import glob
 import os
@@ -253,35 +252,8 @@ TESTS = {
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--top", required=True, help="repository root")
-    parser.add_argument("--work", required=True, help="work folder (created)")
-    parser.add_argument("--lib", help="library with dqmomSegregation "
-                        "(default $FOAM_USER_LIBBIN/libgranularSegregation.so)")
-    parser.add_argument("test", choices=sorted(TESTS))
-    args = parser.parse_args()
-
-    args.top = os.path.abspath(args.top)
-    args.work = os.path.abspath(args.work)
-    if not args.lib:
-        libbin = os.environ.get("FOAM_USER_LIBBIN")
-        if not libbin:
-            sys.stderr.write("error: FOAM_USER_LIBBIN not set: source scripts/foam-env.sh\n")
-            return 1
-        args.lib = os.path.join(libbin, "libgranularSegregation.so")
-    if not os.path.isfile(args.lib):
-        sys.stderr.write("error: library %s not found\n" % args.lib)
-        return 1
-    args.init_bagnold = os.path.join(args.top, "cases", "periodicChute", "initBagnold.py")
-    os.makedirs(args.work, exist_ok=True)
-
-    try:
-        TESTS[args.test](args)
-    except dq.ERRORS as f:
-        print("FAIL %s: %s" % (args.test, f))
-        return 1
-    print("PASS %s" % args.test)
-    return 0
+    args = dq.parse_arguments(__doc__, TESTS)
+    return 1 if args is None else dq.run_test(TESTS, args)
 
 
 if __name__ == "__main__":
