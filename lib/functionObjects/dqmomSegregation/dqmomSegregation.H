@@ -177,6 +177,7 @@ References
 
 SourceFiles
     dqmomSegregation.C
+    dqmomSegregationChecks.C
 
 \*---------------------------------------------------------------------------*/
 

@@ -51,6 +51,7 @@ Description
 
 SourceFiles
     sizeDistributionFields.C
+    sizeDistributionFieldsRestart.C
 
 \*---------------------------------------------------------------------------*/
 

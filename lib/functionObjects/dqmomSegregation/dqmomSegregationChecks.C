@@ -1,0 +1,290 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularSegregation authors
+-------------------------------------------------------------------------------
+License
+    This file is part of granularSegregation, an add-on library for
+    OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+
+Description
+    The start-up and run-time checks of dqmomSegregation's set-up: unknown
+    dictionary entries, every scheme and solver entry it needs (all missing
+    ones in one message), and the muI pRef against the measured ambient
+    pressure. Part of the dqmomSegregation class; see dqmomSegregation.H.
+
+\*---------------------------------------------------------------------------*/
+
+#include "dqmomSegregation.H"
+#include "chuteAxes.H"
+#include "granularFaces.H"
+#include "segregationFluxScheme.H"
+#include "dqmomSourceTerms.H"
+#include "phaseWeightedTransport.H"
+#include "layerStatistics.H"
+#include "mallocTuning.H"
+#include "fvc.H"
+#include "OFstream.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::dqmomSegregation::checkKnownEntries
+(
+    const dictionary& dict
+) const
+{
+    // Entries of this function object, of its closures (coefficients at the
+    // top level) and of every function object (functionObject, writeFile,
+    // fvMeshFunctionObject, the execute and write controls)
+    static const wordHashSet known
+    ({
+        "alpha", "U", "alphaPhi", "method", "nodes", "psdFile", "psd",
+        "segregationVelocity", "dragCoefficient", "diffusivityModel",
+        "c", "c0", "p0", "betaP", "Ir", "betaI", "rhoP", "p", "pRef", "pMin",
+        "IMin", "D", "a", "D0",
+        "normal", "gravity", "flowDirection", "layers",
+        "segregationScheme", "maxSegregationCo", "maxSegregationSubCycles",
+        "alphaMin", "alphaRegularisation", "collapseTolerance",
+        "transportInterval", "shareOperator", "mallocTuning",
+        "initialiseMissing", "pRefTolerance",
+        "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
+        "executeControl", "executeInterval", "writeControl", "writeInterval",
+        "writePrecision", "writeToFile", "useUserTime", "updateHeader"
+    });
+
+    wordList unknown;
+    for (const word& key : dict.toc())
+    {
+        if (!known.found(key))
+        {
+            unknown.append(key);
+        }
+    }
+
+    if (!unknown.empty())
+    {
+        wordList valid(known.sortedToc());
+        FatalIOErrorInFunction(dict)
+            << "Unknown entr" << (unknown.size() == 1 ? "y " : "ies ")
+            << unknown << " (misspelt? an unknown entry would be ignored and"
+            << " its default used); valid entries: " << valid
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::readAmbientPressure
+(
+    const dictionary& dict,
+    const word& phaseName
+)
+{
+    pRefTolerance_ = dict.getOrDefault<scalar>("pRefTolerance", 0.05);
+    if (!(pRefTolerance_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'pRefTolerance' " << pRefTolerance_
+            << ": expected a fraction of the bed's overburden >= 0"
+            << exit(FatalIOError);
+    }
+
+    // pRef of the granular phase's muI viscosity (constant/transportProperties,
+    // which interFoam's mixture registers as an IOdictionary)
+    muIPRef_.clear();
+    if (!mesh_.foundObject<IOdictionary>("transportProperties"))
+    {
+        return;
+    }
+    const dictionary& transport =
+        mesh_.lookupObject<IOdictionary>("transportProperties");
+    const dictionary* phaseDict = transport.findDict(phaseName);
+    if
+    (
+        phaseDict
+     && phaseDict->getOrDefault<word>("transportModel", word::null) == "muI"
+    )
+    {
+        const dictionary& coeffs = phaseDict->optionalSubDict("muICoeffs");
+        muIPRef_.append
+        (
+            dimensionedScalar("pRef", dimPressure, coeffs).value()
+        );
+        Info<< "    muI pRef " << muIPRef_.first() << " Pa (phase "
+            << phaseName << "): checked against the pressure of the air above"
+            << " the bed, tolerance pRefTolerance " << pRefTolerance_
+            << " of the bed's overburden (at least 1 Pa)" << endl;
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkAmbientPressure() const
+{
+    if (muIPRef_.empty() || !mesh_.foundObject<volScalarField>("p"))
+    {
+        return;
+    }
+    const scalar pRef = muIPRef_.first();
+    const scalarField& p = mesh_.lookupObject<volScalarField>("p");
+    const scalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_).primitiveField();
+    const scalarField& V = mesh_.V();
+
+    // The air (alpha < 0.01): its pressure is the ambient one to within its
+    // own weight (rho_air g h, 0.06 Pa over 5 mm); the granular cells
+    // (alpha > 0.5): their mean pressure gives the bed's overburden
+    scalar airPV = 0, airV = 0, granularPV = 0, granularV = 0;
+    label nGranular = 0;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] < 0.01)
+        {
+            airPV += p[celli]*V[celli];
+            airV += V[celli];
+        }
+        else if (alpha[celli] > 0.5)
+        {
+            granularPV += p[celli]*V[celli];
+            granularV += V[celli];
+            ++nGranular;
+        }
+    }
+    reduce(airPV, sumOp<scalar>());
+    reduce(airV, sumOp<scalar>());
+    reduce(granularPV, sumOp<scalar>());
+    reduce(granularV, sumOp<scalar>());
+    reduce(nGranular, sumOp<label>());
+    if (!(airV > 0) || nGranular == 0)
+    {
+        return;
+    }
+    const scalar pAmbient = airPV/airV;
+    // The bed's mean overburden (half the base pressure of a uniform bed)
+    const scalar overburden = granularPV/granularV - pAmbient;
+    const scalar tolerance = max(1.0, pRefTolerance_*mag(overburden));
+
+    label nBelow = 0;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] > 0.5 && p[celli] < pRef - tolerance)
+        {
+            ++nBelow;
+        }
+    }
+    reduce(nBelow, sumOp<label>());
+    const scalar shareBelow = scalar(nBelow)/nGranular;
+
+    if (mag(pAmbient - pRef) > tolerance || shareBelow > 0.01)
+    {
+        FatalErrorInFunction
+            << "pRef " << pRef << " Pa of the muI viscosity (constant/"
+            << "transportProperties) differs from the measured ambient"
+            << " pressure " << pAmbient << " Pa (mean p of the air cells)"
+            << " by more than " << tolerance << " Pa (pRefTolerance "
+            << pRefTolerance_ << " of the bed's mean overburden "
+            << overburden << " Pa, at least 1 Pa); "
+            << 100*shareBelow << " % of the granular cells have p < pRef."
+            << " The granular pressure is p - pRef: set pRef to the"
+            << " pressure the atmosphere imposes (0/p_rgh)"
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkSchemesAndSolvers
+(
+    const dictionary& dict,
+    const bool dqmom
+) const
+{
+    // Every missing entry in one message (OpenFOAM finds them one at a
+    // time, the solver entry only at the first time step)
+    auto schemeFound = [&](const word& group, const word& key)
+    {
+        const dictionary& schemes = mesh_.schemesDict();
+        const dictionary* d = schemes.findDict(group);
+        if (!d)
+        {
+            return false;
+        }
+        if (d->found(key))
+        {
+            return true;
+        }
+        if (d->found("default"))
+        {
+            const ITstream& is = d->lookup("default");
+            return !(is.size() && is[0].isWord() && is[0].wordToken() == "none");
+        }
+        return false;
+    };
+
+    DynamicList<string> missing;
+    const word bulkScheme("div(" + alphaPhiName_ + ",dqmom)");
+    if (!schemeFound("divSchemes", bulkScheme))
+    {
+        missing.append("system/fvSchemes divSchemes " + bulkScheme);
+    }
+    if
+    (
+        !dict.found("segregationScheme")
+     && !schemeFound("divSchemes", "div(segregation,dqmom)")
+    )
+    {
+        missing.append
+        (
+            "system/fvSchemes divSchemes div(segregation,dqmom)"
+            " (or the function object's segregationScheme)"
+        );
+    }
+    if
+    (
+        !diffusivity_->isZero()
+     && !schemeFound("laplacianSchemes", "laplacian(Dalpha,dqmom)")
+    )
+    {
+        missing.append("system/fvSchemes laplacianSchemes laplacian(Dalpha,dqmom)");
+    }
+    const dictionary* solversPtr = mesh_.solutionDict().findDict("solvers");
+    const dictionary solvers(solversPtr ? *solversPtr : dictionary::null);
+    if (!solvers.found("weight1"))
+    {
+        missing.append("system/fvSolution solvers \"(weight|sigma).*\" (weight1)");
+    }
+    if (dqmom && !solvers.found("sigma1"))
+    {
+        missing.append("system/fvSolution solvers \"(weight|sigma).*\" (sigma1)");
+    }
+
+    if (missing.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << type() << ' ' << name() << " needs " << missing.size()
+            << " missing entr" << (missing.size() == 1 ? "y" : "ies") << ": ";
+        forAll(missing, i)
+        {
+            FatalIOError<< (i ? "; " : "") << missing[i].c_str();
+        }
+        FatalIOError<< exit(FatalIOError);
+    }
+}
+
+
+// ************************************************************************* //
