@@ -70,23 +70,74 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
         "writePrecision", "writeToFile", "useUserTime", "updateHeader"
     });
 
-    wordList unknown;
+    // A key within two edits of a known one is a misspelling (e.g. 'nodse'
+    // for 'nodes'): an error, since its default would be used silently.
+    // Other unknown keys are warned about only: cases commonly #include
+    // macro parameters (e.g. cases/chute's chuteParameters) into the
+    // dictionary for $-expansion.
+    auto editDistance = [](const word& x, const word& y)
+    {
+        labelList prev(y.size() + 1), cur(y.size() + 1);
+        forAll(prev, j) prev[j] = j;
+        for (label i = 1; i <= label(x.size()); ++i)
+        {
+            cur[0] = i;
+            for (label j = 1; j <= label(y.size()); ++j)
+            {
+                const label sub = prev[j - 1] + (x[i - 1] == y[j - 1] ? 0 : 1);
+                cur[j] = min(sub, min(prev[j], cur[j - 1]) + 1);
+            }
+            prev = cur;
+        }
+        return prev[y.size()];
+    };
+
+    wordList misspelt, unknown;
+    wordList suggestions;
     for (const word& key : dict.toc())
     {
-        if (!known.found(key))
+        if (known.found(key))
+        {
+            continue;
+        }
+        word nearest;
+        if (key.size() >= 4)
+        {
+            for (const word& k : known)
+            {
+                if (k.size() >= 4 && editDistance(key, k) <= 2)
+                {
+                    nearest = k;
+                    break;
+                }
+            }
+        }
+        if (nearest.empty())
         {
             unknown.append(key);
         }
+        else
+        {
+            misspelt.append(key);
+            suggestions.append(nearest);
+        }
     }
 
-    if (!unknown.empty())
+    if (!misspelt.empty())
     {
         wordList valid(known.sortedToc());
         FatalIOErrorInFunction(dict)
-            << "Unknown entr" << (unknown.size() == 1 ? "y " : "ies ")
-            << unknown << " (misspelt? an unknown entry would be ignored and"
-            << " its default used); valid entries: " << valid
+            << "Unknown entr" << (misspelt.size() == 1 ? "y " : "ies ")
+            << misspelt << " (misspelt? did you mean " << suggestions
+            << "; an unknown entry would be ignored and its default used);"
+            << " valid entries: " << valid
             << exit(FatalIOError);
+    }
+    if (!unknown.empty())
+    {
+        IOWarningInFunction(dict)
+            << "entries not used by dqmomSegregation (ignored): " << unknown
+            << endl;
     }
 }
 

@@ -23,8 +23,10 @@ bad start or a bad input stops with a message naming the cause:
   shippedInclined the shipped cases/inclinedPlane: both checks run quietly;
                   depth.dat and layers.dat headers read by Python's csv
                   module without leading spaces.
-  unknownEntry    'nodse 3' in the function object: FatalIOError listing
-                  the unknown entry and the valid ones.
+  unknownEntry    'nodse 3' in the function object (two edits from 'nodes'):
+                  FatalIOError listing it, the suggestion and the valid ones
+                  (other unknown entries, e.g. #included macro parameters,
+                  are a warning: case.chute.coarse.run runs with them).
   missingSchemes  the bulk and segregation divSchemes and the solver entry
                   removed: one FatalIOError naming all four.
   badTheta, badReferenceDensity
