@@ -287,8 +287,9 @@ class dqmomSegregation
         //- Take the step of the pending interval, if any
         void advancePending();
 
-        //- FatalIOError listing the entries this function object does not
-        //  know (a misspelt 'nodse 3' would otherwise be ignored)
+        //- FatalIOError for an entry within two edits of a known one (a
+        //  misspelt 'nodse 3' would otherwise be ignored), with the
+        //  suggestion; a warning listing any other unknown entries
         void checkKnownEntries(const dictionary& dict) const;
 
         //- One FatalIOError listing every missing scheme and solver entry
