@@ -1,5 +1,6 @@
 // Sieve-class particle size distribution: validation, moments, CSV reader.
 #include "seg/psd.hpp"
+#include "seg/text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -47,17 +48,7 @@ std::string printable(const std::string& s)
     return out;
 }
 
-std::string trim(const std::string& s)
-{
-    const char* blanks = " \t\r\n";
-    const std::size_t b = s.find_first_not_of(blanks);
-    if (b == std::string::npos)
-    {
-        return std::string();
-    }
-    const std::size_t e = s.find_last_not_of(blanks);
-    return s.substr(b, e - b + 1);
-}
+using seg::trim;
 
 // Strict conversion: the whole field must be a finite number.
 bool parseNumber(const std::string& field, double& value)

@@ -1,4 +1,5 @@
 #include "r1d/csvTable.hpp"
+#include "seg/text.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -15,17 +16,7 @@ namespace r1d
 namespace
 {
 
-std::string trim(const std::string& s)
-{
-    const char* blanks = " \t\r\n";
-    const std::size_t b = s.find_first_not_of(blanks);
-    if (b == std::string::npos)
-    {
-        return std::string();
-    }
-    const std::size_t e = s.find_last_not_of(blanks);
-    return s.substr(b, e - b + 1);
-}
+using seg::trim;
 
 std::vector<std::string> split(const std::string& line)
 {
