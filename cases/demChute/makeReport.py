@@ -18,6 +18,9 @@ mu_2 0.643, I0 0.279), with --method classes and with --method dqmom
                             at each run's depth and solid fraction
   psd_realised.png          realised PSD of the inserted grains vs the target
   bed.png                   bed depth, solid fraction, mean velocity vs time
+  cfd_layers_M1.png         the CFD's layer M1 (compareCFD.py results in
+                            results/cfd/) against the DEM and reduced1d
+  cfd_velocity.png          the CFD's velocity profiles at the end
   sensitivity_bottom.png    bottom layer for several D and c (the paper's
                             Figs. 13-14) with the DEM line
 
@@ -57,6 +60,9 @@ LAST = 2.0          # the DEM's scatter of layer M1: the last 2 s
 VEL_WINDOW = 0.5    # velocity profiles and surface speeds: mean over the last 0.5 s
 SENSITIVITY_D = (0.3e-5, 0.6e-5, 1.2e-5, 2.4e-5, 4.8e-5)   # Fig. 13 (c = 6e4)
 SENSITIVITY_C = (1.5e4, 3e4, 6e4, 1.2e5, 2.4e5)            # Fig. 14 (D = 1.2e-5)
+
+
+CFD_MODEL = "CFD periodicChute classes"
 
 
 class ReportError(Exception):
@@ -294,7 +300,8 @@ def figures(out, main, models, runs, target_psd):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    styles = {"reduced1d classes": dict(ls="--"), "reduced1d dqmom 2": dict(ls="-")}
+    styles = {"reduced1d classes": dict(ls="--"), "reduced1d dqmom 2": dict(ls="-"),
+              CFD_MODEL: dict(ls=":")}
     L = main["layers"]
 
     fig, axes = plt.subplots(3, 2, figsize=(10, 9), sharex=True)
@@ -415,6 +422,121 @@ def figures(out, main, models, runs, target_psd):
 
 # ---------------------------------------------------------------- report
 
+def load_cfd(results):
+    """The CFD comparisons of compareCFD.py: results/cfd/<run>-<set>/."""
+    out = []
+    folder = os.path.join(results, "cfd")
+    if not os.path.isdir(folder):
+        return out
+    for name in sorted(os.listdir(folder)):
+        path = os.path.join(folder, name)
+        if not os.path.isfile(os.path.join(path, "run.json")):
+            continue
+        info = json.load(open(os.path.join(path, "run.json")))
+        L = np.genfromtxt(os.path.join(path, "layers.csv"), delimiter=",", names=True,
+                          dtype=None, encoding="utf-8")
+        V = np.genfromtxt(os.path.join(path, "velocity.csv"), delimiter=",", names=True,
+                          dtype=None, encoding="utf-8")
+        out.append({"name": name, "info": info, "layers": L, "velocity": V})
+    order = {"paper": 0, "fitted": 1, "joint": 2, "predict": 3}
+    out.sort(key=lambda c: (-c["info"]["theta_deg"], order.get(c["info"]["set"], 3)))
+    return out
+
+
+def cfd_figures(out, cfd):
+    """cfd_layers_M1.png (one panel per comparison) and cfd_velocity.png."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    n = len(cfd)
+    cols = min(n, 3)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    for ax, c in zip(axes.flat, cfd):
+        L = c["layers"]
+        for layer in LAYERS:
+            sel = L["layer"] == layer
+            t = L["t_s"][sel]
+            ax.plot(t, L["M1_dem_mm"][sel], "k-", lw=1.2,
+                    label="DEM" if layer == "bottom" else None)
+            ax.plot(t, L["M1_cfd_mm"][sel], "-", color=COLOURS[layer], lw=1.5,
+                    label="CFD %s" % layer)
+            ax.plot(t, L["M1_reduced1d_mm"][sel], "--", color=COLOURS[layer], lw=1,
+                    label="reduced1d" if layer == "bottom" else None)
+        r = c["info"]["rms_M1_mm"]
+        title = "%s, %s set: RMS CFD-DEM %.3f mm" % (c["info"]["dem_run"], c["info"]["set"],
+                                                     r["cfd_vs_dem"])
+        ax.set_title(title, fontsize=8)
+        _finish(ax, "t [s]", "layer M1 [mm]", fontsize=6)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    _save(fig, out, "cfd_layers_M1.png")
+    fig, axes = plt.subplots(1, cols, figsize=(4.2 * cols, 3.4), squeeze=False)
+    shown = {}
+    for c in cfd:
+        shown.setdefault(c["info"]["dem_run"], []).append(c)
+    for ax, (run, items) in zip(axes.flat, sorted(shown.items(), reverse=True)):
+        dem_drawn = False
+        for c, style in zip(items, ("-", "-.", ":")):
+            V = c["velocity"]
+            for source, colour in (("cfd", "tab:red"), ("reduced1d", "tab:blue")):
+                sel = V["source"] == source
+                ax.plot(V["u_m_s"][sel], 1e3 * V["z_m"][sel], style, color=colour,
+                        label="%s %s" % (source, c["info"]["set"]))
+            if not dem_drawn:
+                sel = V["source"] == "dem"
+                ax.plot(V["u_m_s"][sel], 1e3 * V["z_m"][sel], "ko", ms=2.5, label="DEM")
+                dem_drawn = True
+        ax.set_title("%s at %g s" % (run, items[0]["info"]["t_end_s"]), fontsize=8)
+        _finish(ax, "u [m/s]", "z above the base [mm]", fontsize=6)
+    for ax in list(axes.flat)[len(shown):]:
+        ax.axis("off")
+    _save(fig, out, "cfd_velocity.png")
+
+
+def compact_parameters(info):
+    """'c0 4.1e+04, betaP 0.61, a 0.19; mu(I) 0.32/0.64/0.21' from a run.json."""
+    flags = info["reduced1d_flags"]
+    names = {"--c": "c", "--D": "D", "--c0": "c0", "--beta-p": "betaP", "--beta-I": "betaI",
+             "--D-a": "a", "--D0": "D0"}
+    out = []
+    for k in range(0, len(flags) - 1, 2):
+        name = names.get(flags[k])
+        if name and not (name in ("betaI", "D0") and float(flags[k + 1]) == 0):
+            out.append("%s %.3g" % (name, float(flags[k + 1])))
+    mu = info["mu_I"]
+    return "%s; mu(I) %.3g / %.3g / %.3g" % (", ".join(out), mu["muS"], mu["mu2"], mu["I0"])
+
+
+def cfd_lines(cfd):
+    lines = ["## The CFD (interFoam + dqmomSegregation) against the DEM", "",
+             "`cases/demChute/compareCFD.py --run RUN --set SET`: `cases/periodicChute` at the "
+             "DEM run's angle, depth, bulk solid fraction and realised PSD, from rest as the "
+             "DEM, class-resolved population balance (10 classes); reduced1d with the same "
+             "model (`--flow startup`) beside it. Sets: `paper` (c 6e4, D 1.2e-5, the paper's "
+             "mu(I)); `fitted` (the closures fitted at that angle, calibration/table.csv, with "
+             "mu(I) fitted to the DEM velocity of all angles); `joint` (one set fitted to all "
+             "angles together); `predict` (closures and mu(I) fitted on the other angles "
+             "only: the angle is not seen by any fit). RMS of layer M1 over the DEM's output times "
+             "in (0, T] [mm]:", "",
+             "| DEM run | set | model | parameters | CFD - DEM | reduced1d - DEM "
+             "| CFD - reduced1d | CFD bottom / middle / top | interFoam steps "
+             "| interFoam wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for c in cfd:
+        i = c["info"]
+        r = i["rms_M1_mm"]
+        per = i["rms_M1_mm_per_layer_cfd_vs_dem"]
+        lines.append("| %s | %s | %s | %s | %.4f | %.4f | %.4f | %.4f / %.4f / %.4f | %d | %.0f |"
+                     % (i["dem_run"], i["set"], i.get("model", "-"), compact_parameters(i),
+                        r["cfd_vs_dem"], r["reduced1d_vs_dem"], r["cfd_vs_reduced1d"],
+                        per["bottom"], per["middle"], per["top"], i["interFoam_steps"],
+                        i["interFoam_wall_s"]))
+    lines += ["", "![CFD layer M1 against the DEM](cfd_layers_M1.png)", "",
+              "![CFD velocity against the DEM](cfd_velocity.png)", ""]
+    return lines
+
+
 def fmt(x, p=4):
     return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else "%.*g" % (p, x)
 
@@ -465,6 +587,13 @@ def main(argv=None):
                                  for c in SENSITIVITY_C]}
         finally:
             shutil.rmtree(work, ignore_errors=True)
+        # the CFD with the paper's values at the main run (compareCFD.py)
+        cfd_paper = os.path.join(results, "cfd", "%s-paper" % main_run["name"], "layers_fo.csv")
+        if os.path.isfile(cfd_paper):
+            models[CFD_MODEL] = {
+                "layers": dem.read_csv(cfd_paper), "profile": None,
+                "command": json.load(open(os.path.join(os.path.dirname(cfd_paper),
+                                                       "run.json")))["command"]}
     except (ReportError, dem.DemError, dem_psd.PsdError) as e:
         sys.stderr.write("makeReport.py: %s\n" % e)
         return 1
@@ -601,6 +730,10 @@ def main(argv=None):
     w("")
     w("![sensitivity](sensitivity_bottom.png)")
     w("")
+    cfd = load_cfd(results)
+    if cfd:
+        cfd_figures(tmp_out, cfd)
+        lines.extend(cfd_lines(cfd))
     w("## Velocity profiles against the paper's mu(I)")
     w("")
     w("![velocity](velocity.png)")

@@ -11,8 +11,9 @@ all three layers, mm) at the main angle:
         --flow bagnold, --flow startup and --kinematics (the DEM's velocity);
   (ii)  fitted constant c, D;
   (iii) each closure fitted: harmonic and logRatio (c, D), power drag
-        (c0, betaP, D), shear-scaled D (c, a, D0), and power drag with
-        shear-scaled D (c0, betaP, a),
+        (c0, betaP, D), shear-scaled D (c, a, D0), power drag with
+        shear-scaled D (c0, betaP, a), and with the drag's I-dependence as
+        well (c0, betaP, betaI, a; I_r = 0.1),
   each with --flow startup (mu(I) fitted first to the shear of the DEM's
   late velocity profiles of all runs, the base slip removed: mu_s, mu_2, I0
   from three or more angles, mu_s and I0 from two, I0 from one) and with
@@ -53,6 +54,11 @@ CLOSURES = [
     ("marks2012, power c0 betaP, shearScaled a",
      ["--drag", "power", "--c0", "6e4", "--p0", "80", "--diffusivity", "shearScaled",
       "--D-a", "0.1"], "c0,betaP,a"),
+    # the drag's inertial-number dependence as well (segregation per strain
+    # changing with I): the 30 deg DEM accelerates, its I rises
+    ("marks2012, power c0 betaP betaI, shearScaled a",
+     ["--drag", "power", "--c0", "6e4", "--p0", "80", "--I-r", "0.1", "--beta-I", "0.1",
+      "--diffusivity", "shearScaled", "--D-a", "0.1"], "c0,betaP,betaI,a"),
 ]
 
 

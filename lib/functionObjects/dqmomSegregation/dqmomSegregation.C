@@ -133,6 +133,7 @@ void Foam::functionObjects::dqmomSegregation::advance
         (
             segregationFlux_->faceCoefficient
             (
+                alphaOld,
                 talphaFace0(),
                 *gammaDotPtr,
                 drag_->faceValues(*gammaDotPtr, fields.dMean())(),

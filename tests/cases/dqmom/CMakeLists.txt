@@ -58,7 +58,8 @@ endforeach()
 # Robustness: restarts from half-written folders, unbounded sub-cycling
 # (robustness_test.py)
 foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
-        wrongPRef tiltedNormal shippedInclined missingSchemes)
+        wrongPRef tiltedNormal shippedInclined missingSchemes powerPRefMissing
+        powerPRefFromMuI)
     add_test(NAME case.dqmom.robust.${test}
         COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
             "${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.py"

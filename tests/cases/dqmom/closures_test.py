@@ -105,7 +105,7 @@ def test_power_zero(args):
         case = column.prepare(args, name, end, {"c": None})
         column.add_function_entry(
             case, "dragCoefficient",
-            "{ type power; c0 6e4; p0 100; betaP %s; Ir 0.1; betaI 0; }" % beta_p)
+            "{ type power; c0 6e4; p0 100; betaP %s; Ir 0.1; betaI 0; pRef 100; }" % beta_p)
         write_at_end(case)
         column.interfoam(case)
         check("drag coefficient power" in column.log_text(case),

@@ -32,6 +32,13 @@ bad start or a bad input stops with a message naming the cause:
   badTheta, badReferenceDensity
                   chuteSlopeForce theta 95, referenceDensity -1: the error
                   names the value and the valid range.
+  powerPRefMissing
+                  dragCoefficient power without pRef in the frozen column
+                  (no muI phase to take it from): FatalIOError naming 'pRef'.
+  powerPRefFromMuI
+                  cases/inclinedPlane with dragCoefficient power, no pRef
+                  entry and the muI pRef set to 0.5 Pa: the drag uses
+                  p - 0.5 Pa (its start-up line), the run ends normally.
 
 Usage:
   robustness_test.py --top REPO --work DIR [--lib LIB] TEST
@@ -179,6 +186,32 @@ def inclined_error(name, edit, expected, header):
     return test
 
 
+POWER_DRAG = "{ type power; c0 6e4; p0 100; betaP 0.5; Ir 0.1; betaI 0; }"
+
+
+def power_drag_without_c(case):
+    dq.foamdict.remove_entry(os.path.join(case, "system", "functions"), "segregation/c")
+    add_function_entry(case, "dragCoefficient", POWER_DRAG)
+
+
+def test_power_pref_from_mui(args):
+    """Without a pRef entry the power drag takes the muI viscosity's pRef."""
+    case = prepare_inclined(args, "powerPRefFromMuI")
+    control = os.path.join(case, "system", "controlDict")
+    dq.foamdict.remove_entry(control, "functions/segregation/c")
+    set_entry(control, "functions/segregation/dragCoefficient", POWER_DRAG, add=True)
+    # 0.5 Pa: a muI pRef other than the case's 0 and within the 1 Pa
+    # tolerance of the ambient-pressure check, so the run goes on
+    set_entry(os.path.join(case, "constant", "transportProperties"),
+              "solid/muICoeffs/pRef", "0.5")
+    interfoam(case)
+    log = log_text(case)
+    check("drag coefficient power" in log, "powerPRefFromMuI: power drag not selected")
+    check("p = p - 0.5 Pa" in log,
+          "powerPRefFromMuI: the power drag does not use the muI pRef 0.5 Pa")
+    print("  power drag without pRef: p - 0.5 Pa, the muI pRef")
+
+
 def test_shipped_inclined(args):
     """The shipped open chute: both checks run and stay quiet."""
     case = prepare_inclined(args, "shippedInclined")
@@ -247,6 +280,10 @@ TESTS = {
          "(weight1)", "(sigma1)"]),
     "badTheta": start_up_error(
         "badTheta", fv_option("theta", "95"), ["Entry 'theta' 95", "0 < theta < 90"]),
+    "powerPRefMissing": start_up_error(
+        "powerPRefMissing", power_drag_without_c,
+        ["Entry 'pRef' missing", "dragCoefficient power", "no muI phase"]),
+    "powerPRefFromMuI": test_power_pref_from_mui,
     "badReferenceDensity": start_up_error(
         "badReferenceDensity", fv_option("referenceDensity", "-1"),
         ["Entry 'referenceDensity' -1", ">= 0"]),

@@ -392,8 +392,69 @@ Foam::segregationFluxScheme::segregationFluxScheme
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationFluxScheme::granularShearRate
+(
+    const volScalarField& alpha,
+    const volScalarField& gammaDot
+)
+{
+    // Phase-weighted linear interpolation: at a face of the free surface
+    // the nearly empty cell's shear rate is the air's, not the bed's
+    const fvMesh& mesh = gammaDot.mesh();
+    tmp<surfaceScalarField> tg(fvc::interpolate(gammaDot));
+    const surfaceScalarField& w = mesh.weights();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+
+    auto weighted = [](scalar wP, scalar aP, scalar gP, scalar aN, scalar gN,
+                       scalar linear)
+    {
+        const scalar bP = wP*max(aP, scalar(0));
+        const scalar bN = (1 - wP)*max(aN, scalar(0));
+        return (bP + bN > VSMALL) ? (bP*gP + bN*gN)/(bP + bN) : linear;
+    };
+
+    scalarField& gf = tg.ref().primitiveFieldRef();
+    forAll(gf, facei)
+    {
+        const label P = own[facei];
+        const label N = nei[facei];
+        gf[facei] = weighted
+        (
+            w[facei], alpha[P], gammaDot[P], alpha[N], gammaDot[N], gf[facei]
+        );
+    }
+    surfaceScalarField::Boundary& gb = tg.ref().boundaryFieldRef();
+    forAll(gb, patchi)
+    {
+        const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+        const fvPatchScalarField& gp = gammaDot.boundaryField()[patchi];
+        if (!ap.coupled() || !gp.coupled())
+        {
+            continue;
+        }
+        const scalarField aP(ap.patchInternalField());
+        const scalarField aN(ap.patchNeighbourField());
+        const scalarField gP(gp.patchInternalField());
+        const scalarField gN(gp.patchNeighbourField());
+        const scalarField& wp = w.boundaryField()[patchi];
+        scalarField& g = gb[patchi];
+        forAll(g, facei)
+        {
+            g[facei] = weighted
+            (
+                wp[facei], aP[facei], gP[facei], aN[facei], gN[facei], g[facei]
+            );
+        }
+    }
+    return tg;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
 Foam::segregationFluxScheme::faceCoefficient
 (
+    const volScalarField& alpha,
     const surfaceScalarField& alphaFace,
     const volScalarField& gammaDot,
     const surfaceScalarField& dragCoefficient,
@@ -402,7 +463,7 @@ Foam::segregationFluxScheme::faceCoefficient
 {
     minDrag_ = gMin(dragCoefficient.primitiveField());
 
-    tmp<surfaceScalarField> tkappa(fvc::interpolate(gammaDot));
+    tmp<surfaceScalarField> tkappa(granularShearRate(alpha, gammaDot));
     surfaceScalarField& kappa = tkappa.ref();
     kappa.dimensions().reset(dimVolume/dimTime);
 

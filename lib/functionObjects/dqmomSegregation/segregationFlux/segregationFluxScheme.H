@@ -55,7 +55,14 @@ Description
       so nodes stay within the PSD range.
     \f$\alpha_f = \min(\alpha_P, \alpha_N)\f$ vanishes where one side is
     air: no class leaves the granular phase through the free surface. The
-    flux through non-coupled patches is zero.
+    flux through non-coupled patches is zero. The face shear rate is the
+    granular phase's, \f$\dot\gamma_f = (w \alpha_P \dot\gamma_P +
+    (1 - w) \alpha_N \dot\gamma_N) / (w \alpha_P + (1 - w) \alpha_N)\f$
+    (w the linear weight): at the diffuse free surface a cell of little
+    solid carries the air's shear rate, which linear interpolation would
+    hand to the face below it (with a drag falling with the pressure,
+    `dragCoefficient power`, that face then segregates tens of times
+    too fast).
 
     The face values of the weights (and nodes) may be reconstructed from
     each side with a TVD limiter of the ratio of successive gradients
@@ -187,9 +194,20 @@ public:
         //- Segregation Courant number of the last step
         scalar courantNumber() const { return Co_; }
 
-        //- kappa = alpha_f (gammaDot_f / c_f) (a_s & S_f) [m^3/s]
+        //- The face shear rate of the granular phase: gammaDot
+        //  interpolated with the linear weights times the cells' alpha
+        static tmp<surfaceScalarField> granularShearRate
+        (
+            const volScalarField& alpha,
+            const volScalarField& gammaDot
+        );
+
+        //- kappa = alpha_f (gammaDot_f / c_f) (a_s & S_f) [m^3/s], the
+        //  face shear rate of granularShearRate (alpha: the phase fraction
+        //  the step starts from)
         tmp<surfaceScalarField> faceCoefficient
         (
+            const volScalarField& alpha,
             const surfaceScalarField& alphaFace,
             const volScalarField& gammaDot,
             const surfaceScalarField& dragCoefficient,

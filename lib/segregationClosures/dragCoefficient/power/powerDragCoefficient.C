@@ -45,6 +45,50 @@ namespace dragCoefficients
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::dragCoefficients::power::ambientPressure
+(
+    const dictionary& dict,
+    const fvMesh& mesh
+)
+{
+    if (dict.found("pRef"))
+    {
+        return dict.get<scalar>("pRef");
+    }
+    // The granular pressure of mu(I): pRef of the (first) muI phase
+    if (mesh.foundObject<IOdictionary>("transportProperties"))
+    {
+        const dictionary& transport =
+            mesh.lookupObject<IOdictionary>("transportProperties");
+        for (const entry& e : transport)
+        {
+            if
+            (
+                e.isDict()
+             && e.dict().getOrDefault<word>("transportModel", word::null)
+             == "muI"
+            )
+            {
+                return dimensionedScalar
+                (
+                    "pRef",
+                    dimPressure,
+                    e.dict().optionalSubDict("muICoeffs")
+                ).value();
+            }
+        }
+    }
+    FatalIOErrorInFunction(dict)
+        << "Entry 'pRef' missing: dragCoefficient power needs the ambient"
+        << " pressure (p - pRef is the granular pressure) and there is no muI"
+        << " phase in constant/transportProperties to take it from"
+        << exit(FatalIOError);
+    return 0;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::dragCoefficients::power::power
@@ -57,7 +101,7 @@ Foam::dragCoefficients::power::power
     model_(),
     rhoP_(0),
     pName_(dict.getOrDefault<word>("p", "p")),
-    pRef_(dict.getOrDefault<scalar>("pRef", 0))
+    pRef_(ambientPressure(dict, mesh))
 {
     const seg::PowerDragParameters defaults(1, 1, 0, 1, 0);
     const seg::PowerDragParameters parameters

@@ -71,10 +71,16 @@ Usage
         betaI    | inertial-number exponent                | scalar | no  | 0
         rhoP     | grain density [kg/m^3] (in I)           | scalar | if betaI != 0 |
         p        | pressure field                          | word   | no  | p
-        pRef     | pressure of the free surface [Pa]       | scalar | no  | 0
+        pRef     | ambient pressure: p - pRef is granular [Pa] | scalar | no | the muI pRef
         pMin     | lower bound of p [Pa]                   | scalar | no  | 1
         IMin     | lower bound of I                        | scalar | no  | 1e-4
     \endtable
+
+Note
+    Without a `pRef` entry the ambient pressure is the `pRef` of the muI
+    viscosity in constant/transportProperties (the one mu(I) uses, which
+    dqmomSegregation checks against the air's pressure); with no muI phase
+    there, `pRef` is required. Printed at start-up.
 
 See also
     Foam::dragCoefficient
@@ -128,9 +134,19 @@ class power
         //- Grain density [kg/m^3] (0: not needed, betaI = 0)
         scalar rhoP_;
 
-        //- Pressure field and its free-surface value [Pa]
+        //- Pressure field and the ambient pressure [Pa]
         word pName_;
         scalar pRef_;
+
+
+    // Private Member Functions
+
+        //- pRef of dict, else the muI viscosity's pRef
+        static scalar ambientPressure
+        (
+            const dictionary& dict,
+            const fvMesh& mesh
+        );
 
 
 public:
