@@ -73,6 +73,7 @@ std::string calibrateHelpText()
         "  --velocity-from S     first velocity time averaged                   (the last)\n"
         "  --base-slip           the data slip at the base: fit u(z) - u(z_lowest) (the shear)\n"
         "  --theta, --depth, --psd, --kinematics, ... any reduced1d model flag for this set\n"
+        "                        (--time-scheme: bdf2 here unless given, equal steps of --dt)\n"
         "                        (depth: --depth, else the mean depth_m of the layers file,\n"
         "                        else the kinematics file's)\n"
         "\n"
@@ -273,6 +274,13 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
             throw seg::InputError("--out: give it once for the calibration, not inside a data set");
         }
         ds.options = parsed.options;
+        if (!parsed.timeSchemeGiven)
+        {
+            // equal steps: the model is then a smooth function of the
+            // parameters, as the finite-difference Jacobian needs (adaptive
+            // step sequences change with them)
+            ds.options.timeScheme = TimeScheme::bdf2;
+        }
         std::ostringstream name;
         name << "set" << index << ":" << (ps.layers.empty() ? ps.velocity : ps.layers);
         ds.name = name.str();

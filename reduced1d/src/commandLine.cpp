@@ -148,7 +148,19 @@ std::string helpText(const std::string& defaultPsd)
           "  --cells N        finite-volume cells in depth, >= 2                 (200)\n"
           "  --steady         solve the t -> infinity state directly (Newton)\n"
           "  --t-end S        transient from well mixed to S seconds, > 0        (6)\n"
-          "  --dt S           largest implicit time step [s], > 0                (0.01)\n"
+          "  --dt S           largest implicit time step [s], > 0; the step of euler and\n"
+          "                   bdf2; adaptive: no limit unless given             (0.01)\n"
+          "  --time-scheme S  euler: backward Euler, equal steps, first order in time;\n"
+          "                   bdf2: BDF2, equal steps, second order; adaptive: BDF2 with\n"
+          "                   steps chosen by its local error estimate. All positive and\n"
+          "                   conservative (a BDF2 step that would turn a weight\n"
+          "                   negative is redone with euler)                  ("
+       << timeSchemeName(PredictionOptions().timeScheme) << ";\n"
+          "                   bdf2 with --flow startup or --kinematics, whose flow\n"
+          "                   cannot redo a step)\n"
+          "  --time-tolerance X  adaptive: local error per step, RMS of the volume\n"
+          "                   fractions, in (0, 1)                             ("
+       << TransientSolver::defaultTolerance << ")\n"
           "\n"
           "Output:\n"
           "  --layer-thickness M  thickness of the bottom (from the base), middle (centred at\n"
@@ -175,6 +187,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     PredictionOptions& o = cl.options;
     double thetaDeg = 30.0;
     bool steadyGiven = false, tEndGiven = false, depthGiven = false, flowGiven = false;
+    bool toleranceGiven = false;
     std::string cGiven, powerGiven, dGiven, shearGiven, kinematicsPath;
     Arguments a(args);
     while (!a.done())
@@ -370,6 +383,19 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             o.maxStep = a.number(f, "a time step in s");
             require(o.maxStep > 0.0, f, o.maxStep, "a time step > 0 s");
+            o.maxStepGiven = true;
+        }
+        else if (f == "--time-scheme")
+        {
+            o.timeScheme = timeSchemeFromName(a.value(f, "euler, bdf2 or adaptive"), f);
+            cl.timeSchemeGiven = true;
+        }
+        else if (f == "--time-tolerance")
+        {
+            o.timeTolerance = a.number(f, "a local error tolerance");
+            require(o.timeTolerance > 0.0 && o.timeTolerance < 1.0, f, o.timeTolerance,
+                    "a local error tolerance in (0, 1)");
+            toleranceGiven = true;
         }
         else if (f == "--layer-thickness")
         {
@@ -400,6 +426,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     if (steadyGiven && tEndGiven)
     {
         throw seg::InputError("--steady and --t-end exclude each other: expected one of them");
+    }
+    if (toleranceGiven && o.timeScheme != TimeScheme::adaptive)
+    {
+        throw seg::InputError(std::string("--time-tolerance: a parameter of --time-scheme adaptive, expected "
+                                          "--time-scheme adaptive (the scheme is ")
+                              + timeSchemeName(o.timeScheme) + ")");
     }
     if (!(o.model.muI.mu2 > o.model.muI.muS))
     {
@@ -438,6 +470,20 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         if (!depthGiven)
         {
             o.model.chute.depth = o.model.kinematics->depth();
+        }
+    }
+    if (o.model.flow != FlowModel::bagnold)
+    {
+        // a time-dependent flow is advanced with the segregation and cannot
+        // redo a step: equal BDF2 steps by default, no error control
+        if (o.timeScheme == TimeScheme::adaptive && cl.timeSchemeGiven)
+        {
+            throw seg::InputError("--time-scheme adaptive: needs --flow bagnold (a time-dependent flow "
+                                  "cannot redo a rejected step), expected bdf2 or euler");
+        }
+        if (!cl.timeSchemeGiven)
+        {
+            o.timeScheme = TimeScheme::bdf2;
         }
     }
     if (o.steady && o.model.flow != FlowModel::bagnold)

@@ -386,7 +386,16 @@ void printSummary(const Prediction& p, std::ostream& os)
     }
     else
     {
-        os << " (" << p.steps << " implicit steps, largest " << o.maxStep << " s)";
+        os << " (" << p.steps << " " << timeSchemeName(o.timeScheme) << " steps, largest " << p.largestStep << " s";
+        if (o.timeScheme == TimeScheme::adaptive)
+        {
+            os << ", local error tolerance " << o.timeTolerance << ", " << p.rejectedSteps << " rejected";
+        }
+        if (p.schemeFallbacks > 0)
+        {
+            os << "; " << p.schemeFallbacks << " redone with euler to stay positive";
+        }
+        os << ")";
     }
     os << "\n";
     os << "  solver time " << std::fixed << std::setprecision(2) << 1e3 * p.solverSeconds << " ms\n";

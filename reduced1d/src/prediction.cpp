@@ -220,7 +220,16 @@ Prediction predict(const PredictionOptions& o)
         os << "--dt " << o.maxStep << ": expected a finite time step > 0 s";
         throw seg::InputError(os.str());
     }
-    if (!o.steady && o.tEnd / o.maxStep > TransientSolver::maxSteps)
+    const bool adaptive = o.timeScheme == TimeScheme::adaptive;
+    // adaptive: the steps grow as far as the error allows unless --dt caps them
+    const double maxStep = adaptive && !o.maxStepGiven ? std::numeric_limits<double>::infinity() : o.maxStep;
+    if (adaptive && !(o.timeTolerance > 0.0 && std::isfinite(o.timeTolerance)))
+    {
+        std::ostringstream os;
+        os << "--time-tolerance " << o.timeTolerance << ": expected a local error tolerance > 0";
+        throw seg::InputError(os.str());
+    }
+    if (!o.steady && o.tEnd / maxStep > TransientSolver::maxSteps)
     {
         std::ostringstream os;
         os << "--t-end " << o.tEnd << " with --dt " << o.maxStep << ": " << o.tEnd / o.maxStep
@@ -313,7 +322,12 @@ Prediction predict(const PredictionOptions& o)
     }
     else
     {
-        TransientSolver solver(model, grid, Population::uniform(weights, sizes, o.cells), closure);
+        TransientSolver solver(model, grid, Population::uniform(weights, sizes, o.cells), closure,
+                               o.timeScheme);
+        if (adaptive)
+        {
+            solver.setTolerance(o.timeTolerance);
+        }
         LayerRecord rec;
         rec.t = 0.0;
         rec.layers = layerStatistics(grid, solver.state(), o.layerThickness);
@@ -348,13 +362,16 @@ Prediction predict(const PredictionOptions& o)
         }
         for (double t : times)
         {
-            solver.advance(t - solver.time(), o.maxStep);
+            solver.advance(t - solver.time(), maxStep);
             rec.t = t;
             rec.layers = layerStatistics(grid, solver.state(), o.layerThickness);
             out.history.push_back(rec);
         }
         out.state = solver.state();
         out.steps = solver.steps();
+        out.schemeFallbacks = solver.schemeFallbacks();
+        out.rejectedSteps = solver.rejectedSteps();
+        out.largestStep = solver.largestStep();
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         out.profile = depthProfile(model, grid, out.state, solver.flow(), out);
     }

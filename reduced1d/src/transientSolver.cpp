@@ -34,9 +34,31 @@ constexpr double negativeRoundOff = 1e-13;
 
 } // namespace
 
+const char* timeSchemeName(TimeScheme s)
+{
+    return s == TimeScheme::bdf2 ? "bdf2" : s == TimeScheme::adaptive ? "adaptive" : "euler";
+}
+
+TimeScheme timeSchemeFromName(const std::string& name, const std::string& flag)
+{
+    if (name == "euler")
+    {
+        return TimeScheme::euler;
+    }
+    if (name == "bdf2")
+    {
+        return TimeScheme::bdf2;
+    }
+    if (name == "adaptive")
+    {
+        return TimeScheme::adaptive;
+    }
+    throw seg::InputError(flag + " " + name + ": expected euler, bdf2 or adaptive");
+}
+
 TransientSolver::TransientSolver(const ChuteModel& model, const Grid& grid,
-                                 const Population& initial, Closure closure)
-    : model_(model), grid_(grid), closure_(closure), n_(initial.members), N_(grid.cells()),
+                                 const Population& initial, Closure closure, TimeScheme scheme)
+    : model_(model), grid_(grid), closure_(closure), scheme_(scheme), n_(initial.members), N_(grid.cells()),
       state_(initial), faceK_(N_ + 1, 0.0), driftExponent_(model.driftExponent()), faceU_(N_ + 1, std::numeric_limits<double>::quiet_NaN()),
       A_(n_ * (N_ + 1), 0.0), Bc_(n_ * (N_ + 1), 0.0), sigma_(n_ * N_, 0.0),
       cPhi_(n_ * N_, 0.0), cSigma_(n_ * N_, 0.0), lower_(N_), diag_(N_), upper_(N_),
@@ -89,11 +111,26 @@ TransientSolver::TransientSolver(const ChuteModel& model, const Grid& grid,
     {
         sources_.reset(new seg::DqmomSourceSolver(n_));
     }
+    if (scheme_ == TimeScheme::adaptive && flow_)
+    {
+        throw seg::InputError("transient solver: the adaptive time scheme needs the steady Bagnold "
+                              "flow (a time-dependent flow cannot redo a rejected step), expected bdf2 or euler");
+    }
+    if (scheme_ != TimeScheme::euler)
+    {
+        // sized once: no allocation per step
+        extrapolated_ = state_;
+        prevW_ = prev2W_ = startW_ = state_.weight;
+        startXi_ = state_.size;
+        prevSigma_.assign(n_ * N_, 0.0);
+        prevTotal_ = startTotal_ = expectedTotal_;
+        startU_ = faceU_;
+    }
 }
 
 TransientSolver::~TransientSolver() {}
 
-void TransientSolver::computeFaces()
+void TransientSolver::computeFaces(const Population& s)
 {
     const double dz = grid_.dz();
     const double Dconst = model_.diffusivity();
@@ -110,16 +147,16 @@ void TransientSolver::computeFaces()
         double M1L = 0.0, M1R = 0.0, MmL = 0.0, MmR = 0.0, fL = 0.0, fR = 0.0;
         for (int a = 0; a < n_; ++a)
         {
-            phiL[a] = state_.w(a, j - 1);
-            phiR[a] = state_.w(a, j);
-            M1L += phiL[a] * state_.xi(a, j - 1);
-            M1R += phiR[a] * state_.xi(a, j);
-            const double x = 0.5 * (state_.xi(a, j - 1) + state_.xi(a, j));
+            phiL[a] = s.w(a, j - 1);
+            phiR[a] = s.w(a, j);
+            M1L += phiL[a] * s.xi(a, j - 1);
+            M1R += phiR[a] * s.xi(a, j);
+            const double x = 0.5 * (s.xi(a, j - 1) + s.xi(a, j));
             xiF[a] = linear ? x : model_.potentialOf(x);
             if (reciprocal)
             {
-                MmL += phiL[a] / state_.xi(a, j - 1);
-                MmR += phiR[a] / state_.xi(a, j);
+                MmL += phiL[a] / s.xi(a, j - 1);
+                MmR += phiR[a] / s.xi(a, j);
             }
             if (!linear)
             {
@@ -166,19 +203,19 @@ void TransientSolver::computeFaces()
     }
 }
 
-double TransientSolver::cellDiffusivity(int i) const
+double TransientSolver::cellDiffusivity(const Population& s, int i) const
 {
     if (model_.diffusivityUniform())
     {
         return model_.diffusivity();
     }
-    const double M1 = state_.moment(i, 1) / state_.moment(i, 0);
+    const double M1 = s.moment(i, 1) / s.moment(i, 0);
     const double z = grid_.centre(i);
     const double gammaDot = flow_ ? flow_->shearRate(z) : model_.shearRate(z, M1);
     return model_.diffusivityAt(gammaDot, M1);
 }
 
-void TransientSolver::computeSources()
+void TransientSolver::computeSources(const Population& s)
 {
     lastCollapsed_ = 0;
     lastLimited_ = 0;
@@ -195,7 +232,7 @@ void TransientSolver::computeSources()
     {
         // the local D: a size-independent D(z) keeps Eq. 18's form
         // (transientSolver.hpp)
-        const double D = cellDiffusivity(i);
+        const double D = cellDiffusivity(s, i);
         for (int a = 0; a < n_; ++a)
         {
             // zero node gradient across the base and the free surface
@@ -205,12 +242,12 @@ void TransientSolver::computeSources()
             // Node differences below 1e-10 of the node are the round-off of
             // sigma / phi, not a gradient: they are dropped as well (uniform
             // nodes then skip the source solve).
-            const bool here = state_.w(a, i) > gradientWeightFloor;
-            const bool below = i > 0 && here && state_.w(a, i - 1) > gradientWeightFloor;
-            const bool above = i + 1 < N_ && here && state_.w(a, i + 1) > gradientWeightFloor;
-            const double x = state_.xi(a, i);
-            double dLow = below ? x - state_.xi(a, i - 1) : 0.0;
-            double dHigh = above ? state_.xi(a, i + 1) - x : 0.0;
+            const bool here = s.w(a, i) > gradientWeightFloor;
+            const bool below = i > 0 && here && s.w(a, i - 1) > gradientWeightFloor;
+            const bool above = i + 1 < N_ && here && s.w(a, i + 1) > gradientWeightFloor;
+            const double x = s.xi(a, i);
+            double dLow = below ? x - s.xi(a, i - 1) : 0.0;
+            double dHigh = above ? s.xi(a, i + 1) - x : 0.0;
             if (std::fabs(dLow) < nodeRoundOff * x)
             {
                 dLow = 0.0;
@@ -222,8 +259,8 @@ void TransientSolver::computeSources()
             const double gLow = dLow / dz;
             const double gHigh = dHigh / dz;
             const double grad = 0.5 * (gLow + gHigh);
-            xi[a] = state_.xi(a, i);
-            chi[a] = D * state_.w(a, i) * grad * grad;
+            xi[a] = s.xi(a, i);
+            chi[a] = D * s.w(a, i) * grad * grad;
         }
         bool any = false;
         for (int a = 0; a < n_; ++a)
@@ -361,6 +398,7 @@ void TransientSolver::restoreTotals()
             continue;
         }
         const double factor = expectedTotal_[a] / total;
+        maxTotalsDrift_ = std::fmax(maxTotalsDrift_, std::fabs(1.0 / factor - 1.0));
         for (int i = 0; i < N_; ++i)
         {
             state_.w(a, i) *= factor;
@@ -373,6 +411,11 @@ void TransientSolver::restoreTotals()
 }
 
 void TransientSolver::step(double dt)
+{
+    takeStep(dt, false);
+}
+
+bool TransientSolver::takeStep(double dt, bool control)
 {
     if (!(dt > 0.0 && std::isfinite(dt)))
     {
@@ -388,9 +431,198 @@ void TransientSolver::step(double dt)
             faceShear_[j] = flow_->shearRate(grid_.face(j));
         }
     }
-    stepWithin(dt, 0);
+    const bool bdf2 = scheme_ != TimeScheme::euler;
+    bool done = false;
+    if (bdf2)
+    {
+        saveStart();
+    }
+    if (bdf2 && prevDt_ > 0.0)
+    {
+        done = tryStep(dt, true);
+        if (done)
+        {
+            ++substeps_;
+        }
+        else
+        {
+            restoreStart();
+            ++fallbacks_;
+        }
+    }
+    if (!done)
+    {
+        stepWithin(dt, 0);
+    }
+    if (!bdf2)
+    {
+        time_ += dt;
+        ++steps_;
+        largestStep_ = std::fmax(largestStep_, dt);
+        return true;
+    }
+    lastError_ = done && prevDt2_ > 0.0 ? localError(dt) : -1.0;
+    if (control && lastError_ > tolerance_)
+    {
+        restoreStart();
+        ++rejected_;
+        return false;
+    }
+    // the history of the next step: this step's start (swapped, not
+    // copied: no allocation)
+    for (std::size_t k = 0; k < prevSigma_.size(); ++k)
+    {
+        prevSigma_[k] = startW_[k] * startXi_[k];
+    }
+    prev2W_.swap(prevW_);
+    prevW_.swap(startW_);
+    prevTotal_.swap(startTotal_);
+    prevDt2_ = prevDt_;
+    prevDt_ = dt;
     time_ += dt;
     ++steps_;
+    largestStep_ = std::fmax(largestStep_, dt);
+    return true;
+}
+
+double TransientSolver::localError(double dt) const
+{
+    // BDF2's truncation error h^2 (h + H) / (6 alpha0) y''' with y''' = 6 x
+    // the third divided difference over t_(n+1), t_n, t_(n-1), t_(n-2)
+    const double h = dt, H = prevDt_, H2 = prevDt2_;
+    const double omega = h / H;
+    const double alpha0 = (1.0 + 2.0 * omega) / (1.0 + omega);
+    const double scale = h * h * (h + H) / alpha0;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < state_.weight.size(); ++k)
+    {
+        const double d3 = (state_.weight[k] - startW_[k]) / h;
+        const double d2 = (startW_[k] - prevW_[k]) / H;
+        const double d1 = (prevW_[k] - prev2W_[k]) / H2;
+        const double dd3 = ((d3 - d2) / (h + H) - (d2 - d1) / (H + H2)) / (h + H + H2);
+        const double e = scale * dd3;
+        sum += e * e;
+    }
+    return std::sqrt(sum / state_.weight.size());
+}
+
+void TransientSolver::setTolerance(double tolerance)
+{
+    if (!(tolerance > 0.0 && std::isfinite(tolerance)))
+    {
+        std::ostringstream os;
+        os << "transient solver: tolerance " << tolerance << ", expected a finite value > 0";
+        throw seg::InputError(os.str());
+    }
+    tolerance_ = tolerance;
+}
+
+void TransientSolver::advanceAdaptive(double duration, double maxStep)
+{
+    const double tEnd = time_ + duration;
+    const double smallest = 1e-12 * std::fmax(1.0, tEnd);
+    const double maxGrowth = 2.0;
+    if (!(dtNext_ > 0.0))
+    {
+        dtNext_ = initialStep;
+    }
+    while (tEnd - time_ > smallest)
+    {
+        double h = std::fmin(dtNext_, maxStep);
+        if (prevDt_ > 0.0)
+        {
+            h = std::fmin(h, maxGrowth * prevDt_);
+        }
+        const double remaining = tEnd - time_;
+        if (h >= remaining * (1.0 - 1e-9))
+        {
+            h = remaining;
+        }
+        else if (h > 0.5 * remaining)
+        {
+            h = 0.5 * remaining;   // two steps instead of one and a sliver
+        }
+        if (!(h > smallest) || steps_ + rejected_ >= maxSteps)
+        {
+            std::ostringstream os;
+            os << "transient solver: the adaptive step fell to " << h << " s at t = " << time_
+               << " s (tolerance " << tolerance_ << "), expected physically sized inputs or a "
+                  "larger tolerance";
+            throw seg::InputError(os.str());
+        }
+        const bool accepted = takeStep(h, true);
+        double factor = maxGrowth;
+        if (lastError_ > 0.0)
+        {
+            factor = std::fmin(maxGrowth, std::fmax(0.2, 0.9 * std::cbrt(tolerance_ / lastError_)));
+        }
+        if (!accepted)
+        {
+            factor = std::fmin(factor, 0.9);
+        }
+        dtNext_ = h * factor;
+    }
+    time_ = tEnd;
+}
+
+void TransientSolver::saveStart()
+{
+    startW_ = state_.weight;
+    startXi_ = state_.size;
+    startU_ = faceU_;
+    startTotal_ = expectedTotal_;
+}
+
+void TransientSolver::restoreStart()
+{
+    state_.weight = startW_;
+    state_.size = startXi_;
+    faceU_ = startU_;
+    expectedTotal_ = startTotal_;
+}
+
+void TransientSolver::extrapolate(double omega)
+{
+    // y* = y^n + omega (y^n - y^(n-1)) for the weights and (DQMOM) the
+    // weighted nodes; clipped at 0 and renormalised to M0 = 1 (it only sets
+    // the coefficients, not the transported state)
+    const bool nodes = closure_ == Closure::dqmom;
+    Population& e = extrapolated_;
+    for (int a = 0; a < n_; ++a)
+    {
+        for (int i = 0; i < N_; ++i)
+        {
+            const int k = a * N_ + i;
+            const double w = state_.weight[k];
+            const double we = std::fmax(0.0, w + omega * (w - prevW_[k]));
+            e.weight[k] = we;
+            e.size[k] = state_.size[k];
+            if (nodes && we > gradientWeightFloor)
+            {
+                const double sigma = w * state_.size[k];
+                const double xi = (sigma + omega * (sigma - prevSigma_[k])) / we;
+                if (xi > 0.0 && std::isfinite(xi))
+                {
+                    e.size[k] = xi;
+                }
+            }
+        }
+    }
+    for (int i = 0; i < N_; ++i)
+    {
+        double M0 = 0.0;
+        for (int a = 0; a < n_; ++a)
+        {
+            M0 += e.w(a, i);
+        }
+        if (M0 > 0.0)
+        {
+            for (int a = 0; a < n_; ++a)
+            {
+                e.w(a, i) /= M0;
+            }
+        }
+    }
 }
 
 void TransientSolver::stepWithin(double dt, int depth)
@@ -400,7 +632,7 @@ void TransientSolver::stepWithin(double dt, int depth)
     backupXi_ = state_.size;
     backupU_ = faceU_;
     backupTotal_ = expectedTotal_;
-    const bool ok = tryStep(dt);
+    const bool ok = tryStep(dt, false);
     if (ok || depth >= 40)
     {
         if (!ok)
@@ -423,17 +655,28 @@ void TransientSolver::stepWithin(double dt, int depth)
     stepWithin(0.5 * dt, depth + 1);
 }
 
-bool TransientSolver::tryStep(double dt)
+bool TransientSolver::tryStep(double dt, bool bdf2)
 {
     const double dz = grid_.dz();
     const bool nodes = closure_ == Closure::dqmom;
-    computeFaces();
+    // BDF2 (transientSolver.hpp): alpha0 scales the diagonal, beta the
+    // history term; backward Euler: 1 and 0
+    const double omega = bdf2 ? dt / prevDt_ : 0.0;
+    const double alpha0 = bdf2 ? (1.0 + 2.0 * omega) / (1.0 + omega) : 1.0;
+    const double beta = bdf2 ? omega * omega / (1.0 + omega) : 0.0;
+    if (bdf2)
+    {
+        extrapolate(omega);
+    }
+    const Population& coefficients = bdf2 ? extrapolated_ : state_;
+    computeFaces(coefficients);
     if (nodes)
     {
-        dtNow_ = dt;
-        computeSources();
+        dtNow_ = dt / alpha0;
+        computeSources(coefficients);
     }
-    const double r = dz / dt;
+    const double r = alpha0 * dz / dt;
+    const double history = beta * dz / dt;
     double* scaledUpper = &lower_[0];   // Thomas: upper / pivot
     double* x = &diag_[0];              // increments of phi_a
     double* y = &upper_[0];             // increments of sigma_a
@@ -443,6 +686,8 @@ bool TransientSolver::tryStep(double dt)
         const double* Bc = &Bc_[a * (N_ + 1)];
         const double* w = &state_.weight[a * N_];
         const double* xi = &state_.size[a * N_];
+        const double* wOld = bdf2 ? &prevW_[a * N_] : w;
+        const double* sigmaOld = bdf2 ? &prevSigma_[a * N_] : nullptr;
         // Row i: r dx_i + (A_{i+1} dx_i - Bc_{i+1} dx_{i+1}) - (A_i dx_{i-1} - Bc_i dx_i)
         //      = F_i - F_{i+1} + dz c_i,   F_j = A_j phi_{j-1} - Bc_j phi_j
         // (delta form: the round-off of the solve scales with the vanishing
@@ -459,14 +704,16 @@ bool TransientSolver::tryStep(double dt)
             const double fluxUp = up ? Aup * w[i] - Bup * w[i + 1] : 0.0;
             const double inv = 1.0 / (diag - lower * prevScaled);
             scaledUpper[i] = -Bup * inv;
-            x[i] = (fluxDown - fluxUp + dz * cPhi_[a * N_ + i] - lower * prevX) * inv;
+            const double historyPhi = bdf2 ? history * (w[i] - wOld[i]) : 0.0;
+            x[i] = (fluxDown - fluxUp + dz * cPhi_[a * N_ + i] + historyPhi - lower * prevX) * inv;
             prevScaled = scaledUpper[i];
             prevX = x[i];
             fluxDown = fluxUp;
             if (nodes)
             {
                 const double sigmaUp = up ? Aup * w[i] * xi[i] - Bup * w[i + 1] * xi[i + 1] : 0.0;
-                y[i] = (sigmaFluxDown - sigmaUp + dz * cSigma_[a * N_ + i] - lower * prevY) * inv;
+                const double historySigma = bdf2 ? history * (w[i] * xi[i] - sigmaOld[i]) : 0.0;
+                y[i] = (sigmaFluxDown - sigmaUp + dz * cSigma_[a * N_ + i] + historySigma - lower * prevY) * inv;
                 prevY = y[i];
                 sigmaFluxDown = sigmaUp;
             }
@@ -499,12 +746,16 @@ bool TransientSolver::tryStep(double dt)
     correctM0();
     if (nodes)
     {
+        // the totals' own recurrence: alpha0 dT = beta (T^n - T^(n-1)) + dt sum_i cPhi_i
         for (int a = 0; a < n_; ++a)
         {
+            double source = 0.0;
             for (int i = 0; i < N_; ++i)
             {
-                expectedTotal_[a] += dt * cPhi_[a * N_ + i];
+                source += cPhi_[a * N_ + i];
             }
+            const double historyTotal = bdf2 ? beta * (expectedTotal_[a] - prevTotal_[a]) : 0.0;
+            expectedTotal_[a] += (historyTotal + dt * source) / alpha0;
         }
     }
     restoreTotals();
@@ -562,6 +813,11 @@ void TransientSolver::advance(double duration, double maxStep)
     }
     if (duration == 0.0)
     {
+        return;
+    }
+    if (scheme_ == TimeScheme::adaptive)
+    {
+        advanceAdaptive(duration, maxStep);
         return;
     }
     const double t0 = time_;

@@ -92,7 +92,10 @@ r1d_cli(huge_step_count fail ARGS --dt 1e-20 --t-end 1 PATTERN "expected at most
 r1d_cli(step_longer_than_run ok ARGS --dt 1e9 --t-end 0.5 --cells 40 PATTERN "t = 0.5 s \\(4 mm layers\\):  bottom 0.9[0-9]")
 
 # reduced1d-calibrate: an end-to-end fit of reduced1d's own data (exact:
-# no noise, so the start c = 3e4, D = 3e-5 must return to 6e4, 1.2e-5)
+# no noise, so the start c = 3e4, D = 3e-5 must return to 6e4, 1.2e-5).
+# The data: reduced1d --cells 60 --dt 0.02 --t-end 3 --time-scheme bdf2
+# (the calibration's scheme unless --time-scheme is given; the euler data of
+# before gave c 60671, the 1 % of euler's time error at dt 0.02)
 r1d_cli(calibrate_fit ok TOOL reduced1d-calibrate
         ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv
         --out fit --no-plots OUT fit FILES fit.csv correlation.csv fit_layers.csv fit_velocity.csv
@@ -116,7 +119,8 @@ r1d_cli(calibrate_bad_kinematics fail TOOL reduced1d-calibrate
         --out fit OUT fit PATTERN "not above the previous z")
 # issue 12 item 4/6: clear errors naming the input instead of minutes of work
 # or an internal function's name
-r1d_cli(t_end_huge fail ARGS --t-end 1e9 PATTERN "--t-end 1e\\+09 with --dt 0.01: 1e\\+11 implicit steps")
+# (fixed steps only: the adaptive default takes 0.4 million steps for 1e9 s)
+r1d_cli(t_end_huge fail ARGS --time-scheme euler --t-end 1e9 PATTERN "--t-end 1e\\+09 with --dt 0.01: 1e\\+11 implicit steps")
 r1d_cli(dt_tiny fail ARGS --dt 1e-12 PATTERN "--t-end 6 with --dt 1e-12")
 r1d_cli(depth_huge fail ARGS --depth 1e300 PATTERN "--depth 1e\\+300: expected a bed depth in \\(0, 10\\] m")
 r1d_cli(c_tiny fail ARGS --c 1e-300 --t-end 0.1 PATTERN "too stiff.*--c")
@@ -160,3 +164,14 @@ r1d_cli(psd_non_ascii_header fail ARGS --psd ${R1D_DATA}/psd_latin1.csv PATTERN 
 r1d_cli(psd_folder fail ARGS --psd ${R1D_DATA} PATTERN "PSD file .*data: is a folder, expected a CSV file")
 r1d_cli(psd_flag_as_file fail ARGS --psd --out run OUT run
         PATTERN "--psd: missing value \\(--out is the next option\\), expected a CSV file")
+# issue 12 section 3: the time schemes on the command line
+r1d_cli(time_scheme_default ok ARGS --method classes --cells 50
+        PATTERN "transient to 6 s \\([0-9]+ adaptive steps, largest 0.1 s, local error tolerance 1e-05")
+r1d_cli(time_scheme_bdf2 ok ARGS --time-scheme bdf2 --dt 0.05 --cells 50 --t-end 1 PATTERN "\\(20 bdf2 steps, largest 0.05 s")
+r1d_cli(time_scheme_bad fail ARGS --time-scheme trbdf2 PATTERN "--time-scheme trbdf2: expected euler, bdf2 or adaptive")
+r1d_cli(time_tolerance_without_adaptive fail ARGS --time-scheme euler --time-tolerance 1e-6
+        PATTERN "--time-tolerance: a parameter of --time-scheme adaptive, expected --time-scheme adaptive \\(the scheme is euler\\)")
+r1d_cli(time_tolerance_bad fail ARGS --time-tolerance 0 PATTERN "--time-tolerance 0: expected a local error tolerance in \\(0, 1\\)")
+r1d_cli(time_scheme_adaptive_startup fail ARGS --flow startup --time-scheme adaptive
+        PATTERN "--time-scheme adaptive: needs --flow bagnold")
+r1d_cli(time_scheme_startup_default ok ARGS --flow startup --cells 30 --t-end 0.1 PATTERN "\\(10 bdf2 steps")

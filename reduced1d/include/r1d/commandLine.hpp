@@ -17,6 +17,7 @@ struct CommandLine
     std::string outDir;      // empty: no files
     bool plots = true;
     bool help = false;
+    bool timeSchemeGiven = false;   // --time-scheme on the command line
 };
 
 // Throws seg::InputError with a one-line message naming the flag (or the

@@ -11,6 +11,7 @@
 #include "r1d/layers.hpp"
 #include "r1d/model.hpp"
 #include "r1d/population.hpp"
+#include "r1d/transientSolver.hpp"
 #include "seg/psd.hpp"
 
 namespace r1d
@@ -33,7 +34,10 @@ struct PredictionOptions
     int cells = 200;
     bool steady = false;
     double tEnd = 6.0;           // [s]
-    double maxStep = 0.01;       // [s]
+    double maxStep = 0.01;       // [s]; adaptive: only if maxStepGiven
+    bool maxStepGiven = false;
+    TimeScheme timeScheme = TimeScheme::adaptive;   // of the transient (transientSolver.hpp)
+    double timeTolerance = TransientSolver::defaultTolerance;   // adaptive
     double outputInterval = 0.1; // [s] (grows to tEnd / maxOutputTimes for long runs)
     // Thickness of the bottom, middle and top layers [m] (the paper's 4 mm;
     // set it to a CFD's or an experiment's sampling layers).
@@ -70,6 +74,9 @@ struct Prediction
     std::vector<ProfileRow> profile;
     double solverSeconds = 0.0;
     long steps = 0;                    // transient steps, or Newton iterations (steady)
+    long schemeFallbacks = 0;          // BDF2 steps redone with backward Euler
+    long rejectedSteps = 0;            // adaptive: steps redone shorter
+    double largestStep = 0.0;          // transient: longest step taken [s]
     double conservationError = 0.0;    // max_a |total_a / initial_a - 1|
     double maxM0Error = 0.0;           // max_i |M0_i - 1| at the end
     std::vector<std::string> notes;
