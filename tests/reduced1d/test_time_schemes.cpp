@@ -167,6 +167,10 @@ TEST_CASE("time schemes: adaptive steps, error falling with the tolerance, long 
         INFO("tolerance " << tol << ": " << solver.steps() << " steps (" << solver.rejectedSteps()
              << " rejected), largest " << solver.largestStep() << " s, max weight error " << e);
         CHECK(e < previous);
+        // the estimate's scale: on this damped problem the global error is
+        // a few tens of local tolerances (measured 8, 18, 46); 100 catches an
+        // estimate off by a factor of about 10
+        CHECK(e < 100.0 * tol);
         // once segregated the steps reach the 0.1 s record interval
         CHECK(solver.largestStep() == Approx(0.1));
         previous = e;
