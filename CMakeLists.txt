@@ -12,6 +12,29 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(GSL REQUIRED)
+
+# The reduced1d command linked statically: its run is milliseconds, and
+# dynamic loading (mapping and relocating libstdc++, GSL, libm) took 60 % of
+# a steady run's 12 ms CPU (benchmarks/reduced1d, process table). Needs the
+# static libraries of Debian's -dev packages (libc6-dev, libstdc++-dev,
+# libgsl-dev); without them reduced1d is linked dynamically, with a note.
+option(SEG_STATIC_REDUCED1D "Link the reduced1d command statically (faster process start)" ON)
+set(SEG_STATIC_LINK_OK OFF)
+if(SEG_STATIC_REDUCED1D)
+    find_library(SEG_GSL_STATIC NAMES libgsl.a)
+    find_library(SEG_GSLCBLAS_STATIC NAMES libgslcblas.a)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+    check_cxx_source_compiles("#include <iostream>\nint main() { std::cout << 1.5 << std::endl; }"
+                              SEG_CAN_LINK_STATIC)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    if(SEG_GSL_STATIC AND SEG_GSLCBLAS_STATIC AND SEG_CAN_LINK_STATIC)
+        set(SEG_STATIC_LINK_OK ON)
+    else()
+        message(STATUS "reduced1d linked dynamically: no static libgsl.a, libgslcblas.a or libc.a/libstdc++.a "
+                       "(process start about 12 ms instead of 5)")
+    endif()
+endif()
 find_package(Catch2 2 REQUIRED)
 
 # Repository root, for tests that need the shipped data, cases and the wmake

@@ -32,6 +32,11 @@ target_compile_definitions(reduced1dfigures PUBLIC R1D_PYTHON="/usr/bin/python3"
 
 add_executable(reduced1d src/main.cpp)
 target_link_libraries(reduced1d PRIVATE reduced1dlib reduced1dfigures)
+if(SEG_STATIC_LINK_OK)
+    # a steady run's whole process 12 -> 5 ms (top-level CMakeLists.txt)
+    set_target_properties(reduced1d PROPERTIES SEG_STATIC_EXECUTABLE ON)
+    target_link_options(reduced1d PRIVATE -static)
+endif()
 target_compile_definitions(reduced1d PRIVATE
     R1D_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_reduced1d.py")
 

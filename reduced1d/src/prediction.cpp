@@ -162,13 +162,20 @@ std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
     }
     else
     {
-        const double dz = grid.dz();
+        // d is constant on every interval (cell k / 2 between z[k] and
+        // z[k + 1]): the Bagnold profile of each interval's d, exactly, in
+        // closed form (the quadrature of BagnoldFlow::velocityProfile gives
+        // the same to round-off at 50 times the cost, a third of the
+        // steady command's run time)
         const bool local = p.shear == ShearModel::bagnoldLocalDiameter;
         const double fixedD = 1e-3 * p.fixedDiameterMm;
-        u = model.bagnold().velocityProfile(z, [&](double zz) {
-            const int i = std::min(N - 1, std::max(0, static_cast<int>(zz / dz)));
-            return local ? 1e-3 * M1[i] : fixedD;
-        });
+        const seg::BagnoldFlow& flow = model.bagnold();
+        u[0] = 0.0;
+        for (std::size_t k = 1; k < z.size(); ++k)
+        {
+            const double d = local ? 1e-3 * M1[(k - 1) / 2] : fixedD;
+            u[k] = u[k - 1] + flow.velocity(z[k], d) - flow.velocity(z[k - 1], d);
+        }
     }
     out.surfaceVelocity = u.back();
     out.fluxPerWidth = 0.0;
