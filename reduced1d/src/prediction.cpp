@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "r1d/flowField.hpp"
@@ -314,6 +315,7 @@ Prediction predict(const PredictionOptions& o)
     const Grid grid(o.model.chute.depth, o.cells);
 
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpuStart = std::clock();
     if (o.steady)
     {
         const SteadySolver solver(model, grid);
@@ -325,6 +327,7 @@ Prediction predict(const PredictionOptions& o)
         rec.layers = layerStatistics(grid, out.state, o.layerThickness);
         out.history.push_back(rec);
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.solverCpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         out.profile = depthProfile(model, grid, out.state, nullptr, out);
     }
     else
@@ -380,6 +383,7 @@ Prediction predict(const PredictionOptions& o)
         out.rejectedSteps = solver.rejectedSteps();
         out.largestStep = solver.largestStep();
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.solverCpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         out.profile = depthProfile(model, grid, out.state, solver.flow(), out);
     }
 

@@ -72,7 +72,8 @@ struct Prediction
     Population state;                  // final state
     std::vector<LayerRecord> history;
     std::vector<ProfileRow> profile;
-    double solverSeconds = 0.0;
+    double solverSeconds = 0.0;        // wall time of the solve
+    double solverCpuSeconds = 0.0;     // CPU time of the solve (this process)
     long steps = 0;                    // transient steps, or Newton iterations (steady)
     long schemeFallbacks = 0;          // BDF2 steps redone with backward Euler
     long rejectedSteps = 0;            // adaptive: steps redone shorter
