@@ -169,7 +169,7 @@ int main(int argc, char** argv)
             {
                 tables << "\n";
             }
-            r1d::printProcessTable(timings, 5.0, tables);
+            r1d::printProcessTable(timings, 1, 5.0, tables);
         }
         std::cout << tables.str();
         {

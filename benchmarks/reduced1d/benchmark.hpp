@@ -84,7 +84,8 @@ struct ProcessTiming
 // Runs argv (argv[0] the executable) runs times, stdout and stderr to
 // /dev/null; throws std::runtime_error if it cannot start or exits non-zero.
 ProcessTiming timeProcess(const std::vector<std::string>& argv, int runs);
-void printProcessTable(const std::vector<ProcessTiming>& t, double targetMs, std::ostream& os);
+// target: the index of the command the target is about
+void printProcessTable(const std::vector<ProcessTiming>& t, std::size_t target, double targetMs, std::ostream& os);
 
 } // namespace r1d
 

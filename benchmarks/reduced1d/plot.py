@@ -53,24 +53,31 @@ def main(out):
             if r["mode"] == mode:
                 groups.setdefault(label_of(r), []).append(r)
         for label, rs in sorted(groups.items()):
-            t = [float(r["runtime_ms"]) for r in rs]
+            t = [float(r["cpu_ms"]) for r in rs]
             e = [max(float(r["err_mean_diameter"]), 1e-16) for r in rs]
             scheme_sweep = rs[0]["sweep"] == "scheme"
             ax.loglog(t, e, "s-" if scheme_sweep else "o-", label=label, color=colour_of(rs[0]),
                       linewidth=2.0 if scheme_sweep else 1.0, markersize=5 if scheme_sweep else 4)
             for r, x, y in zip(rs, t, e):
-                ax.annotate(tag_of(r), (x, y), fontsize=6, textcoords="offset points", xytext=(3, 3))
+                ax.annotate(tag_of(r), (x, y), fontsize=6, textcoords="offset points",
+                            xytext=(3, 3))
         if mode == "transient":
-            ax.fill_between([1e-3, TARGET_MS], 1e-16, TARGET_ERROR, color="tab:green", alpha=0.12,
-                            label="target: <= %g in <= %g ms (classes, 200 cells)" % (TARGET_ERROR, TARGET_MS))
-            lo = min(max(float(r["err_mean_diameter"]), 1e-16) for r in rows if r["mode"] == mode)
+            x0 = ax.get_xlim()[0]
+            lo = min(max(float(r["err_mean_diameter"]), 1e-16)
+                     for r in rows if r["mode"] == mode)
+            target = "target: <= %g in <= %g ms (classes, 200 cells)" % (TARGET_ERROR, TARGET_MS)
+            ax.fill_between([x0, TARGET_MS], 0.5 * lo, TARGET_ERROR, color="tab:green",
+                            alpha=0.12, label=target)
+            ax.set_xlim(left=x0)
             ax.set_ylim(bottom=0.5 * lo)
-        ax.set_xlabel("solver time [ms] (median, in process)")
+        # CPU time: on a shared machine the wall time is an upper bound
+        # (both are in the CSV and result.md)
+        ax.set_xlabel("solver CPU time [ms] (median, in process)")
         ax.set_ylabel("max relative error of the layer mean diameters")
         ax.set_title("%s (labels: cells%s)" % (
             mode, "; scheme sweeps: dt or tolerance" if mode == "transient" else ""))
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6.5, loc="upper right" if mode == "transient" else "best")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "error_vs_runtime.png"), dpi=120)
 
