@@ -75,6 +75,52 @@ TEST_CASE("time schemes: observed order in time, BDF2 about 2, backward Euler ab
     }
 }
 
+TEST_CASE("time schemes: a diffusing cosine mode (equal sizes, no drift) against its exact decay", "[transient][order]")
+{
+    // Two classes of the same size have no drift (v_a = 0), so each weight
+    // diffuses, dphi/dt = D d2phi/dz2 with zero flux at both ends. The
+    // cell-centred mode cos(pi (i + 1/2) / N) is an eigenvector of the
+    // discrete (SG flux at P = 0: D/dz differences) Neumann Laplacian with
+    // eigenvalue lambda = -(4 D / dz^2) sin^2(pi / (2 N)): the exact
+    // semi-discrete solution is phi_1 = 1/2 + A exp(lambda t) cos(...).
+    // Steps 0.2, 0.1, 0.05 s over 2 s (|lambda| dt = 0.1 at the middle step);
+    // band as above.
+    const int N = 40;
+    const Grid grid(0.015, N);
+    const ChuteModel model(paperChute(), 1.0);
+    const double D = paperChute().diffusivity, dz = grid.dz(), A = 0.4, T = 2.0;
+    const double pi = std::acos(-1.0);
+    const double lambda = -4.0 * D / (dz * dz) * std::pow(std::sin(pi / (2.0 * N)), 2);
+    Population initial(2, N);
+    for (int i = 0; i < N; ++i)
+    {
+        initial.w(0, i) = 0.5 + A * std::cos(pi * (i + 0.5) / N);
+        initial.w(1, i) = 1.0 - initial.w(0, i);
+        initial.xi(0, i) = initial.xi(1, i) = 1.0;
+    }
+    for (TimeScheme scheme : {TimeScheme::bdf2, TimeScheme::euler})
+    {
+        const double expected = scheme == TimeScheme::bdf2 ? 2.0 : 1.0;
+        double e[3];
+        for (int k = 0; k < 3; ++k)
+        {
+            TransientSolver solver(model, grid, initial, Closure::classes, scheme);
+            solver.advance(T, 0.2 / (1 << k));
+            e[k] = 0.0;
+            for (int i = 0; i < N; ++i)
+            {
+                const double exact = 0.5 + A * std::exp(lambda * T) * std::cos(pi * (i + 0.5) / N);
+                e[k] = std::fmax(e[k], std::fabs(solver.state().w(0, i) - exact));
+            }
+        }
+        const double order12 = std::log2(e[0] / e[1]), order24 = std::log2(e[1] / e[2]);
+        INFO(timeSchemeName(scheme) << ": lambda " << lambda << " 1/s; max errors " << e[0] << ", " << e[1]
+             << ", " << e[2] << "; observed orders " << order12 << ", " << order24);
+        CHECK(std::fabs(order12 - expected) < 0.25);
+        CHECK(std::fabs(order24 - expected) < 0.25);
+    }
+}
+
 TEST_CASE("time schemes: BDF2 and adaptive conserve every total by the scheme, before the round-off rescaling",
           "[transient][conservation]")
 {
