@@ -341,8 +341,12 @@ SteadyResult SteadySolver::solve(const std::vector<double>& sizes,
         double segNorm = norm2(residual);
         std::vector<double> best = logC;
         // re-place the interfaces with the marched potential (a fixed point
-        // that settles in a few sweeps)
-        for (int sweep = 0; sweep < 6; ++sweep)
+        // that settles in a few sweeps); once the stack is already 10 times
+        // closer than the well-mixed start, two sweeps in a row that do not
+        // improve it end them (the Newton iterations take over: a third of
+        // the paper chute's steady solve was sweeps that only got worse)
+        int worse = 0;
+        for (int sweep = 0; sweep < 6 && !(worse >= 2 && 10.0 * segNorm < mixedNorm); ++sweep)
         {
             psiSeg = result.potential;
             logC[order[0]] = 0.0;
@@ -357,6 +361,11 @@ SteadyResult SteadySolver::solve(const std::vector<double>& sizes,
                 segNorm = n2;
                 segWorst = w;
                 best = logC;
+                worse = 0;
+            }
+            else
+            {
+                ++worse;
             }
         }
         if (segNorm < mixedNorm)
