@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "r1d/flowField.hpp"
@@ -162,13 +163,20 @@ std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
     }
     else
     {
-        const double dz = grid.dz();
+        // d is constant on every interval (cell k / 2 between z[k] and
+        // z[k + 1]): the Bagnold profile of each interval's d, exactly, in
+        // closed form (the quadrature of BagnoldFlow::velocityProfile gives
+        // the same to round-off at 50 times the cost, a third of the
+        // steady command's run time)
         const bool local = p.shear == ShearModel::bagnoldLocalDiameter;
         const double fixedD = 1e-3 * p.fixedDiameterMm;
-        u = model.bagnold().velocityProfile(z, [&](double zz) {
-            const int i = std::min(N - 1, std::max(0, static_cast<int>(zz / dz)));
-            return local ? 1e-3 * M1[i] : fixedD;
-        });
+        const seg::BagnoldFlow& flow = model.bagnold();
+        u[0] = 0.0;
+        for (std::size_t k = 1; k < z.size(); ++k)
+        {
+            const double d = local ? 1e-3 * M1[(k - 1) / 2] : fixedD;
+            u[k] = u[k - 1] + flow.velocity(z[k], d) - flow.velocity(z[k - 1], d);
+        }
     }
     out.surfaceVelocity = u.back();
     out.fluxPerWidth = 0.0;
@@ -220,7 +228,16 @@ Prediction predict(const PredictionOptions& o)
         os << "--dt " << o.maxStep << ": expected a finite time step > 0 s";
         throw seg::InputError(os.str());
     }
-    if (!o.steady && o.tEnd / o.maxStep > TransientSolver::maxSteps)
+    const bool adaptive = o.timeScheme == TimeScheme::adaptive;
+    // adaptive: the steps grow as far as the error allows unless --dt caps them
+    const double maxStep = adaptive && !o.maxStepGiven ? std::numeric_limits<double>::infinity() : o.maxStep;
+    if (adaptive && !(o.timeTolerance > 0.0 && std::isfinite(o.timeTolerance)))
+    {
+        std::ostringstream os;
+        os << "--time-tolerance " << o.timeTolerance << ": expected a local error tolerance > 0";
+        throw seg::InputError(os.str());
+    }
+    if (!o.steady && o.tEnd / maxStep > TransientSolver::maxSteps)
     {
         std::ostringstream os;
         os << "--t-end " << o.tEnd << " with --dt " << o.maxStep << ": " << o.tEnd / o.maxStep
@@ -298,6 +315,7 @@ Prediction predict(const PredictionOptions& o)
     const Grid grid(o.model.chute.depth, o.cells);
 
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpuStart = std::clock();
     if (o.steady)
     {
         const SteadySolver solver(model, grid);
@@ -309,11 +327,17 @@ Prediction predict(const PredictionOptions& o)
         rec.layers = layerStatistics(grid, out.state, o.layerThickness);
         out.history.push_back(rec);
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.solverCpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         out.profile = depthProfile(model, grid, out.state, nullptr, out);
     }
     else
     {
-        TransientSolver solver(model, grid, Population::uniform(weights, sizes, o.cells), closure);
+        TransientSolver solver(model, grid, Population::uniform(weights, sizes, o.cells), closure,
+                               o.timeScheme);
+        if (adaptive)
+        {
+            solver.setTolerance(o.timeTolerance);
+        }
         LayerRecord rec;
         rec.t = 0.0;
         rec.layers = layerStatistics(grid, solver.state(), o.layerThickness);
@@ -348,14 +372,18 @@ Prediction predict(const PredictionOptions& o)
         }
         for (double t : times)
         {
-            solver.advance(t - solver.time(), o.maxStep);
+            solver.advance(t - solver.time(), maxStep);
             rec.t = t;
             rec.layers = layerStatistics(grid, solver.state(), o.layerThickness);
             out.history.push_back(rec);
         }
         out.state = solver.state();
         out.steps = solver.steps();
+        out.schemeFallbacks = solver.schemeFallbacks();
+        out.rejectedSteps = solver.rejectedSteps();
+        out.largestStep = solver.largestStep();
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.solverCpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         out.profile = depthProfile(model, grid, out.state, solver.flow(), out);
     }
 
