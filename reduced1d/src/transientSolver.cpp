@@ -633,6 +633,18 @@ void TransientSolver::stepWithin(double dt, int depth)
     backupU_ = faceU_;
     backupTotal_ = expectedTotal_;
     const bool ok = tryStep(dt, false);
+    if (!ok && ++halvings_ > maxHalvings)
+    {
+        // each halving doubles the work of its step: without a bound a
+        // stiff input runs for minutes without a word
+        std::ostringstream os;
+        os << "transient solver: " << maxHalvings << " step halvings by t = " << time_
+           << " s (steps down to " << 0.5 * dt << " s): the segregation is too fast to "
+              "resolve (a tiny --c, a huge --D, --g, --I0 or --fixed-d, or --theta at the "
+              "edge of mu(I)'s range, tan(theta) near mu_2, where the shear rate diverges), "
+              "expected physically sized inputs";
+        throw seg::InputError(os.str());
+    }
     if (ok || depth >= 40)
     {
         if (!ok)

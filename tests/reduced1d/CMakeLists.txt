@@ -124,6 +124,10 @@ r1d_cli(t_end_huge fail ARGS --time-scheme euler --t-end 1e9 PATTERN "--t-end 1e
 r1d_cli(dt_tiny fail ARGS --dt 1e-12 PATTERN "--t-end 6 with --dt 1e-12")
 r1d_cli(depth_huge fail ARGS --depth 1e300 PATTERN "--depth 1e\\+300: expected a bed depth in \\(0, 10\\] m")
 r1d_cli(c_tiny fail ARGS --c 1e-300 --t-end 0.1 PATTERN "too stiff.*--c")
+# issue 12 defect 4: inputs that halved the step without end (minutes, no
+# word) are refused after a bounded number of halvings, naming the inputs
+r1d_cli(theta_at_mu2_edge fail ARGS --theta 32.74101 PATTERN "step halvings.*--theta at the edge")
+r1d_cli(D_huge fail ARGS --D 1e20 --time-scheme euler PATTERN "step halvings.*a huge --D")
 # issue 13 section 3: layers of a CFD's or an experiment's thickness
 r1d_cli(layer_thickness_too_thick ok ARGS --layer-thickness 0.02 --cells 30 --t-end 0.1
         PATTERN "layers \\(20 mm\\) are thicker than the bed \\(15 mm\\)")

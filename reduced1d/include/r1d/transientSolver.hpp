@@ -203,6 +203,10 @@ private:
     double time_ = 0.0;
     long steps_ = 0;
     long substeps_ = 0;
+    // Failed tries that were halved, and their bound (a few seconds of
+    // work: a run that needs more is refused, naming the likely inputs)
+    long halvings_ = 0;
+    static constexpr long maxHalvings = 20000;
     std::vector<double> backupW_, backupXi_, backupU_, backupTotal_;
     // BDF2 history: weights, weighted nodes and exact totals at the start
     // of the last step and its length (0: no history)
