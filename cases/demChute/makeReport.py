@@ -12,7 +12,8 @@ mu_2 0.643, I0 0.279), with --method classes and with --method dqmom
                             (the paper's Fig. 9): DEM black, models coloured
   layers_M1.png             layer mean diameter M1 against time
   layers_psd_6s.png         layer PSDs at the last time with their two-node
-                            representations (the paper's Figs. 10-12)
+                            representations (the paper's Figs. 10-12; the
+                            CFD's two nodes when results/cfd/ has it)
   velocity.png              DEM velocity profiles (mean over the last 0.5 s)
                             against the Bagnold profile of the paper's mu(I)
                             at each run's depth and solid fraction
@@ -373,6 +374,17 @@ def figures(out, main, models, runs, target_psd):
                     ax.vlines(md["layers"]["xi%d_mm" % k][j] + 0.01, 0, md["layers"]["w%d" % k][j],
                               color=COLOURS[layer], lw=3,
                               label="reduced1d dqmom 2 nodes" if k == 1 else None)
+        # the CFD's layer quadrature (two nodes of its class-resolved moments)
+        mf = models.get(CFD_MODEL)
+        if mf is not None:
+            row = [j for j, (n, t) in enumerate(zip(mf["layers"]["layer"], mf["layers"]["t_s"]))
+                   if n == layer and abs(t - t_end) < 1e-6]
+            if row:
+                j = row[0]
+                for k in (1, 2):
+                    ax.vlines(mf["layers"]["xi%d_mm" % k][j] - 0.01, 0, mf["layers"]["w%d" % k][j],
+                              color="0.4", lw=2, linestyles=":",
+                              label="CFD two nodes" if k == 1 else None)
         ax.set_title("%s layer, t = %g s" % (layer, t_end))
         _finish(ax, "d [mm]", "volume fraction / weight [-]" if layer == "bottom" else "")
     _save(fig, out, "layers_psd_6s.png")
