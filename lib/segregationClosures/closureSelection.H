@@ -39,7 +39,7 @@ Description
 #ifndef closureSelection_H
 #define closureSelection_H
 
-#include "dictionary.H"
+#include "trackedDictionary.H"
 #include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -47,16 +47,16 @@ Description
 namespace Foam
 {
 
-//- The constructor of the closure selected by dict's 'entry' and its
-//  coefficients dictionary (modelDict)
+//- The constructor of the closure selected by dict's 'entry' and the view
+//  of its coefficients (modelDict: dict itself, or the entry's dictionary)
 template<class ConstructorTable>
 typename ConstructorTable::mapped_type selectClosure
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const word& entry,
     const word& defaultType,
     const ConstructorTable& table,
-    const dictionary*& modelDict
+    trackedDictionary& modelDict
 )
 {
     const dictionary* subDict = dict.findDict(entry);
@@ -66,7 +66,7 @@ typename ConstructorTable::mapped_type selectClosure
       ? subDict->get<word>("type")
       : dict.getOrDefault<word>(entry, defaultType)
     );
-    modelDict = subDict ? subDict : &dict;
+    modelDict = subDict ? trackedDictionary(*subDict) : dict;
 
     auto cstrIter = table.cfind(modelType);
     if (!cstrIter.found())

@@ -34,7 +34,6 @@ License
 #include "phaseWeightedTransport.H"
 #include "layerStatistics.H"
 #include "mallocTuning.H"
-#include "fvc.H"
 #include "OFstream.H"
 #include "profiling.H"
 #include "addToRunTimeSelectionTable.H"
@@ -149,19 +148,9 @@ void Foam::functionObjects::dqmomSegregation::advance
 
     // Implicit bulk transport with the solver's phase flux, and diffusion
     addProfiling(transportSection, "dqmomSegregation::transport");
-    UPtrList<volScalarField> transported(withSigma ? 2*n : n);
-    List<const scalarField*> transportedSources(transported.size());
-    for (label a = 0; a < n; ++a)
-    {
-        const label i = withSigma ? 2*a : a;
-        transported.set(i, &fields.weights()[a]);
-        transportedSources[i] = &cPhi[a];
-        if (withSigma)
-        {
-            transported.set(i + 1, &fields.sigmas()[a]);
-            transportedSources[i + 1] = &cSigma[a];
-        }
-    }
+    UPtrList<volScalarField> transported;
+    List<const scalarField*> transportedSources;
+    fields.transported(cPhi, cSigma, transported, transportedSources);
     transport_->solve
     (
         transported, transportedSources, alpha0, alpha, alphaPhi,
@@ -170,29 +159,24 @@ void Foam::functionObjects::dqmomSegregation::advance
     );
     endProfiling(transportSection);
 
+    // The projection onto sum_a phi_a = 1, the derived fields, the
+    // non-finite check
     addProfiling(finish, "dqmomSegregation::finish");
-
-    scalar granularCorrection = 0;
-    scalar emptyCellCorrection = 0;
-    fields.normalise
+    const sizeDistributionFields::bounds b
     (
-        alpha.primitiveField(), granular_->alphaMin(),
-        granularCorrection, emptyCellCorrection
+        fields.finishStep
+        (
+            alpha.primitiveField(), granular_->alphaMin(), start,
+            stepStartTime_
+        )
     );
-    {
-        addProfiling(derived, "dqmomSegregation::finish::derivedFields");
-        fields.updateDerived();
-    }
-    fields.checkFinite(start, stepStartTime_);
-
-    const sizeDistributionFields::bounds b(fields.check());
     Info<< type() << ' ' << name() << ": segregation Co "
         << segregationFlux_->courantNumber() << ", sub-cycles " << nSub
         << ", max|sum w - 1| " << b.sumError << ", w in [" << b.wMin
         << ", " << b.wMax << "], nodes outside the PSD range "
         << b.nodesOutside << ", renormalised granular cells by "
-        << granularCorrection << ", near-empty cells by "
-        << emptyCellCorrection << endl;
+        << b.granularCorrection << ", near-empty cells by "
+        << b.emptyCellCorrection << endl;
 }
 
 
@@ -212,19 +196,83 @@ void Foam::functionObjects::dqmomSegregation::advancePending()
 }
 
 
-void Foam::functionObjects::dqmomSegregation::createLayerFiles()
+void Foam::functionObjects::dqmomSegregation::readParts
+(
+    const trackedDictionary& dict
+)
 {
-    resetFile("layers");
-    if (Pstream::master())
+    // The heap policy before the time loop's allocations
+    mallocTuning::apply(dict);
+
+    readSolverFields(dict);
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_);
+
+    // The population balance
+    typedef sizeDistributionFields::methodType methodType;
+    const methodType method = sizeDistributionFields::readMethod(dict);
+    const bool dqmom = (method == methodType::dqmom);
+
+    transportInterval_ = dict.getOrDefault<label>("transportInterval", 1);
+    if (transportInterval_ < 1)
     {
-        // writeFile pads the first item to its column width: no leading
-        // spaces in a CSV header (Python's csv would read '    t_s')
-        file().width(0);
-        file() << layerStatistics::csvHeader << endl;
-        depthFilePtr_ = createFile("depth");
-        depthFilePtr_().width(0);
-        depthFilePtr_() << "t_s,depth_mm" << endl;
+        FatalIOErrorInFunction(dict)
+            << "Entry 'transportInterval' " << transportInterval_
+            << ": expected a number of time steps >= 1" << exit(FatalIOError);
     }
+
+    // Closures, each reading its own entries
+    velocity_ = segregationVelocity::New(dict);
+    drag_ = dragCoefficient::New(dict, mesh_);
+    diffusivity_ = diffusivityModel::New(dict);
+
+    readAmbientPressure(dict, alpha.group());
+
+    inflow_.reset(new inflowDistribution(dict, dqmom));
+    axes_.reset(new chuteAxes(mesh_, dict));
+
+    checkSchemesAndSolvers(dict, dqmom);
+
+    // Numerics, each reading its own controls
+    granular_.reset(new granularFaces(mesh_, dict));
+    segregationFlux_.reset(new segregationFluxScheme(mesh_, dict, *granular_));
+    sources_.reset
+    (
+        new dqmomSourceTerms
+        (
+            dict, dqmom ? inflow_->size() : 0, granular_->alphaMin()
+        )
+    );
+    transport_.reset
+    (
+        new phaseWeightedTransport(mesh_, dict, alphaPhiName_, *granular_)
+    );
+
+    writeSettings(method);
+
+    if (dict.found("layers"))
+    {
+        layers_.reset
+        (
+            new layerStatistics
+            (
+                mesh_, dict.subDict("layers"), axes_->normal(),
+                axes_->flowDirection()
+            )
+        );
+    }
+    else
+    {
+        Info<< "    no 'layers' dictionary: no layer statistics" << endl;
+    }
+
+    fields_.reset
+    (
+        new sizeDistributionFields
+        (
+            mesh_, alpha, method, *inflow_, dict, granular_->alphaMin()
+        )
+    );
 }
 
 
@@ -255,7 +303,10 @@ Foam::functionObjects::dqmomSegregation::~dqmomSegregation()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
+bool Foam::functionObjects::dqmomSegregation::read
+(
+    const dictionary& functionDict
+)
 {
     if (fields_)
     {
@@ -265,162 +316,33 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
         return true;
     }
 
-    fvMeshFunctionObject::read(dict);
-    writeFile::read(dict);
+    fvMeshFunctionObject::read(functionDict);
+    writeFile::read(functionDict);
 
     Info<< type() << ' ' << name() << ':' << nl;
 
-    checkKnownEntries(dict);
-
-    // The heap policy before the time loop's allocations
-    mallocTuning::apply(dict);
-
-    // The solver's fields
-    auto requireField = [&](const word& entry, const word& fieldName,
-                            bool found, const char* what)
+    // Every entry is read through this view: the keywords it records are
+    // the known entries of checkKnownEntries
+    wordHashSet asked;
+    try
     {
-        if (!found)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry '" << entry << "': no " << what << " '"
-                << fieldName << "' in the mesh database" << exit(FatalIOError);
-        }
-    };
-    alphaName_ = dict.get<word>("alpha");
-    requireField
-    (
-        "alpha", alphaName_,
-        mesh_.foundObject<volScalarField>(alphaName_), "phase-fraction field"
-    );
-    const volScalarField& alpha =
-        mesh_.lookupObject<volScalarField>(alphaName_);
-    UName_ = dict.getOrDefault<word>("U", "U");
-    requireField
-    (
-        "U", UName_, mesh_.foundObject<volVectorField>(UName_),
-        "velocity field"
-    );
-    alphaPhiName_ = dict.getOrDefault<word>
-    (
-        "alphaPhi",
-        IOobject::groupName("alphaPhi0", alpha.group())
-    );
-    requireField
-    (
-        "alphaPhi", alphaPhiName_,
-        mesh_.foundObject<surfaceScalarField>(alphaPhiName_),
-        "phase flux (interFoam registers alphaPhi0.<phase>)"
-    );
-
-    const label nAlphaSubCycles =
-        mesh_.solverDict(alphaName_).getOrDefault<label>("nAlphaSubCycles", 1);
-    if (nAlphaSubCycles != 1)
+        readParts(trackedDictionary(functionDict, asked));
+    }
+    catch (const IOerror&)
     {
-        FatalIOErrorInFunction(mesh_.solverDict(alphaName_))
-            << "Entry 'nAlphaSubCycles' " << nAlphaSubCycles
-            << ": " << type() << " needs 1 (the phase flux of the whole"
-            << " time step)" << exit(FatalIOError);
+        // (functionObjectList throws the errors of the construction) A
+        // missing or bad entry may be a misspelt one: that error first
+        checkKnownEntries(functionDict, asked);
+        throw;
     }
 
-    // The population balance
-    typedef sizeDistributionFields::methodType methodType;
-    const word methodName(dict.get<word>("method"));
-    if (!sizeDistributionFields::methodTypeNames.found(methodName))
+    // Every part has read its entries: the rest are unknown. Before the
+    // first output file is created.
+    checkKnownEntries(functionDict, asked);
+    if (layers_)
     {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'method' " << methodName << ": expected one of "
-            << sizeDistributionFields::methodTypeNames << exit(FatalIOError);
-    }
-    const methodType method = sizeDistributionFields::methodTypeNames[methodName];
-    const bool dqmom = (method == methodType::dqmom);
-
-    const label nodes = dict.getOrDefault<label>("nodes", 2);
-    if (dqmom && (nodes < 1 || nodes > 5))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'nodes' " << nodes << ": expected 1 to 5"
-            << exit(FatalIOError);
-    }
-
-    transportInterval_ = dict.getOrDefault<label>("transportInterval", 1);
-    if (transportInterval_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'transportInterval' " << transportInterval_
-            << ": expected a number of time steps >= 1" << exit(FatalIOError);
-    }
-
-    // Closures, each reading its own entries
-    velocity_ = segregationVelocity::New(dict);
-    drag_ = dragCoefficient::New(dict, mesh_);
-    diffusivity_ = diffusivityModel::New(dict);
-
-    readAmbientPressure(dict, alpha.group());
-
-    inflow_.reset(new inflowDistribution(dict, dqmom ? nodes : 0));
-    axes_.reset(new chuteAxes(mesh_, dict));
-
-    checkSchemesAndSolvers(dict, dqmom);
-
-    // Numerics, each reading its own controls
-    granular_.reset(new granularFaces(mesh_, dict));
-    segregationFlux_.reset(new segregationFluxScheme(mesh_, dict, *granular_));
-    sources_.reset
-    (
-        new dqmomSourceTerms
-        (
-            dict, dqmom ? inflow_->size() : 0, granular_->alphaMin()
-        )
-    );
-    transport_.reset
-    (
-        new phaseWeightedTransport(mesh_, dict, alphaPhiName_, *granular_)
-    );
-
-    Info<< "    method " << methodName << ", " << inflow_->size()
-        << (dqmom ? " nodes" : " classes") << nl
-        << "    inflow weights " << inflow_->weights() << nl
-        << "    inflow nodes [m] " << inflow_->nodes() << nl
-        << "    PSD range [" << inflow_->dMin() << ", " << inflow_->dMax()
-        << "] m" << nl
-        << "    phase " << alphaName_ << ", flux " << alphaPhiName_
-        << ", velocity " << UName_ << nl
-        << "    numerics: segregation flux " << segregationFlux_->limiterName()
-        << ", maxSegregationCo " << segregationFlux_->maxCo()
-        << ", alphaMin " << granular_->alphaMin() << ", alphaRegularisation "
-        << transport_->alphaRegularisation() << ", collapseTolerance "
-        << sources_->collapseTolerance() << ", transportInterval "
-        << transportInterval_ << " time step(s), bulk convection "
-        << (transport_->deferredCorrection() ? "upwind + deferred correction" : "upwind")
-        << ", shareOperator " << transport_->shareOperator() << nl
-        << "    schemes: " << transport_->bulkSchemeName() << ","
-        << " div(segregation,dqmom),"
-        << " laplacian(Dalpha,dqmom); solvers for weight*, sigma*" << endl;
-
-    if (dict.found("layers"))
-    {
-        layers_.reset
-        (
-            new layerStatistics
-            (
-                mesh_, dict.subDict("layers"), axes_->normal(),
-                axes_->flowDirection()
-            )
-        );
         createLayerFiles();
     }
-    else
-    {
-        Info<< "    no 'layers' dictionary: no layer statistics" << endl;
-    }
-
-    fields_.reset
-    (
-        new sizeDistributionFields
-        (
-            mesh_, alpha, method, *inflow_, dict
-        )
-    );
 
     Info<< endl;
 
@@ -483,39 +405,16 @@ bool Foam::functionObjects::dqmomSegregation::write()
     // The layers of the current time
     advancePending();
 
-    const volScalarField& alpha =
-        mesh_.lookupObject<volScalarField>(alphaName_);
-
-    const scalar H = layers_->depth(alpha);
-
-    UPtrList<const volScalarField> moments(4);
-    for (label k = 0; k < 4; ++k)
-    {
-        moments.set(k, &fields_->moments()[k]);
-    }
-
-    const FixedList<layerStatistics::layer, 3> result =
-        layers_->compute(alpha, moments, H);
-
-    Info<< type() << ' ' << name() << ": bed depth " << 1e3*H << " mm";
-    if (H < 3*layers_->thickness())
-    {
-        Info<< " (< 3 layer thicknesses: the layers overlap)";
-    }
-    Info<< endl;
-
-    if (Pstream::master())
-    {
-        const scalar t = mesh_.time().value();
-        OFstream& os = file();
-        os.precision(writePrecision_);
-
-        layerStatistics::writeRows(os, t, result);
-        os.flush();
-
-        depthFilePtr_().precision(writePrecision_);
-        depthFilePtr_() << t << ',' << 1e3*H << endl;
-    }
+    layers_->write
+    (
+        type() + ' ' + name(),
+        mesh_.lookupObject<volScalarField>(alphaName_),
+        fields_->moments(),
+        mesh_.time().value(),
+        writePrecision_,
+        Pstream::master() ? &file() : nullptr,
+        Pstream::master() ? depthFilePtr_.get() : nullptr
+    );
 
     return true;
 }

@@ -67,7 +67,8 @@ Description
 
     Publishes the mean diameter dMean = M1/M0 [m] (looked up by the mu(I)
     viscosity model) and, at write times, the fields weight<a>, sigma<a>,
-    node<a> [m], M0..M3 [m^k]. Every output interval it writes the layer
+    node<a> [m], M0..M3 [m^k] (node<a>, M0..M3 and dMean written as 0
+    where there are no grains: see Note). Every output interval it writes the layer
     statistics of a streamwise window to
     postProcessing/<name>/<startTime>/layers.dat (columns
     t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2; layerStatistics.H)
@@ -154,11 +155,29 @@ Note
       time and a restart reproduces the uninterrupted run. The segregation
       time scale is hundreds of flow steps (segregation Co ~ 1e-3 to 1e-2
       per step in the paper's chute).
+    - Written fields in the air: in the cells with alpha < alphaMin (and
+      on the patch faces where alpha < alphaMin, e.g. the atmosphere)
+      node<a>, M0..M3 and dMean are written as 0 (no grains, no size), so
+      that ParaView shows the bed without masking. weight<a> and sigma<a>
+      are the restart state and are written as they are, also in the air,
+      where they keep the last composition that passed (a restart from
+      weights set to 0 there stops with a floating-point exception, and it
+      would remove the class volume of the nearly empty cells); to plot a
+      class's volume fraction use alpha*weight<a>. Only the written copy
+      changes: in memory dMean keeps the inflow mean where M0 = 0 and mu(I)
+      takes its constant d where dMean is not positive, so a restart
+      reproduces the uninterrupted run.
+    - Unknown entries: an entry that no part asked for is a warning; one
+      within two edits of an entry some part asked for (nodse for nodes) a
+      FatalIOError with the suggestion. The known entries are what the
+      parts read through their trackedDictionary view (a new closure
+      coefficient needs no list) and OpenFOAM's function-object entries.
     - The settings are read at start-up only.
     - A non-finite field stops the run with a FatalError naming field, cell
       and time, after writing the last good state.
 
 See also
+    Foam::trackedDictionary
     Foam::segregationVelocity
     Foam::dragCoefficient
     Foam::diffusivityModel
@@ -195,6 +214,7 @@ SourceFiles
 #include "diffusivityModel.H"
 #include "transportIntervalAccumulator.H"
 #include "shearRate.H"
+#include "trackedDictionary.H"
 
 #include <memory>
 
@@ -287,20 +307,45 @@ class dqmomSegregation
         //- Take the step of the pending interval, if any
         void advancePending();
 
-        //- FatalIOError for an entry within two edits of a known one (a
-        //  misspelt 'nodse 3' would otherwise be ignored), with the
-        //  suggestion; a warning listing any other unknown entries
-        void checkKnownEntries(const dictionary& dict) const;
+        //- Construct the closures, the numerics and the fields from the
+        //  settings (read() then checks for unknown entries)
+        void readParts(const trackedDictionary& dict);
+
+        //- The names of the solver's phase fraction, velocity and phase
+        //  flux, each checked to exist, and its nAlphaSubCycles 1
+        void readSolverFields(const trackedDictionary& dict);
+
+        //- FatalIOError for an entry of dict within two edits of a known
+        //  one (a misspelt 'nodse 3' would otherwise be ignored), with the
+        //  suggestion; a warning listing any other unknown entries. Known:
+        //  the keywords asked for through the trackedDictionary view of
+        //  dict by read(), the closures and the parts, and OpenFOAM's own
+        //  function-object entries
+        void checkKnownEntries
+        (
+            const dictionary& dict,
+            const wordHashSet& asked
+        ) const;
 
         //- One FatalIOError listing every missing scheme and solver entry
         void checkSchemesAndSolvers
         (
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const bool dqmom
         ) const;
 
         //- pRef of the granular phase's muI viscosity, if it has one
-        void readAmbientPressure(const dictionary& dict, const word& phase);
+        void readAmbientPressure
+        (
+            const trackedDictionary& dict,
+            const word& phase
+        );
+
+        //- The set-up in the log (after read())
+        void writeSettings
+        (
+            const sizeDistributionFields::methodType method
+        ) const;
 
         //- FatalError when pRef differs from the pressure of the air above
         //  the bed or granular cells lie below pRef (a wrong pRef gives a

@@ -26,10 +26,12 @@ License
 
 
 Description
-    The start-up and run-time checks of dqmomSegregation's set-up: unknown
-    dictionary entries, every scheme and solver entry it needs (all missing
-    ones in one message), and the muI pRef against the measured ambient
-    pressure. Part of the dqmomSegregation class; see dqmomSegregation.H.
+    The set-up of dqmomSegregation and its start-up and run-time checks:
+    the solver's fields and nAlphaSubCycles, unknown dictionary entries
+    (against the keywords the parts asked for), every scheme and solver
+    entry it needs (all missing ones in one message), the muI pRef against
+    the measured ambient pressure, and the start-up report. Part of the
+    dqmomSegregation class; see dqmomSegregation.H.
 
 \*---------------------------------------------------------------------------*/
 
@@ -40,35 +42,80 @@ Description
 #include "dqmomSourceTerms.H"
 #include "phaseWeightedTransport.H"
 #include "layerStatistics.H"
-#include "mallocTuning.H"
-#include "fvc.H"
 #include "OFstream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+void Foam::functionObjects::dqmomSegregation::readSolverFields
+(
+    const trackedDictionary& dict
+)
+{
+    auto requireField = [&](const word& entry, const word& fieldName,
+                            bool found, const char* what)
+    {
+        if (!found)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << entry << "': no " << what << " '"
+                << fieldName << "' in the mesh database" << exit(FatalIOError);
+        }
+    };
+    alphaName_ = dict.get<word>("alpha");
+    requireField
+    (
+        "alpha", alphaName_,
+        mesh_.foundObject<volScalarField>(alphaName_), "phase-fraction field"
+    );
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_);
+    UName_ = dict.getOrDefault<word>("U", "U");
+    requireField
+    (
+        "U", UName_, mesh_.foundObject<volVectorField>(UName_),
+        "velocity field"
+    );
+    alphaPhiName_ = dict.getOrDefault<word>
+    (
+        "alphaPhi",
+        IOobject::groupName("alphaPhi0", alpha.group())
+    );
+    requireField
+    (
+        "alphaPhi", alphaPhiName_,
+        mesh_.foundObject<surfaceScalarField>(alphaPhiName_),
+        "phase flux (interFoam registers alphaPhi0.<phase>)"
+    );
+
+    const label nAlphaSubCycles =
+        mesh_.solverDict(alphaName_).getOrDefault<label>("nAlphaSubCycles", 1);
+    if (nAlphaSubCycles != 1)
+    {
+        FatalIOErrorInFunction(mesh_.solverDict(alphaName_))
+            << "Entry 'nAlphaSubCycles' " << nAlphaSubCycles
+            << ": " << type() << " needs 1 (the phase flux of the whole"
+            << " time step)" << exit(FatalIOError);
+    }
+}
+
+
 void Foam::functionObjects::dqmomSegregation::checkKnownEntries
 (
-    const dictionary& dict
+    const dictionary& dict,
+    const wordHashSet& asked
 ) const
 {
-    // Entries of this function object, of its closures (coefficients at the
-    // top level) and of every function object (functionObject, writeFile,
-    // fvMeshFunctionObject, the execute and write controls)
-    static const wordHashSet known
+    // Known: what read(), the closures and the parts asked for, and the
+    // entries OpenFOAM reads for every function object (functionObject,
+    // functionObjectList, timeControl, regionFunctionObject, writeFile)
+    static const wordHashSet functionObjectEntries
     ({
-        "alpha", "U", "alphaPhi", "method", "nodes", "psdFile", "psd",
-        "segregationVelocity", "dragCoefficient", "diffusivityModel",
-        "c", "c0", "p0", "betaP", "Ir", "betaI", "rhoP", "p", "pRef", "pMin",
-        "IMin", "D", "a", "D0",
-        "normal", "gravity", "flowDirection", "layers",
-        "segregationScheme", "maxSegregationCo", "maxSegregationSubCycles",
-        "alphaMin", "alphaRegularisation", "collapseTolerance",
-        "transportInterval", "shareOperator", "mallocTuning",
-        "initialiseMissing", "pRefTolerance",
         "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
         "executeControl", "executeInterval", "writeControl", "writeInterval",
         "writePrecision", "writeToFile", "useUserTime", "updateHeader"
     });
+    wordHashSet known(asked);
+    known |= functionObjectEntries;
 
     // A key within two edits of a known one is a misspelling (e.g. 'nodse'
     // for 'nodes'): an error, since its default would be used silently.
@@ -92,9 +139,10 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
         return prev[y.size()];
     };
 
+    const wordList valid(known.sortedToc());
     wordList misspelt, unknown;
     wordList suggestions;
-    for (const word& key : dict.toc())
+    for (const word& key : dict.sortedToc())
     {
         if (known.found(key))
         {
@@ -103,7 +151,7 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
         word nearest;
         if (key.size() >= 4)
         {
-            for (const word& k : known)
+            for (const word& k : valid)
             {
                 if (k.size() >= 4 && editDistance(key, k) <= 2)
                 {
@@ -125,7 +173,6 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
 
     if (!misspelt.empty())
     {
-        wordList valid(known.sortedToc());
         FatalIOErrorInFunction(dict)
             << "Unknown entr" << (misspelt.size() == 1 ? "y " : "ies ")
             << misspelt << " (misspelt? did you mean " << suggestions
@@ -136,15 +183,15 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
     if (!unknown.empty())
     {
         IOWarningInFunction(dict)
-            << "entries not used by dqmomSegregation (ignored): " << unknown
-            << endl;
+            << "entries not used by dqmomSegregation with these settings"
+            << " (ignored): " << unknown << endl;
     }
 }
 
 
 void Foam::functionObjects::dqmomSegregation::readAmbientPressure
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const word& phaseName
 )
 {
@@ -261,7 +308,7 @@ void Foam::functionObjects::dqmomSegregation::checkAmbientPressure() const
 
 void Foam::functionObjects::dqmomSegregation::checkSchemesAndSolvers
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const bool dqmom
 ) const
 {
@@ -335,6 +382,51 @@ void Foam::functionObjects::dqmomSegregation::checkSchemesAndSolvers
         }
         FatalIOError<< exit(FatalIOError);
     }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::createLayerFiles()
+{
+    resetFile("layers");
+    if (Pstream::master())
+    {
+        // writeFile pads the first item to its column width: no leading
+        // spaces in a CSV header (Python's csv would read '    t_s')
+        file().width(0);
+        file() << layerStatistics::csvHeader << endl;
+        depthFilePtr_ = createFile("depth");
+        depthFilePtr_().width(0);
+        depthFilePtr_() << "t_s,depth_mm" << endl;
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::writeSettings
+(
+    const sizeDistributionFields::methodType method
+) const
+{
+    const bool dqmom = (method == sizeDistributionFields::methodType::dqmom);
+    Info<< "    method " << sizeDistributionFields::methodTypeNames[method]
+        << ", " << inflow_->size()
+        << (dqmom ? " nodes" : " classes") << nl
+        << "    inflow weights " << inflow_->weights() << nl
+        << "    inflow nodes [m] " << inflow_->nodes() << nl
+        << "    PSD range [" << inflow_->dMin() << ", " << inflow_->dMax()
+        << "] m" << nl
+        << "    phase " << alphaName_ << ", flux " << alphaPhiName_
+        << ", velocity " << UName_ << nl
+        << "    numerics: segregation flux " << segregationFlux_->limiterName()
+        << ", maxSegregationCo " << segregationFlux_->maxCo()
+        << ", alphaMin " << granular_->alphaMin() << ", alphaRegularisation "
+        << transport_->alphaRegularisation() << ", collapseTolerance "
+        << sources_->collapseTolerance() << ", transportInterval "
+        << transportInterval_ << " time step(s), bulk convection "
+        << (transport_->deferredCorrection() ? "upwind + deferred correction" : "upwind")
+        << ", shareOperator " << transport_->shareOperator() << nl
+        << "    schemes: " << transport_->bulkSchemeName() << ","
+        << " div(segregation,dqmom),"
+        << " laplacian(Dalpha,dqmom); solvers for weight*, sigma*" << endl;
 }
 
 

@@ -51,7 +51,7 @@ Foam::diffusivityModel::diffusivityModel(const seg::Diffusivity& model)
 
 Foam::scalar Foam::diffusivityModel::readNonNegative
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const word& key,
     const char* what,
     const scalar deflt

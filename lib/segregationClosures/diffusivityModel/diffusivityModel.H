@@ -83,6 +83,7 @@ SourceFiles
 #define diffusivityModel_H
 
 #include "volFields.H"
+#include "trackedDictionary.H"
 #include "runTimeSelectionTables.H"
 
 #include "seg/diffusivity.hpp"
@@ -121,7 +122,7 @@ public:
             autoPtr,
             diffusivityModel,
             dictionary,
-            (const dictionary& dict),
+            (const trackedDictionary& dict),
             (dict)
         );
 
@@ -132,7 +133,7 @@ public:
         //  error's explanation); deflt < 0: required
         static scalar readNonNegative
         (
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const word& key,
             const char* what,
             const scalar deflt = -1
@@ -149,7 +150,7 @@ public:
 
         //- The type named by 'diffusivityModel' in dict (constant when
         //  absent); coefficients from its dictionary, or from dict
-        static autoPtr<diffusivityModel> New(const dictionary& dict);
+        static autoPtr<diffusivityModel> New(const trackedDictionary& dict);
 
 
     //- Destructor

@@ -33,16 +33,16 @@ License
 
 Foam::autoPtr<Foam::diffusivityModel> Foam::diffusivityModel::New
 (
-    const dictionary& dict
+    const trackedDictionary& dict
 )
 {
-    const dictionary* modelDict = nullptr;
+    trackedDictionary modelDict(dict);
     auto cstr = selectClosure
     (
         dict, "diffusivityModel", "constant",
         *dictionaryConstructorTablePtr_, modelDict
     );
-    return autoPtr<diffusivityModel>(cstr(*modelDict));
+    return autoPtr<diffusivityModel>(cstr(modelDict));
 }
 
 

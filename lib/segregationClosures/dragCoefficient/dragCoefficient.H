@@ -91,6 +91,7 @@ SourceFiles
 #define dragCoefficient_H
 
 #include "volFields.H"
+#include "trackedDictionary.H"
 #include "surfaceFields.H"
 #include "runTimeSelectionTables.H"
 
@@ -125,7 +126,7 @@ public:
             autoPtr,
             dragCoefficient,
             dictionary,
-            (const dictionary& dict, const fvMesh& mesh),
+            (const trackedDictionary& dict, const fvMesh& mesh),
             (dict, mesh)
         );
 
@@ -141,7 +142,7 @@ public:
         //  absent); coefficients from its dictionary, or from dict
         static autoPtr<dragCoefficient> New
         (
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const fvMesh& mesh
         );
 

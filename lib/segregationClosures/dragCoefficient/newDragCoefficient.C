@@ -33,7 +33,7 @@ License
 
 Foam::autoPtr<Foam::dragCoefficient> Foam::dragCoefficient::New
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const fvMesh& mesh
 )
 {
@@ -45,13 +45,13 @@ Foam::autoPtr<Foam::dragCoefficient> Foam::dragCoefficient::New
             << " dictionary)" << exit(FatalIOError);
     }
 
-    const dictionary* modelDict = nullptr;
+    trackedDictionary modelDict(dict);
     auto cstr = selectClosure
     (
         dict, "dragCoefficient", "constant",
         *dictionaryConstructorTablePtr_, modelDict
     );
-    return autoPtr<dragCoefficient>(cstr(*modelDict, mesh));
+    return autoPtr<dragCoefficient>(cstr(modelDict, mesh));
 }
 
 

@@ -33,16 +33,16 @@ License
 
 Foam::autoPtr<Foam::segregationVelocity> Foam::segregationVelocity::New
 (
-    const dictionary& dict
+    const trackedDictionary& dict
 )
 {
-    const dictionary* modelDict = nullptr;
+    trackedDictionary modelDict(dict);
     auto cstr = selectClosure
     (
         dict, "segregationVelocity", "marks2012",
         *dictionaryConstructorTablePtr_, modelDict
     );
-    autoPtr<segregationVelocity> model(cstr(*modelDict));
+    autoPtr<segregationVelocity> model(cstr(modelDict));
     Info<< "    segregation velocity " << model->modelName() << endl;
     return model;
 }

@@ -98,6 +98,7 @@ SourceFiles
 #define segregationVelocity_H
 
 #include "volFields.H"
+#include "trackedDictionary.H"
 #include "runTimeSelectionTables.H"
 
 #include "seg/segregationVelocity.hpp"
@@ -139,7 +140,7 @@ public:
             autoPtr,
             segregationVelocity,
             dictionary,
-            (const dictionary& dict),
+            (const trackedDictionary& dict),
             (dict)
         );
 
@@ -157,7 +158,7 @@ public:
 
         //- The type named by 'segregationVelocity' in dict (a word or a
         //  dictionary with 'type'; marks2012 when absent)
-        static autoPtr<segregationVelocity> New(const dictionary& dict);
+        static autoPtr<segregationVelocity> New(const trackedDictionary& dict);
 
 
     //- Destructor

@@ -57,7 +57,7 @@ endforeach()
 
 # Robustness: restarts from half-written folders, unbounded sub-cycling
 # (robustness_test.py)
-foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
+foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity airValues airRestart closureEntries
         wrongPRef tiltedNormal shippedInclined missingSchemes)
     add_test(NAME case.dqmom.robust.${test}
         COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""

@@ -13,13 +13,18 @@
 # a vanLeer bulk scheme (deferred correction, inlet and outlet patches).
 #
 # Usage: tests/cases/dqmom/compare_builds.sh [--ref COMMIT] [--work DIR]
-#            [--end SECONDS] [--only CASE]
+#            [--end SECONDS] [--only CASE] [--air-zero]
 #   --ref   reference commit (default 5d86316, before the function object
 #           was split into classes)
 #   --work  scratch folder (default build/compare-builds)
 #   --end   simulated time of the column cases (default 0.2; the channel
 #           runs 0.02)
 #   --only  run one case of the list below
+#   --air-zero  the reference writes the derived fields (node*, M0..M3,
+#           dMean) with its leftover values in the air (before branch air,
+#           issue 13): such a file counts as identical when every number
+#           equals the reference's or is 0 in the new one, and its cells
+#           are 0 exactly where alpha.solid < 1e-3, the reference's elsewhere
 # Needs ./Allwmake to have built this tree. Exit 0 when every compared file
 # is identical, 1 otherwise.
 set -euo pipefail
@@ -29,13 +34,15 @@ ref=5d86316
 work="$top/build/compare-builds"
 end=0.2
 only=""
+air_zero=""
 while [ $# -gt 0 ]; do
     case "$1" in
         --ref) ref=${2:?--ref needs a commit}; shift 2 ;;
         --work) work=${2:?--work needs a folder}; shift 2 ;;
         --end) end=${2:?--end needs a time}; shift 2 ;;
         --only) only=${2:?--only needs a case name}; shift 2 ;;
-        -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        --air-zero) air_zero=yes; shift ;;
+        -h|--help) sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "compare_builds.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
@@ -155,6 +162,44 @@ else:
 EOF
 }
 
+# zero_in_air REF NEW ALPHA: is NEW (a derived field) REF's but 0 in the
+# air (alpha < 1e-3)? Prints 'ok ...' or what differs
+zero_in_air() {
+    /usr/bin/python3 - "$1" "$2" "$3" <<'EOF'
+import re, sys
+NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+VALUE = r"(uniform\s+%s|nonuniform\s+List<scalar>\s*\d+\s*\([^)]*\))" % NUM
+def values(text):
+    v = text.split(None, 1)[1]
+    if text.startswith("uniform"):
+        return [float(v)]
+    return [float(x) for x in v.split("(", 1)[1].rstrip(")").split()]
+def parse(path):
+    """internalField and every patch's value, uniform as one number"""
+    text = open(path).read()
+    head, body = text.split("boundaryField", 1)
+    internal = values(re.search(r"internalField\s+" + VALUE, head).group(1))
+    patches = {m.group(1): values(m.group(2)) for m in
+               re.finditer(r"(\w+)\s*\{[^{}]*?\bvalue\s+" + VALUE, body)}
+    return internal, patches
+def expand(x, n):
+    return x * n if len(x) == 1 else x
+(ref, refp), (new, newp), (alpha, _) = (parse(p) for p in sys.argv[1:4])
+n = len(alpha)
+ref, new = expand(ref, n), expand(new, n)
+if not len(ref) == len(new) == n:
+    print("internalField sizes differ")
+elif any((y != 0) if c < 1e-3 else (y != x) for x, y, c in zip(ref, new, alpha)):
+    print("cells not 0 in the air or not the reference's in the granular cells")
+elif sorted(refp) != sorted(newp) or any(
+        any(y != x and y != 0 for x, y in zip(expand(refp[k], len(newp[k])), expand(newp[k], len(refp[k]))))
+        for k in refp):
+    print("patch values neither the reference's nor 0")
+else:
+    print("ok (%d air cells)" % sum(c < 1e-3 for c in alpha))
+EOF
+}
+
 cases="dqmom2 classes dqmom3 upwindFlux minmodFlux shearScaled interval5 channelVanLeer"
 [ -n "$only" ] && cases=$only
 status=0
@@ -163,11 +208,17 @@ for name in $cases; do
     run_case "$name" "$reflibdir" "$work/ref/$name" || { status=1; continue; }
     run_case "$name" "$(dirname "$newlib")" "$work/new/$name" || { status=1; continue; }
     steps=$(grep -c "^dqmomSegregation segregation: segregation Co" "$work/new/$name/log.interFoam")
-    files=0; same=0; worst=0
+    files=0; same=0; worst=0; zeroed=0
     while IFS= read -r rel; do
         files=$((files + 1))
         if cmp -s "$work/ref/$name/$rel" "$work/new/$name/$rel"; then
             same=$((same + 1))
+        elif [ -n "$air_zero" ] && [[ "$(basename "$rel")" =~ ^(node[0-9]+|M[0-3]|dMean)$ ]] \
+             && r=$(zero_in_air "$work/ref/$name/$rel" "$work/new/$name/$rel" \
+                                "$work/new/$name/$(dirname "$rel")/alpha.solid") \
+             && [[ "$r" == ok* ]]; then
+            same=$((same + 1))
+            zeroed=$((zeroed + 1))
         else
             d=$(max_relative_difference "$work/ref/$name/$rel" "$work/new/$name/$rel")
             echo "    differs: $rel (largest relative difference $d)"
@@ -176,7 +227,9 @@ for name in $cases; do
     done < <(cd "$work/ref/$name" && find postProcessing [0-9]* -type f \
                  ! -path '*/uniform/*' ! -name 'log.*' 2>/dev/null | sort)
     [ -f "$work/new/$name/postProcessing/segregation/0/layers.dat" ] || { echo "    no layers.dat"; status=1; }
-    printf '%-15s %6s %6s %9s %s\n' "$name" "$steps" "$files" "$same/$files" "$worst"
+    note=""
+    [ "$zeroed" -gt 0 ] && note=" ($zeroed derived-field files: the reference's, 0 in the air)"
+    printf '%-15s %6s %6s %9s %s%s\n' "$name" "$steps" "$files" "$same/$files" "$worst" "$note"
     [ "$same" -eq "$files" ] || status=1
 done
 echo "reference ${refsha:0:7} ($reflibdir), new $(git -C "$top" rev-parse --short HEAD)$(git -C "$top" diff --quiet HEAD -- lib core Make || echo '+changes') ($newlib)"

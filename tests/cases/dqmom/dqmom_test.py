@@ -167,6 +167,17 @@ def check_log(case, n_steps):
 
 # ----------------------------------------------------------------- checks
 
+def check_nodes(case, time, a, name, tolerance=0.0):
+    """node<a> in the PSD range in the granular cells (alpha >= alphaMin,
+    1e-3) and written as 0 in the others."""
+    xi = read_field(case, time, "node%d" % a)
+    granular = read_field(case, time, "alpha.solid") >= 1e-3
+    check(xi[granular].min() >= PSD_RANGE_M[0] * (1 - tolerance)
+          and xi[granular].max() <= PSD_RANGE_M[1] * (1 + tolerance),
+          "%s: node%d outside the PSD range in the granular cells" % (name, a))
+    check(np.all(xi[~granular] == 0), "%s: node%d not 0 in the air" % (name, a))
+
+
 def check_conservation_and_bounds(case, n, with_sigma, tolerance=1e-8):
     """Cell volumes are uniform (1-cell-wide uniform column), so a node's
     volume is proportional to sum(alpha phi_a). Initial weights are the
@@ -211,11 +222,7 @@ def check_conservation_and_bounds(case, n, with_sigma, tolerance=1e-8):
               "t = %s: max |sum of weights - 1| = %.3g > 1e-10" % (t, sum_error))
         if with_sigma:
             for a in range(1, n + 1):
-                xi = read_field(case, t, "node%d" % a)
-                check(xi.min() >= PSD_RANGE_M[0] * (1 - 1e-12)
-                      and xi.max() <= PSD_RANGE_M[1] * (1 + 1e-12),
-                      "t = %s: node%d outside the PSD range: [%g, %g] m"
-                      % (t, a, xi.min(), xi.max()))
+                check_nodes(case, t, a, "t = %s" % t, 1e-12)
     print("  conservation: worst relative change of a node's volume %.3g over %d times"
           % (worst, len(times)))
 
@@ -426,10 +433,7 @@ def test_deferred(args):
               % (name, w[:, bed].min(), w[:, bed].max()))
         check(np.abs(w.sum(axis=0) - 1).max() <= 1e-10, "%s: weights do not sum to 1" % name)
         for a in (1, 2):
-            xi = read_field(case, "0.1", "node%d" % a)
-            check(xi.min() >= PSD_RANGE_M[0] * (1 - 1e-9)
-                  and xi.max() <= PSD_RANGE_M[1] * (1 + 1e-9),
-                  "%s: node%d outside the PSD range" % (name, a))
+            check_nodes(case, "0.1", a, name, 1e-9)
         dmean = read_field(case, "0.1", "dMean").reshape(40, 20)
         results[name] = dmean[:30, -1]
     for name in ("vanLeer", "limitedLinear"):
@@ -696,9 +700,7 @@ def test_channel(args):
     sum_error = np.abs(w.sum(axis=0) - 1).max()
     check(sum_error <= 1e-10, "channel: max |sum of weights - 1| = %.3g" % sum_error)
     for a in (1, 2):
-        xi = read_field(case, "0.1", "node%d" % a)
-        check(xi.min() >= PSD_RANGE_M[0] and xi.max() <= PSD_RANGE_M[1],
-              "channel: node%d outside the PSD range" % a)
+        check_nodes(case, "0.1", a, "channel")
     # Mean diameter: the PSD's at the inlet column, segregated at the outlet
     # (cells ordered x fastest: 20 columns, 30 bed rows)
     dmean = read_field(case, "0.1", "dMean").reshape(40, 20)

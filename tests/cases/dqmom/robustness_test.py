@@ -27,8 +27,23 @@ bad start or a bad input stops with a message naming the cause:
                   FatalIOError listing it, the suggestion and the valid ones
                   (other unknown entries, e.g. #included macro parameters,
                   are a warning: case.chute.coarse.run runs with them).
+  closureEntries  betaI with the constant drag coefficient: a warning that it
+                  is not used; betaII with the power one: a FatalIOError
+                  suggesting betaI (the known entries are those read).
   missingSchemes  the bulk and segregation divSchemes and the solver entry
                   removed: one FatalIOError naming all four.
+  airValues       cases/inclinedPlane to 0.04 s: the written nodes, moments
+                  and dMean are 0 in the air cells (alpha < alphaMin 1e-3,
+                  nearly empty ones included) and on the atmosphere patch,
+                  and in the granular cells those of the written weights
+                  and weighted nodes (evaluated in numpy, 1e-14); the
+                  weights are written as they are in the air (sum 1).
+  airRestart      the open channel 0 -> 0.1 s against the run stopped at
+                  0.05 s and restarted from it; cases/inclinedPlane 0 ->
+                  0.04 s writing at 0.02 s against not: U, alpha, p_rgh,
+                  weights, sigmas, nodes, moments, dMean at the end to 1e-10
+                  (the written copy leaves the in-memory state, which mu(I)
+                  reads, alone).
   badTheta, badReferenceDensity
                   chuteSlopeForce theta 95, referenceDensity -1: the error
                   names the value and the valid range.
@@ -44,6 +59,8 @@ import re
 import shutil
 import sys
 import time
+
+import numpy as np
 
 import dqmom_test as dq
 from dqmom_test import check, set_entry, add_function_entry, interfoam, log_text
@@ -200,6 +217,190 @@ def test_shipped_inclined(args):
     print("  depth.dat, layers.dat headers read by csv: t_s,...")
 
 
+# The function object's default alphaMin (granularFaces): below it a cell
+# holds no grains, and its written derived fields are 0
+ALPHA_MIN = 1e-3
+DERIVED = ["node1", "node2", "M0", "M1", "M2", "M3", "dMean"]
+RESTART_STATE = ["weight1", "weight2", "sigma1", "sigma2"]
+
+
+def patch_values(case, time, field, patch):
+    """The 'value' of a patch of an ascii field file (uniform or a list)."""
+    text = open(os.path.join(case, time, field)).read()
+    m = re.search(r"\b%s\s*\{[^}]*?\bvalue\s+(uniform\s+[^;]+|nonuniform\s+List<scalar>"
+                  r"\s*\d+\s*\([^)]*\))\s*;" % patch, text)
+    check(m, "%s/%s/%s: no value on patch %s" % (case, time, field, patch))
+    value = m.group(1)
+    if value.startswith("uniform"):
+        return np.array([float(value.split()[1])])
+    return np.array([float(v) for v in value.split("(", 1)[1].rstrip(")").split()])
+
+
+def prepare_inclined_run(args, name, end, write_interval):
+    """cases/inclinedPlane with a fixed time step of 4e-4 s (the same steps
+    whatever the write times) and 17 digits, to end."""
+    case = prepare_inclined(args, name)
+    control = os.path.join(case, "system", "controlDict")
+    for key, value in (("adjustTimeStep", "no"), ("deltaT", "4e-4"),
+                       ("writePrecision", "17")):
+        set_entry(control, key, value)
+    parameters = os.path.join(case, "constant", "chuteParameters")
+    set_entry(parameters, "endTime", repr(end))
+    set_entry(parameters, "writeInterval", repr(write_interval))
+    return case
+
+
+def test_air_values(args):
+    """The written derived fields where there are no grains (alpha <
+    alphaMin, including the nearly empty cells at the free surface) are 0;
+    in the granular cells they are those of the written restart state,
+    evaluated here independently (node = sigma/weight, M_k = sum_a w_a
+    node_a^k, dMean = M1/M0); the restart state itself is written as it is
+    in the air (its weights sum to 1 there as everywhere)."""
+    case = prepare_inclined_run(args, "airValues", 0.04, 0.04)
+    interfoam(case)
+    t = dq.time_dirs(case)[-1]
+    check(abs(float(t) - 0.04) < 1e-9, "airValues: last time %s, expected 0.04" % t)
+    alpha = dq.read_field(case, t, "alpha.solid")
+    air = alpha < ALPHA_MIN
+    nearly_empty = air & (alpha > 0)
+    check(air.sum() > 0 and nearly_empty.sum() > 0,
+          "airValues: %d air cells, %d of them nearly empty: expected some of each"
+          % (air.sum(), nearly_empty.sum()))
+    fields = {n: dq.read_field(case, t, n) for n in DERIVED + RESTART_STATE}
+    for name in DERIVED:
+        check(np.all(fields[name][air] == 0),
+              "airValues: %s not 0 in %d of the %d air cells (max %g)"
+              % (name, (fields[name][air] != 0).sum(), air.sum(), np.abs(fields[name][air]).max()))
+        # the atmosphere patch (alpha's face value 0 there: air)
+        alpha_face = patch_values(case, t, "alpha.solid", "atmosphere")
+        face = patch_values(case, t, name, "atmosphere")
+        alpha_face, face = np.broadcast_arrays(alpha_face, face)
+        check(np.all(face[alpha_face < ALPHA_MIN] == 0),
+              "airValues: %s not 0 on the atmosphere patch" % name)
+    # Granular cells: the written values of the written restart state. The
+    # same IEEE operations as the library's, on the same 17-digit numbers:
+    # equal but for the order of the sums (1e-14 relative is a few ulps).
+    granular = ~air
+    w = np.array([fields["weight1"], fields["weight2"]])
+    s = np.array([fields["sigma1"], fields["sigma2"]])
+    xi = np.where(w > 1e-12, s / np.where(w > 1e-12, w, 1), 0)
+    worst = 0.0
+    for a in (0, 1):
+        ok = granular & (w[a] > 1e-12)
+        e = np.abs(fields["node%d" % (a + 1)][ok] - xi[a][ok]).max() / xi[a][ok].max()
+        worst = max(worst, e)
+    node = np.array([fields["node1"], fields["node2"]])
+    for k in range(4):
+        m = (w * node ** k).sum(axis=0)
+        e = np.abs(fields["M%d" % k][granular] - m[granular]).max() / np.abs(m[granular]).max()
+        worst = max(worst, e)
+    d = fields["M1"][granular] / fields["M0"][granular]
+    worst = max(worst, np.abs(fields["dMean"][granular] - d).max() / d.max())
+    check(worst <= 1e-14, "airValues: granular cells' derived fields differ from the"
+          " restart state's by %.3g (relative)" % worst)
+    sum_error = np.abs(w[:, air].sum(axis=0) - 1).max()
+    check(sum_error <= 1e-10, "airValues: the restart state's weights in the air sum to 1"
+          " within %.3g only: not written as they are" % sum_error)
+    print("  %d air cells (%d nearly empty, 0 < alpha < %g): %s 0; granular cells match"
+          " the restart state to %.3g; air weights sum to 1 within %.3g"
+          % (air.sum(), nearly_empty.sum(), ALPHA_MIN, ", ".join(DERIVED), worst, sum_error))
+
+
+def compare_states(name, case_a, case_b, t, tolerance):
+    """The flow (U, alpha.solid, p_rgh: relative to each field's max) and
+    the population balance (alpha-weighted as dqmom_test.compare_fields:
+    in the nearly empty cells the weights follow the round-off of alpha) at
+    t of two runs: the largest difference."""
+    worst = 0.0
+    for field in ["U", "alpha.solid", "p_rgh"]:
+        a = dq.read_field(case_a, t, field)
+        b = dq.read_field(case_b, t, field)
+        check(a.shape == b.shape, "%s: %s of different sizes" % (name, field))
+        e = np.abs(a - b).max() / max(np.abs(a).max(), 1e-300)
+        check(e <= tolerance, "%s: %s differs by %.3g (relative to its max), limit %g"
+              % (name, field, e, tolerance))
+        worst = max(worst, e)
+    return max(worst, dq.compare_fields(case_a, t, case_b, t, RESTART_STATE + DERIVED,
+                                        tolerance))
+
+
+def test_air_restart(args):
+    """The written copy with 0 in the air leaves the in-memory state alone.
+    (1) The open channel (tests/cases/dqmom/channel: inlet, outlet, free
+    surface; frozen flow, so that interFoam itself restarts exactly) 0 ->
+    0.1 s against the same run stopped at 0.05 s and restarted from what it
+    wrote. (2) cases/inclinedPlane (mu(I) reads dMean every step, also in
+    the nearly empty cells) 0 -> 0.04 s writing at 0.02 and 0.04 s against
+    writing at 0.04 s only (the same fixed time steps). The flow and the
+    population balance at the end agree to 1e-10 (the restart tests'
+    tolerance; measured 6e-15, the round-off of interFoam's alpha after a
+    restart, and 0). (A restart of inclinedPlane is not compared:
+    its flow restarts to 7e-4 only, with the library before this change
+    too.)"""
+    def channel(name, end):
+        case = dq.prepare(args, name, end, template="channel")
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.05")
+        interfoam(case)
+        return case
+    full = channel("airRestartFull", 0.1)
+    part = channel("airRestartPart", 0.05)
+    set_entry(os.path.join(part, "system", "controlDict"), "startFrom", "latestTime")
+    set_entry(os.path.join(part, "system", "controlDict"), "endTime", "0.1")
+    shutil.move(os.path.join(part, "log.interFoam"), os.path.join(part, "log.interFoam.0"))
+    interfoam(part)
+    check("reading weight1 from time 0.05" in log_text(part),
+          "airRestart: the restart did not read weight1 from time 0.05")
+    alpha = dq.read_field(part, "0.05", "alpha.solid")
+    nearly_empty = ((alpha > 0) & (alpha < ALPHA_MIN)).sum()
+    check(nearly_empty > 0, "airRestart: no nearly empty cell in the channel at 0.05 s")
+    for case in (full, part):
+        t = dq.time_dirs(case)[-1]
+        check(abs(float(t) - 0.1) < 1e-9, "airRestart: %s ends at %s, expected 0.1" % (case, t))
+    restart = compare_states("restart", full, part, "0.1", 1e-10)
+
+    written = prepare_inclined_run(args, "airWritesTwice", 0.04, 0.02)
+    once = prepare_inclined_run(args, "airWritesOnce", 0.04, 0.04)
+    for case in (written, once):
+        interfoam(case)
+        t = dq.time_dirs(case)[-1]
+        check(abs(float(t) - 0.04) < 1e-9, "airRestart: %s ends at %s, expected 0.04" % (case, t))
+    writes = compare_states("write at 0.02 s", once, written, "0.04", 1e-10)
+    print("  channel at 0.1 s, restarted from 0.05 s (%d nearly empty cells) against"
+          " uninterrupted: %.3g; inclinedPlane at 0.04 s, writing at 0.02 s against"
+          " not: %.3g" % (nearly_empty, restart, writes))
+
+
+def test_closure_entries(args):
+    """The known entries are those the selected closures read: betaI (a
+    coefficient of the power drag coefficient, in no list) is 'not used'
+    with the constant drag coefficient (a warning, the run goes on), and
+    with the power one its misspelling betaII stops the run suggesting
+    betaI."""
+    case = dq.prepare(args, "unusedCoefficient", 0.002)
+    add_function_entry(case, "betaI", "0.5")
+    interfoam(case)
+    log = log_text(case)
+    check(re.search(r"entries not used by dqmomSegregation with these settings"
+                    r" \(ignored\): 1\(betaI\)", log),
+          "constant drag: no warning naming betaI as not used")
+    check("segregation Co" in log, "constant drag: the run did not go on")
+    case = dq.prepare(args, "misspeltCoefficient", 0.002)
+    for key, value in (("dragCoefficient", "power"), ("c0", "6e4"), ("p0", "100"),
+                       ("Ir", "0.1"), ("betaII", "0.5")):
+        add_function_entry(case, key, value)
+    dq.foamdict.remove_entry(os.path.join(case, "system", "functions"), "segregation/c")
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    check(rc != 0 and "FOAM FATAL IO ERROR" in log,
+          "power drag with betaII: no FOAM FATAL IO ERROR, exit %d" % rc)
+    error = log.split("FOAM FATAL IO ERROR", 1)[1]
+    check("Unknown entry 1(betaII)" in error and "did you mean 1(betaI)" in error,
+          "power drag with betaII: the error does not suggest betaI")
+    print("  betaI: not used with the constant drag (warning); betaII with the power"
+          " drag: error suggesting betaI")
+
+
 def remove_schemes_and_solvers(case):
     """The function object's bulk and segregation divSchemes and its solver
     entry gone (the key renamed so that it matches no field). (The
@@ -234,6 +435,9 @@ TESTS = {
         ["Entry 'normal'", "25", "base wall patch 'base'", "the mesh is aligned with the base"],
         "FOAM FATAL IO ERROR"),
     "shippedInclined": test_shipped_inclined,
+    "airValues": test_air_values,
+    "closureEntries": test_closure_entries,
+    "airRestart": test_air_restart,
     "restartMissing": test_restart_missing,
     "tinyC": test_tiny_c,
     # a misspelt entry is not ignored: the unknown key and the valid ones

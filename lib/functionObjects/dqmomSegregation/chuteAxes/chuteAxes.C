@@ -35,7 +35,7 @@ License
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const dictionary& dict)
+Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const trackedDictionary& dict)
 :
     mesh_(mesh),
     gravity_(Zero),
@@ -177,7 +177,7 @@ Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const dictionary& dict)
 
 void Foam::chuteAxes::checkBaseNormal
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const scalar statedThetaDeg,
     const scalar thetaDeg
 ) const

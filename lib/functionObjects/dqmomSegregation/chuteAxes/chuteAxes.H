@@ -69,6 +69,7 @@ SourceFiles
 #ifndef chuteAxes_H
 #define chuteAxes_H
 
+#include "trackedDictionary.H"
 #include "surfaceFields.H"
 
 #include <memory>
@@ -109,7 +110,7 @@ class chuteAxes
         //  normal of the base wall patch, explaining the convention
         void checkBaseNormal
         (
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const scalar statedThetaDeg,
             const scalar thetaDeg
         ) const;
@@ -120,7 +121,7 @@ public:
     // Constructors
 
         //- Read from the function object's dictionary
-        chuteAxes(const fvMesh& mesh, const dictionary& dict);
+        chuteAxes(const fvMesh& mesh, const trackedDictionary& dict);
 
 
     // Member Functions

@@ -32,7 +32,7 @@ License
 
 Foam::dqmomSourceTerms::dqmomSourceTerms
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const label nNodes,
     const scalar alphaMin
 )

@@ -61,6 +61,7 @@ SourceFiles
 #ifndef dqmomSourceTerms_H
 #define dqmomSourceTerms_H
 
+#include "trackedDictionary.H"
 #include "volFields.H"
 
 #include "seg/dqmomSources.hpp"
@@ -100,7 +101,7 @@ public:
         //- Read collapseTolerance from the function object's dictionary
         dqmomSourceTerms
         (
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const label nNodes,
             const scalar alphaMin
         );

@@ -33,7 +33,7 @@ License
 Foam::granularFaces::granularFaces
 (
     const fvMesh& mesh,
-    const dictionary& dict
+    const trackedDictionary& dict
 )
 :
     mesh_(mesh),

@@ -58,6 +58,7 @@ SourceFiles
 #ifndef granularFaces_H
 #define granularFaces_H
 
+#include "trackedDictionary.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 
@@ -85,7 +86,7 @@ public:
     // Constructors
 
         //- Read alphaMin from the function object's dictionary
-        granularFaces(const fvMesh& mesh, const dictionary& dict);
+        granularFaces(const fvMesh& mesh, const trackedDictionary& dict);
 
 
     // Member Functions

@@ -272,6 +272,58 @@ Foam::functionObjects::layerStatistics::compute
 }
 
 
+Foam::FixedList<Foam::functionObjects::layerStatistics::layer, 3>
+Foam::functionObjects::layerStatistics::compute
+(
+    const volScalarField& alpha,
+    const PtrList<volScalarField>& moments,
+    const scalar depth
+) const
+{
+    UPtrList<const volScalarField> m(4);
+    for (label k = 0; k < 4; ++k)
+    {
+        m.set(k, &moments[k]);
+    }
+    return compute(alpha, m, depth);
+}
+
+
+void Foam::functionObjects::layerStatistics::write
+(
+    const string& prefix,
+    const volScalarField& alpha,
+    const PtrList<volScalarField>& moments,
+    const scalar t,
+    const label precision,
+    Ostream* layersFile,
+    Ostream* depthFile
+) const
+{
+    const scalar H = depth(alpha);
+    const FixedList<layer, 3> result = compute(alpha, moments, H);
+
+    Info<< prefix.c_str() << ": bed depth " << 1e3*H << " mm";
+    if (H < 3*thickness_)
+    {
+        Info<< " (< 3 layer thicknesses: the layers overlap)";
+    }
+    Info<< endl;
+
+    if (layersFile)
+    {
+        layersFile->precision(precision);
+        writeRows(*layersFile, t, result);
+        layersFile->flush();
+    }
+    if (depthFile)
+    {
+        depthFile->precision(precision);
+        *depthFile << t << ',' << 1e3*H << endl;
+    }
+}
+
+
 void Foam::functionObjects::layerStatistics::writeRows
 (
     Ostream& os,

@@ -175,6 +175,28 @@ public:
             const UPtrList<const volScalarField>& moments,
             const scalar depth
         ) const;
+
+        //- The layers and the bed depth at time t: a log line (after
+        //  prefix) and, where the streams are given (the master), one row
+        //  per layer to layersFile and t,depth_mm to depthFile
+        void write
+        (
+            const string& prefix,
+            const volScalarField& alpha,
+            const PtrList<volScalarField>& moments,
+            const scalar t,
+            const label precision,
+            Ostream* layersFile,
+            Ostream* depthFile
+        ) const;
+
+        //- The same, for the list of moments M0..M3 (at least 4)
+        FixedList<layer, 3> compute
+        (
+            const volScalarField& alpha,
+            const PtrList<volScalarField>& moments,
+            const scalar depth
+        ) const;
 };
 
 

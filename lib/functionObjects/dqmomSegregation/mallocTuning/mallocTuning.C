@@ -39,7 +39,7 @@ bool Foam::mallocTuning::applied_ = false;
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::mallocTuning::apply(const dictionary& dict)
+void Foam::mallocTuning::apply(const trackedDictionary& dict)
 {
     if (!dict.getOrDefault<bool>("mallocTuning", true) || applied_)
     {

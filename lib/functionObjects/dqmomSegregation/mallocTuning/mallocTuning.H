@@ -62,6 +62,7 @@ SourceFiles
 #ifndef mallocTuning_H
 #define mallocTuning_H
 
+#include "trackedDictionary.H"
 #include "dictionary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -82,7 +83,7 @@ public:
 
     //- Apply the policy if dict's mallocTuning (default true) asks for it
     //  and it has not been applied; says what it did
-    static void apply(const dictionary& dict);
+    static void apply(const trackedDictionary& dict);
 };
 
 

@@ -267,7 +267,7 @@ Foam::phaseWeightedTransport::explicitSource
 Foam::phaseWeightedTransport::phaseWeightedTransport
 (
     const fvMesh& mesh,
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const word& alphaPhiName,
     const granularFaces& granular
 )

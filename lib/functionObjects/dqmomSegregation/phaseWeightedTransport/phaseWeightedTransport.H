@@ -92,6 +92,7 @@ SourceFiles
 #ifndef phaseWeightedTransport_H
 #define phaseWeightedTransport_H
 
+#include "trackedDictionary.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "fvMatricesFwd.H"
@@ -202,7 +203,7 @@ public:
         phaseWeightedTransport
         (
             const fvMesh& mesh,
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const word& alphaPhiName,
             const granularFaces& granular
         );

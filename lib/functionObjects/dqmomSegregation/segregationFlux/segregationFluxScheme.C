@@ -47,7 +47,7 @@ Foam::segregationFluxScheme::limiterTypeNames
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::segregationFluxScheme::readLimiter(const dictionary& dict)
+void Foam::segregationFluxScheme::readLimiter(const trackedDictionary& dict)
 {
     const word entry("segregationScheme");
     if (dict.found(entry))
@@ -356,7 +356,7 @@ void Foam::segregationFluxScheme::rates
 Foam::segregationFluxScheme::segregationFluxScheme
 (
     const fvMesh& mesh,
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const granularFaces& granular
 )
 :

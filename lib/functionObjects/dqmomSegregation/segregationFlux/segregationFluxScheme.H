@@ -92,6 +92,7 @@ SourceFiles
 #ifndef segregationFluxScheme_H
 #define segregationFluxScheme_H
 
+#include "trackedDictionary.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "Enum.H"
@@ -144,7 +145,7 @@ private:
     // Private Member Functions
 
         //- The limiter: the segregationScheme entry, else divSchemes
-        void readLimiter(const dictionary& dict);
+        void readLimiter(const trackedDictionary& dict);
 
         //- Net segregation inflow [m^3/s] of alpha phi_a (and alpha
         //  sigma_a) into each cell for the current state;
@@ -173,7 +174,7 @@ public:
         segregationFluxScheme
         (
             const fvMesh& mesh,
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const granularFaces& granular
         );
 

@@ -38,7 +38,7 @@ License
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::inflowDistribution::readPsd(const dictionary& dict)
+void Foam::inflowDistribution::readPsd(const trackedDictionary& dict)
 {
     const bool hasFile = dict.found("psdFile");
     const bool hasList = dict.found("psd");
@@ -100,7 +100,7 @@ void Foam::inflowDistribution::readPsd(const dictionary& dict)
 
 void Foam::inflowDistribution::setQuadrature
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const label n
 )
 {
@@ -154,13 +154,22 @@ void Foam::inflowDistribution::setQuadrature
 
 Foam::inflowDistribution::inflowDistribution
 (
-    const dictionary& dict,
-    const label nodes
+    const trackedDictionary& dict,
+    const bool quadrature
 )
 :
     dMin_(0),
     dMax_(0)
 {
+    const label nodes =
+        quadrature ? dict.getOrDefault<label>("nodes", 2) : 0;
+    if (quadrature && (nodes < 1 || nodes > 5))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'nodes' " << nodes << ": expected 1 to 5"
+            << exit(FatalIOError);
+    }
+
     readPsd(dict);
 
     if (nodes > 0)

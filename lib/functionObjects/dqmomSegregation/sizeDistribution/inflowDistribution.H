@@ -58,6 +58,7 @@ SourceFiles
 #ifndef inflowDistribution_H
 #define inflowDistribution_H
 
+#include "trackedDictionary.H"
 #include "dictionary.H"
 #include "scalarList.H"
 
@@ -88,19 +89,23 @@ class inflowDistribution
     // Private Member Functions
 
         //- Read the PSD (psdFile or psd) in metres
-        void readPsd(const dictionary& dict);
+        void readPsd(const trackedDictionary& dict);
 
         //- The n-node quadrature of the PSD (Wheeler inversion)
-        void setQuadrature(const dictionary& dict, const label n);
+        void setQuadrature(const trackedDictionary& dict, const label n);
 
 
 public:
 
     // Constructors
 
-        //- Read the PSD; nodes > 0: its quadrature by that many nodes,
-        //  0: the classes themselves
-        inflowDistribution(const dictionary& dict, const label nodes);
+        //- Read the PSD; quadrature: its quadrature by 'nodes' (1 to 5,
+        //  default 2) nodes, else the classes themselves
+        inflowDistribution
+        (
+            const trackedDictionary& dict,
+            const bool quadrature
+        );
 
 
     // Member Functions

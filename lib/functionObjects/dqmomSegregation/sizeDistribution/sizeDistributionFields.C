@@ -30,9 +30,8 @@ License
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
-#include "OFstream.H"
+#include "profiling.H"
 
-#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -42,6 +41,22 @@ Foam::sizeDistributionFields::methodTypeNames
     { methodType::dqmom, "dqmom" },
     { methodType::classes, "classes" },
 });
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::sizeDistributionFields::methodType
+Foam::sizeDistributionFields::readMethod(const trackedDictionary& dict)
+{
+    const word methodName(dict.get<word>("method"));
+    if (!methodTypeNames.found(methodName))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'method' " << methodName << ": expected one of "
+            << methodTypeNames << exit(FatalIOError);
+    }
+    return methodTypeNames[methodName];
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -213,11 +228,13 @@ Foam::sizeDistributionFields::sizeDistributionFields
     const volScalarField& alpha,
     const methodType method,
     const inflowDistribution& inflow,
-    const dictionary& dict
+    const trackedDictionary& dict,
+    const scalar alphaMin
 )
 :
     mesh_(mesh),
     alpha_(alpha),
+    alphaMin_(alphaMin),
     method_(method),
     inflow_(inflow),
     initialiseMissing_(dict.getOrDefault<bool>("initialiseMissing", false))
@@ -228,6 +245,31 @@ Foam::sizeDistributionFields::sizeDistributionFields
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sizeDistributionFields::transported
+(
+    const List<scalarField>& cPhi,
+    const List<scalarField>& cSigma,
+    UPtrList<volScalarField>& fields,
+    List<const scalarField*>& sources
+)
+{
+    const label n = size();
+    fields.setSize(withSigma() ? 2*n : n);
+    sources.setSize(fields.size());
+    for (label a = 0; a < n; ++a)
+    {
+        const label i = withSigma() ? 2*a : a;
+        fields.set(i, &weights_[a]);
+        sources[i] = &cPhi[a];
+        if (withSigma())
+        {
+            fields.set(i + 1, &sigmas_[a]);
+            sources[i + 1] = &cSigma[a];
+        }
+    }
+}
+
 
 void Foam::sizeDistributionFields::updateDerived()
 {
@@ -442,7 +484,7 @@ Foam::sizeDistributionFields::check() const
     const scalar dMin = inflow_.dMin();
     const scalar dMax = inflow_.dMax();
 
-    bounds b{0, GREAT, -GREAT, 0};
+    bounds b{0, GREAT, -GREAT, 0, 0, 0};
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {
         scalar s = 0;
@@ -472,90 +514,28 @@ Foam::sizeDistributionFields::check() const
 }
 
 
-void Foam::sizeDistributionFields::checkFinite
+Foam::sizeDistributionFields::bounds
+Foam::sizeDistributionFields::finishStep
 (
-    const state& good,
-    const scalar lastGoodTime
+    const scalarField& alpha,
+    const scalar alphaMin,
+    const state& start,
+    const scalar startTime
 )
 {
-    label badCell = -1;
-    word badField;
-
-    auto scan = [&](const PtrList<volScalarField>& fields)
+    scalar granularCorrection = 0;
+    scalar emptyCellCorrection = 0;
+    normalise(alpha, alphaMin, granularCorrection, emptyCellCorrection);
     {
-        for (const volScalarField& f : fields)
-        {
-            forAll(f, celli)
-            {
-                if (badCell < 0 && !std::isfinite(f[celli]))
-                {
-                    badCell = celli;
-                    badField = f.name();
-                }
-            }
-        }
-    };
-    scan(weights_);
-    scan(sigmas_);
-    scan(nodes_);
-    scan(moments_);
-
-    if (!returnReduce(badCell >= 0, orOp<bool>()))
-    {
-        return;
+        addProfiling(derived, "dqmomSegregation::finish::derivedFields");
+        updateDerived();
     }
+    checkFinite(start, startTime);
 
-    // Restore and write the last good state under the previous time
-    const Time& runTime = mesh_.time();
-    const word lastGood(runTime.timeName(lastGoodTime));
-
-    for (label a = 0; a < size(); ++a)
-    {
-        weights_[a].primitiveFieldRef() = good.weights[a];
-        if (withSigma()) sigmas_[a].primitiveFieldRef() = good.sigmas[a];
-    }
-    correctTransported();
-    updateDerived();
-
-    // Written by hand: regIOobject::write() would use the current time
-    const fileName dir(runTime.path()/lastGood);
-    mkDir(dir);
-    auto writeAt = [&](const volScalarField& f)
-    {
-        OFstream os(dir/f.name());
-        f.writeHeader(os);
-        os << f;
-        IOobject::writeEndDivider(os);
-    };
-    for (const volScalarField& f : weights_) writeAt(f);
-    for (const volScalarField& f : sigmas_) writeAt(f);
-    for (const volScalarField& f : nodes_) writeAt(f);
-    for (const volScalarField& f : moments_) writeAt(f);
-    writeAt(*dMean_);
-
-    if (badCell >= 0)
-    {
-        FatalErrorInFunction
-            << "Non-finite " << badField << " in cell " << badCell
-            << " (centre " << mesh_.C()[badCell] << ", processor "
-            << Pstream::myProcNo() << ") at time " << runTime.timeName()
-            << "; the last good state (time " << lastGood
-            << ") was written" << exit(FatalError);
-    }
-    FatalErrorInFunction
-        << "Non-finite weights on another processor at time "
-        << runTime.timeName() << "; the last good state (time " << lastGood
-        << ") was written" << exit(FatalError);
-}
-
-
-void Foam::sizeDistributionFields::write() const
-{
-    for (const volScalarField& f : weights_) f.write();
-    for (const volScalarField& f : sigmas_) f.write();
-    for (const volScalarField& f : nodes_) f.write();
-    for (const volScalarField& f : moments_) f.write();
-    dMean_->write();
+    bounds b(check());
+    b.granularCorrection = granularCorrection;
+    b.emptyCellCorrection = emptyCellCorrection;
+    return b;
 }
 
 

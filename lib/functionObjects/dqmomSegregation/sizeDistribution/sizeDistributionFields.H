@@ -49,15 +49,27 @@ Description
     a cell without grains the inflow mean, so that the derived state
     depends on the transported state only (restart).
 
+    Written fields: the transported weights and weighted nodes are the
+    restart state and are written as they are, also in the air (a restart
+    from weights set to 0 there stops with a floating-point exception in
+    the segregation flux, and it would remove the class volume of the
+    nearly empty cells, alpha < alphaMin). The derived nodes, moments and
+    dMean are written as 0 in the cells with alpha < alphaMin (and on the
+    patch faces where alpha < alphaMin, the atmosphere): no grains, no
+    size. Only the written copy: in memory they keep the values above,
+    which mu(I) reads (its d where dMean is not positive).
+
 SourceFiles
     sizeDistributionFields.C
     sizeDistributionFieldsRestart.C
+    sizeDistributionFieldsOutput.C
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef sizeDistributionFields_H
 #define sizeDistributionFields_H
 
+#include "trackedDictionary.H"
 #include "volFields.H"
 #include "Enum.H"
 #include "inflowDistribution.H"
@@ -82,6 +94,10 @@ public:
 
     static const Enum<methodType> methodTypeNames;
 
+    //- The method of dict's entry 'method' (FatalIOError listing the
+    //  valid ones)
+    static methodType readMethod(const trackedDictionary& dict);
+
     //- The transported cell values of a step's start (restore)
     struct state
     {
@@ -89,13 +105,16 @@ public:
         List<scalarField> sigmas;
     };
 
-    //- Diagnostics of the current state over the cells
+    //- Diagnostics of the current state over the cells, and the largest
+    //  corrections of the last projection onto sum 1 (finishStep)
     struct bounds
     {
         scalar sumError;
         scalar wMin;
         scalar wMax;
         label nodesOutside;
+        scalar granularCorrection;
+        scalar emptyCellCorrection;
     };
 
 
@@ -105,8 +124,12 @@ private:
 
         const fvMesh& mesh_;
 
-        //- Phase fraction (patch types of new fields)
+        //- Phase fraction (patch types of new fields, the written copy)
         const volScalarField& alpha_;
+
+        //- Phase fraction below which a cell holds no grains: its derived
+        //  fields are written as 0
+        const scalar alphaMin_;
 
         const methodType method_;
 
@@ -145,10 +168,20 @@ private:
         //  folder otherwise corrupts the population balance silently):
         //  FatalError naming the missing fields and the folder, unless
         //  initialiseMissing_
-        void checkRestartFields(const dictionary& dict) const;
+        void checkRestartFields(const trackedDictionary& dict) const;
 
         //- Create (or read) the fields
         void createFields();
+
+        //- The written copy of a derived field: f, with 0 in the cells of
+        //  alpha < alphaMin and on the non-coupled patch faces of alpha <
+        //  alphaMin (the atmosphere); f itself is unchanged
+        tmp<volScalarField> writtenCopy(const volScalarField& f) const;
+
+        //- Write the transported fields as they are (the restart state)
+        //  and the written copies of the derived ones; to dir, or through
+        //  regIOobject::write (the current time) when dir is empty
+        void writeFields(const fileName& dir) const;
 
 
 public:
@@ -161,7 +194,8 @@ public:
             const volScalarField& alpha,
             const methodType method,
             const inflowDistribution& inflow,
-            const dictionary& dict
+            const trackedDictionary& dict,
+            const scalar alphaMin
         );
 
 
@@ -180,6 +214,17 @@ public:
             const PtrList<volScalarField>& nodes() const { return nodes_; }
             const PtrList<volScalarField>& moments() const { return moments_; }
             const volScalarField& dMean() const { return *dMean_; }
+
+
+        //- The transported fields (weight1, sigma1, weight2, ...) and
+        //  their sources (cPhi per weight, cSigma per weighted node)
+        void transported
+        (
+            const List<scalarField>& cPhi,
+            const List<scalarField>& cSigma,
+            UPtrList<volScalarField>& fields,
+            List<const scalarField*>& sources
+        );
 
 
         // Evaluation
@@ -207,6 +252,17 @@ public:
             //- Sum error, weight range and nodes outside the PSD range
             bounds check() const;
 
+            //- The end of a step: normalise, updateDerived, checkFinite
+            //  against the state of its start (time startTime); the
+            //  bounds of the new state
+            bounds finishStep
+            (
+                const scalarField& alpha,
+                const scalar alphaMin,
+                const state& start,
+                const scalar startTime
+            );
+
             //- FatalError if a field is not finite, after restoring the
             //  state and writing it under the time lastGoodTime
             void checkFinite(const state& good, const scalar lastGoodTime);
@@ -214,7 +270,9 @@ public:
 
         // Output
 
-            //- Write the transported and derived fields
+            //- Write the transported fields (the restart state, as they
+            //  are) and the derived fields, these with 0 where alpha <
+            //  alphaMin
             void write() const;
 };
 

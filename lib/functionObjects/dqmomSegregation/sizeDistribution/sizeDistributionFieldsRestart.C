@@ -40,7 +40,7 @@ Description
 
 void Foam::sizeDistributionFields::checkRestartFields
 (
-    const dictionary& dict
+    const trackedDictionary& dict
 ) const
 {
     const Time& runTime = mesh_.time();

@@ -43,7 +43,7 @@ namespace diffusivityModels
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::diffusivityModels::constant::constant(const dictionary& dict)
+Foam::diffusivityModels::constant::constant(const trackedDictionary& dict)
 :
     diffusivityModel
     (

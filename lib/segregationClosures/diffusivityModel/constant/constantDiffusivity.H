@@ -90,7 +90,7 @@ public:
 
     // Constructors
 
-        explicit constant(const dictionary& dict);
+        explicit constant(const trackedDictionary& dict);
 
 
     //- Destructor

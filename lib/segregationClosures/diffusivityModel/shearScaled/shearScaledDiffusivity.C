@@ -43,7 +43,7 @@ namespace diffusivityModels
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::diffusivityModels::shearScaled::shearScaled(const dictionary& dict)
+Foam::diffusivityModels::shearScaled::shearScaled(const trackedDictionary& dict)
 :
     diffusivityModel
     (

@@ -97,7 +97,7 @@ public:
 
     // Constructors
 
-        explicit shearScaled(const dictionary& dict);
+        explicit shearScaled(const trackedDictionary& dict);
 
 
     //- Destructor

@@ -48,7 +48,7 @@ namespace dragCoefficients
 
 Foam::dragCoefficients::constant::constant
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const fvMesh& mesh
 )
 :

@@ -94,7 +94,7 @@ public:
 
     // Constructors
 
-        constant(const dictionary& dict, const fvMesh& mesh);
+        constant(const trackedDictionary& dict, const fvMesh& mesh);
 
 
     //- Destructor

@@ -49,7 +49,7 @@ namespace dragCoefficients
 
 Foam::dragCoefficients::power::power
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const fvMesh& mesh
 )
 :

@@ -141,7 +141,7 @@ public:
 
     // Constructors
 
-        power(const dictionary& dict, const fvMesh& mesh);
+        power(const trackedDictionary& dict, const fvMesh& mesh);
 
 
     //- Destructor

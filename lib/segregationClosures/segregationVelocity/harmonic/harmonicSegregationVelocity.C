@@ -43,7 +43,7 @@ namespace segregationVelocities
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::segregationVelocities::harmonic::harmonic(const dictionary&)
+Foam::segregationVelocities::harmonic::harmonic(const trackedDictionary&)
 :
     segregationVelocity
     (

@@ -87,7 +87,7 @@ public:
     // Constructors
 
         //- Construct from the dictionary (no coefficients)
-        explicit harmonic(const dictionary& dict);
+        explicit harmonic(const trackedDictionary& dict);
 
 
     //- Destructor

@@ -43,7 +43,7 @@ namespace segregationVelocities
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::segregationVelocities::logRatio::logRatio(const dictionary&)
+Foam::segregationVelocities::logRatio::logRatio(const trackedDictionary&)
 :
     segregationVelocity
     (

@@ -88,7 +88,7 @@ public:
     // Constructors
 
         //- Construct from the dictionary (no coefficients)
-        explicit logRatio(const dictionary& dict);
+        explicit logRatio(const trackedDictionary& dict);
 
 
     //- Destructor

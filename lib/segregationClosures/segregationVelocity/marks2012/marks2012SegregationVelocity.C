@@ -43,7 +43,7 @@ namespace segregationVelocities
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::segregationVelocities::marks2012::marks2012(const dictionary&)
+Foam::segregationVelocities::marks2012::marks2012(const trackedDictionary&)
 :
     segregationVelocity
     (

@@ -91,7 +91,7 @@ public:
     // Constructors
 
         //- Construct from the dictionary (no coefficients)
-        explicit marks2012(const dictionary& dict);
+        explicit marks2012(const trackedDictionary& dict);
 
 
     //- Destructor

@@ -1,0 +1,190 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularSegregation authors
+-------------------------------------------------------------------------------
+License
+    This file is part of granularSegregation, an add-on library for
+    OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Description
+    The written fields of sizeDistributionFields: the write-time copy of
+    the derived fields with defined values where there are no grains, and
+    the last good state written by checkFinite. Part of the
+    sizeDistributionFields class; see sizeDistributionFields.H.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sizeDistributionFields.H"
+#include "OFstream.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField>
+Foam::sizeDistributionFields::writtenCopy(const volScalarField& f) const
+{
+    tmp<volScalarField> tcopy
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                f.name(),
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            f
+        )
+    );
+    volScalarField& copy = tcopy.ref();
+
+    const scalarField& alpha = alpha_.primitiveField();
+    scalarField& values = copy.primitiveFieldRef();
+    forAll(values, celli)
+    {
+        if (alpha[celli] < alphaMin_)
+        {
+            values[celli] = 0;
+        }
+    }
+
+    volScalarField::Boundary& patches = copy.boundaryFieldRef();
+    forAll(patches, patchi)
+    {
+        if (patches[patchi].coupled()) continue;
+
+        const scalarField& alphap = alpha_.boundaryField()[patchi];
+        forAll(alphap, facei)
+        {
+            if (alphap[facei] < alphaMin_)
+            {
+                patches[patchi][facei] = 0;
+            }
+        }
+    }
+    // Coupled patches from the cells (on every processor: collective)
+    copy.correctBoundaryConditions();
+
+    return tcopy;
+}
+
+
+void Foam::sizeDistributionFields::writeFields(const fileName& dir) const
+{
+    auto writeField = [&](const volScalarField& f)
+    {
+        if (dir.empty())
+        {
+            f.write();
+            return;
+        }
+        mkDir(dir);
+        OFstream os(dir/f.name());
+        f.writeHeader(os);
+        os << f;
+        IOobject::writeEndDivider(os);
+    };
+
+    for (const volScalarField& f : weights_) writeField(f);
+    for (const volScalarField& f : sigmas_) writeField(f);
+    for (const volScalarField& f : nodes_) writeField(writtenCopy(f)());
+    for (const volScalarField& f : moments_) writeField(writtenCopy(f)());
+    writeField(writtenCopy(*dMean_)());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sizeDistributionFields::checkFinite
+(
+    const state& good,
+    const scalar lastGoodTime
+)
+{
+    label badCell = -1;
+    word badField;
+
+    auto scan = [&](const PtrList<volScalarField>& fields)
+    {
+        for (const volScalarField& f : fields)
+        {
+            forAll(f, celli)
+            {
+                if (badCell < 0 && !std::isfinite(f[celli]))
+                {
+                    badCell = celli;
+                    badField = f.name();
+                }
+            }
+        }
+    };
+    scan(weights_);
+    scan(sigmas_);
+    scan(nodes_);
+    scan(moments_);
+
+    if (!returnReduce(badCell >= 0, orOp<bool>()))
+    {
+        return;
+    }
+
+    // Restore and write the last good state under the previous time
+    const Time& runTime = mesh_.time();
+    const word lastGood(runTime.timeName(lastGoodTime));
+
+    for (label a = 0; a < size(); ++a)
+    {
+        weights_[a].primitiveFieldRef() = good.weights[a];
+        if (withSigma()) sigmas_[a].primitiveFieldRef() = good.sigmas[a];
+    }
+    correctTransported();
+    updateDerived();
+
+    // Written by hand: regIOobject::write() would use the current time
+    writeFields(runTime.path()/lastGood);
+
+    if (badCell >= 0)
+    {
+        FatalErrorInFunction
+            << "Non-finite " << badField << " in cell " << badCell
+            << " (centre " << mesh_.C()[badCell] << ", processor "
+            << Pstream::myProcNo() << ") at time " << runTime.timeName()
+            << "; the last good state (time " << lastGood
+            << ") was written" << exit(FatalError);
+    }
+    FatalErrorInFunction
+        << "Non-finite weights on another processor at time "
+        << runTime.timeName() << "; the last good state (time " << lastGood
+        << ") was written" << exit(FatalError);
+}
+
+
+void Foam::sizeDistributionFields::write() const
+{
+    writeFields(fileName::null);
+}
+
+
+// ************************************************************************* //
