@@ -99,6 +99,7 @@ SourceFiles
 #ifndef segregationFluxScheme_H
 #define segregationFluxScheme_H
 
+#include "trackedDictionary.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "Enum.H"
@@ -151,7 +152,7 @@ private:
     // Private Member Functions
 
         //- The limiter: the segregationScheme entry, else divSchemes
-        void readLimiter(const dictionary& dict);
+        void readLimiter(const trackedDictionary& dict);
 
         //- Net segregation inflow [m^3/s] of alpha phi_a (and alpha
         //  sigma_a) into each cell for the current state;
@@ -180,7 +181,7 @@ public:
         segregationFluxScheme
         (
             const fvMesh& mesh,
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const granularFaces& granular
         );
 

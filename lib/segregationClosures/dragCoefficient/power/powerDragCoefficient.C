@@ -49,7 +49,7 @@ namespace dragCoefficients
 
 Foam::scalar Foam::dragCoefficients::power::ambientPressure
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const fvMesh& mesh
 )
 {
@@ -93,7 +93,7 @@ Foam::scalar Foam::dragCoefficients::power::ambientPressure
 
 Foam::dragCoefficients::power::power
 (
-    const dictionary& dict,
+    const trackedDictionary& dict,
     const fvMesh& mesh
 )
 :

@@ -144,7 +144,7 @@ class power
         //- pRef of dict, else the muI viscosity's pRef
         static scalar ambientPressure
         (
-            const dictionary& dict,
+            const trackedDictionary& dict,
             const fvMesh& mesh
         );
 
@@ -157,7 +157,7 @@ public:
 
     // Constructors
 
-        power(const dictionary& dict, const fvMesh& mesh);
+        power(const trackedDictionary& dict, const fvMesh& mesh);
 
 
     //- Destructor
