@@ -420,7 +420,7 @@ def test_closure_entries(args):
     check("segregation Co" in log, "constant drag: the run did not go on")
     case = dq.prepare(args, "misspeltCoefficient", 0.002)
     for key, value in (("dragCoefficient", "power"), ("c0", "6e4"), ("p0", "100"),
-                       ("Ir", "0.1"), ("betaII", "0.5")):
+                       ("Ir", "0.1"), ("pRef", "100"), ("betaII", "0.5")):
         add_function_entry(case, key, value)
     dq.foamdict.remove_entry(os.path.join(case, "system", "functions"), "segregation/c")
     rc = interfoam(case, allow_failure=True)
