@@ -80,6 +80,13 @@ void Foam::functionObjects::dqmomSegregation::advance
     // Start-of-step state, for the non-finite check
     const sizeDistributionFields::state start(fields.store());
 
+    // (auto) the dMean mu(I) saw: its change is the lag of the next step
+    const scalarField dMeanStart
+    (
+        intervalControl_.adaptive()
+      ? fields.dMean().primitiveField() : scalarField()
+    );
+
     // The shear rate drives the segregation and a diffusivity field
     const bool diffusivityField = diffusing && !diffusivity_->uniform();
     const volScalarField* gammaDotPtr =
@@ -185,6 +192,17 @@ void Foam::functionObjects::dqmomSegregation::advance
     }
     fields.checkFinite(start, stepStartTime_);
 
+    if (intervalControl_.adaptive())
+    {
+        intervalControl_.update
+        (
+            mesh_, alpha, granular_->alphaMin(), DPtr,
+            diffusing ? diffusivity_->value() : 0, dMeanStart,
+            fields.dMean().primitiveField(),
+            segregating ? segregationFlux_->courantNumber() : 0, deltaT
+        );
+    }
+
     const sizeDistributionFields::bounds b(fields.check());
     Info<< type() << ' ' << name() << ": segregation Co "
         << segregationFlux_->courantNumber() << ", sub-cycles " << nSub
@@ -209,6 +227,12 @@ void Foam::functionObjects::dqmomSegregation::advancePending()
 
     advance(interval_.alphaStart(), interval_.meanPhaseFlux(), interval_.time());
     interval_.clear();
+
+    if (intervalControl_.adaptive())
+    {
+        Info<< type() << ' ' << name() << ": transportInterval auto: "
+            << intervalControl_.report().c_str() << endl;
+    }
 }
 
 
@@ -239,7 +263,6 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
 :
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(obr_, name),
-    transportInterval_(1),
     stepStartTime_(0),
     pRefTolerance_(0.05)
 {
@@ -342,13 +365,8 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    transportInterval_ = dict.getOrDefault<label>("transportInterval", 1);
-    if (transportInterval_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'transportInterval' " << transportInterval_
-            << ": expected a number of time steps >= 1" << exit(FatalIOError);
-    }
+    intervalControl_.read(dict);
+    intervalControl_.readState(propertyDict());
 
     // Closures, each reading its own entries
     velocity_ = segregationVelocity::New(dict);
@@ -390,7 +408,7 @@ bool Foam::functionObjects::dqmomSegregation::read(const dictionary& dict)
         << ", alphaMin " << granular_->alphaMin() << ", alphaRegularisation "
         << transport_->alphaRegularisation() << ", collapseTolerance "
         << sources_->collapseTolerance() << ", transportInterval "
-        << transportInterval_ << " time step(s), bulk convection "
+        << intervalControl_.description().c_str() << ", bulk convection "
         << (transport_->deferredCorrection() ? "upwind + deferred correction" : "upwind")
         << ", shareOperator " << transport_->shareOperator() << nl
         << "    schemes: " << transport_->bulkSchemeName() << ","
@@ -444,7 +462,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         checkAmbientPressure();
     }
 
-    if (transportInterval_ == 1)
+    if (intervalControl_.everyStep())
     {
         advance(alpha.oldTime(), alphaPhi, deltaT);
     }
@@ -455,7 +473,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         // Written fields and the end state are those of the current time
         if
         (
-            interval_.steps() >= transportInterval_
+            intervalControl_.due(interval_, deltaT)
          || runTime.writeTime()
          || runTime.value() >= runTime.endTime().value() - 0.5*deltaT
         )
@@ -467,6 +485,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     if (runTime.writeTime())
     {
         fields_->write();
+        intervalControl_.writeState(propertyDict());
     }
 
     return true;

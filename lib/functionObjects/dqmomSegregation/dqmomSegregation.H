@@ -118,7 +118,10 @@ Usage
         alphaMin     | phase fraction of the granular faces | scalar | no    | 1e-3
         alphaRegularisation | inertia added where alpha -> 0 | scalar | no  | 1e-10
         collapseTolerance | node collapse in the sources    | scalar | no    | 1e-6
-        transportInterval | flow time steps per population-balance step | label | no | 1
+        transportInterval | auto, or flow time steps N per population-balance step (1: the paper's scheme) | word/label | no | 1
+        maxIntervalCo | auto: bound on segregation Co + diffusion number of a step | scalar | no | 0.5
+        maxDMeanLag  | auto: bound on the relative dMean change of a step | scalar | no | 0.01
+        maxTransportInterval | auto: most flow time steps per step | label | no | 20
         shareOperator | one transport matrix for all fields when possible | bool | no | true
         mallocTuning | keep glibc from trimming the heap every step | bool | no | true
     \endtable
@@ -154,6 +157,14 @@ Note
       time and a restart reproduces the uninterrupted run. The segregation
       time scale is hundreds of flow steps (segregation Co ~ 1e-3 to 1e-2
       per step in the paper's chute).
+    - transportInterval auto chooses the number of flow steps of each
+      population-balance step from its own time scale: the longest run of
+      flow steps whose segregation Courant number plus diffusion number
+      (predicted from the last step) stays within maxIntervalCo and whose
+      change of dMean stays within maxDMeanLag, at most
+      maxTransportInterval steps, growing at most twofold per step; the
+      same forced steps; a restart makes the same choices
+      (transportIntervalControl.H).
     - The settings are read at start-up only.
     - A non-finite field stops the run with a FatalError naming field, cell
       and time, after writing the last good state.
@@ -194,6 +205,7 @@ SourceFiles
 #include "dragCoefficient.H"
 #include "diffusivityModel.H"
 #include "transportIntervalAccumulator.H"
+#include "transportIntervalControl.H"
 #include "shearRate.H"
 
 #include <memory>
@@ -230,8 +242,8 @@ class dqmomSegregation
         word UName_;
         word alphaPhiName_;
 
-        //- Flow time steps per population-balance step
-        label transportInterval_;
+        //- Flow time steps per population-balance step (N or auto)
+        transportIntervalControl intervalControl_;
 
         //- Gravity and the chute's axes
         std::unique_ptr<chuteAxes> axes_;

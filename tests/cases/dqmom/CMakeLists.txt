@@ -36,13 +36,14 @@ dqmom_case_test(nonFinite nonFinite)  # stops naming cell and time
 dqmom_case_test(channel channel)      # inlet / outlet / free-surface patches
 dqmom_case_test(unshared unshared)    # shared transport matrix = per-field matrices
 dqmom_case_test(interval interval)    # transportInterval: accuracy and restart
+dqmom_case_test(intervalAuto intervalAuto)  # transportInterval auto against N = 1, restart, 2 ranks
 dqmom_case_test(fused fused)          # fusedGaussSeidel = PBiCGStab per field
 dqmom_case_test(deferred deferred)    # vanLeer / limitedLinear bulk schemes run bounded
 
 foreach(variant missingC negativeC tooManyNodes zeroNodes unknownPhase
         unknownMethod negativeD missingPsdFile nodesAboveClasses
         nonRealizablePsd badHalfWidth badMaxCo badSegregationScheme
-        badTransportInterval)
+        badTransportInterval wordTransportInterval negativeIntervalCo)
     dqmom_case_test(bad.${variant} bad --variant ${variant})
 endforeach()
 

@@ -36,6 +36,11 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              steps): the checks of 'column'; restart with 7 steps per
              interval (not a divisor of the write interval) to 1e-10;
              2 ranks against serial to 1e-6.
+  intervalAuto  transportInterval auto against N = 1 over 2 s: every layer
+             M1 within 0.1 %, conservation as 'column', far fewer
+             population-balance steps; restart (0 -> 2 s against 1 + 1 s)
+             to 1e-10, the budget read from the restart time's state;
+             2 ranks against serial to 1e-6.
   nonFinite  a 1e300 weighted node: FatalError naming field, cell and time,
              last good state written.
   bad        a bad dictionary (--variant) stops at start-up with a
@@ -508,6 +513,67 @@ def test_interval(args):
     print("PASS interval")
 
 
+def population_balance_steps(case):
+    """Flow steps of each population-balance step in log.interFoam."""
+    return [int(n) for n in re.findall(r"population-balance step of (\d+) time step",
+                                       log_text(case))]
+
+
+def test_interval_auto(args):
+    # transportInterval auto against the paper's scheme (N = 1) on the
+    # column, 2 s: the automatic choice bounds the first-order error of a
+    # population-balance step (segregation Co + diffusion number <=
+    # maxIntervalCo, dMean change <= maxDMeanLag), so every layer M1 must
+    # stay within 0.1 % of N = 1 (the issue's bound; N = 10 leaves
+    # 0.1-0.2 %), with each node's volume conserved as in 'column' (1e-8)
+    # and far fewer steps (at most a third of the flow steps). The run
+    # is the uninterrupted half of a restart (0 -> 2 s against 0 -> 1 s,
+    # then 1 -> 2 s): the restart must reproduce it to 1e-10 (the budget
+    # of the next step comes from the restart time's state).
+    reference = prepare(args, "autoReference", 2.0)
+    interfoam(reference)
+    test_restart(args, "autoRestart", ("transportInterval", "auto"))
+    auto = os.path.join(args.work, "autoRestartFull")
+    log = log_text(auto)
+    check("transportInterval auto (maxIntervalCo" in log,
+          "intervalAuto: the start-up report does not show transportInterval auto")
+    check("from the restart time's state" in log_text(os.path.join(args.work, "autoRestartPart")),
+          "intervalAuto: the restart did not read the budget from the restart time's state")
+    steps = population_balance_steps(auto)
+    check(sum(steps) == 2000, "intervalAuto: population-balance steps cover %d flow steps,"
+          " expected 2000" % sum(steps))
+    check(len(steps) <= 2000 // 3, "intervalAuto: %d population-balance steps for 2000 flow"
+          " steps (expected at most a third)" % len(steps))
+    check_conservation_and_bounds(auto, 2, True)
+    rows_ref = read_layers(layers_file(reference))
+    rows_auto = read_layers(layers_file(auto))
+    check(len(rows_ref) == len(rows_auto) and len(rows_ref) >= 60,
+          "intervalAuto: %d layer rows against %d" % (len(rows_auto), len(rows_ref)))
+    worst = 0.0
+    for key, ref in rows_ref.items():
+        e = abs(rows_auto[key][1] - ref[1]) / ref[1]
+        worst = max(worst, e)
+        check(e <= 1e-3, "intervalAuto: layer %s M1 %.6g mm against %.6g mm with N = 1"
+              " (%.3f %%, limit 0.1 %%)" % (key, rows_auto[key][1], ref[1], 100 * e))
+    print("  transportInterval auto: %d population-balance steps for 2000 flow steps"
+          " (%d to %d each); layer M1 within %.4f %% of N = 1"
+          % (len(steps), min(steps), max(steps), 100 * worst))
+    serial = prepare(args, "autoSerial", 1.0)
+    par = prepare(args, "autoParallel", 1.0)
+    for case in (serial, par):
+        add_function_entry(case, "transportInterval", "auto")
+    interfoam(serial)
+    interfoam(par, parallel=True)
+    check(population_balance_steps(serial) == population_balance_steps(par),
+          "intervalAuto: 2 ranks chose other population-balance steps than serial")
+    run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
+    worst = compare_fields(serial, "1", par, "1",
+                           ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
+    print("  transportInterval auto, 2 ranks against serial: the same steps, fields agree"
+          " to %.3g" % worst)
+    print("PASS intervalAuto")
+
+
 def write_initial_field(case, name, values, dims):
     """0/<name> for the column: nonuniform internal field, zero-gradient at
     the base and the top, cyclic and empty as the mesh (repr: the shortest
@@ -731,6 +797,8 @@ BAD = {
     "badMaxCo": ({}, "Entry 'maxSegregationCo'"),
     "badSegregationScheme": ({}, "div(segregation,dqmom)"),
     "badTransportInterval": ({}, "Entry 'transportInterval'"),
+    "wordTransportInterval": ({}, "Entry 'transportInterval' fast: expected auto or"),
+    "negativeIntervalCo": ({}, "Entry 'maxIntervalCo' -0.1: expected"),
 }
 
 
@@ -745,6 +813,11 @@ def test_bad(args):
         add_function_entry(case, "maxSegregationCo", "2")
     if args.variant == "badTransportInterval":
         add_function_entry(case, "transportInterval", "0")
+    if args.variant == "wordTransportInterval":
+        add_function_entry(case, "transportInterval", "fast")
+    if args.variant == "negativeIntervalCo":
+        add_function_entry(case, "transportInterval", "auto")
+        add_function_entry(case, "maxIntervalCo", "-0.1")
     if args.variant == "badSegregationScheme":
         set_entry(os.path.join(case, "system", "fvSchemes"), "divSchemes/div(segregation,dqmom)",
                   "Gauss linear")
@@ -792,6 +865,7 @@ TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "restart": test_restart, "parallel": test_parallel, "bad": test_bad,
          "sources": test_sources, "nonFinite": test_non_finite,
          "channel": test_channel, "unshared": test_unshared, "interval": test_interval,
+         "intervalAuto": test_interval_auto,
          "fused": test_fused, "deferred": test_deferred}
 
 
