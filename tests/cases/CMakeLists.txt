@@ -23,6 +23,8 @@ seg_case_test(periodicChute.paperBarkerGray steady --set paperBarkerGray)
 seg_case_test(periodicChute.paperParallel steady --set paper --parallel)
 # The mean diameter field (as the DQMOM function object publishes it) is used
 seg_case_test(periodicChute.meanDiameterField steady --set paper --mean-diameter-field)
+# The coupled case (mu(I) fed by dMean) restarts bit for bit
+seg_case_test(periodicChute.restart restart)
 
 # Bad dictionaries: a FatalIOError naming the entry
 foreach(variant mu2BelowMuS missingD negativeRhoP unknownLaw gNotNormal)

@@ -8,6 +8,14 @@ interFoam and libgranularSegregation.so.
       fvOption were selected and used; the velocity profile matches the
       analytic Bagnold profile (RMS error <= 2 % of the surface speed);
       mu = tan(theta) in the bulk; p - pRef is the linear overburden.
+  restart
+      The shipped coupled case (mu(I) fed by dMean of the dqmomSegregation
+      function object) from the Bagnold state, 0 -> 0.2 s, against
+      0 -> 0.1 s then a restart 0.1 -> 0.2 s: every written field (U,
+      p_rgh, alpha, phi, the weights, sigmas and dMean) at 0.2 s and the
+      layer rows after 0.1 s identical (the issue's defect 8: the
+      restart was 1e-6 off in U; exact needs writePrecision 17 and
+      pcorr's tolerance 1 of the case).
   bad --variant NAME
       Runs interFoam on a case with one bad entry and checks that it stops
       with a FatalIOError naming the entry.
@@ -257,6 +265,55 @@ def run_with_mean_diameter(work, flow):
     return diameter
 
 
+RESTART_FIELDS = ("U", "p_rgh", "alpha.solid", "phi", "weight1", "weight2", "sigma1", "sigma2",
+                  "dMean")
+
+
+def restart(args):
+    # Bit for bit: the written values are read back exactly (17 digits),
+    # so any difference is a difference of the runs; the first run's
+    # figure (before the fix) was 5.7e-7 of U in the bed, 2e-2 of the
+    # weights in nearly empty cells.
+    check_library()
+    runs = {}
+    for name, end in (("full", "0.2"), ("part", "0.1")):
+        work = os.path.join(args.work, name)
+        foamcase.copy_case(os.path.join(args.top, "cases", "periodicChute"), work)
+        control = os.path.join(work, "system", "controlDict")
+        set_entry(control, "endTime", end)
+        set_entry(control, "writeInterval", "0.1")
+        shutil.copytree(os.path.join(work, "0.orig"), os.path.join(work, "0"))
+        for app in (["blockMesh"], ["postProcess", "-func", "writeCellCentres", "-time", "0"],
+                    ["setFields"], ["/usr/bin/python3", "initBagnold.py", "."], ["interFoam"]):
+            run_app(work, app)
+        runs[name] = work
+    part = runs["part"]
+    set_entry(os.path.join(part, "system", "controlDict"), "endTime", "0.2")
+    os.rename(os.path.join(part, "log.interFoam"), os.path.join(part, "log.interFoam.0"))
+    run_app(part, ["interFoam"])
+    log = open(os.path.join(part, "log.interFoam"), errors="replace").read()
+    if "reading weight1 from time 0.1" not in log or "Starting time loop" not in log:
+        fail("restart: log.interFoam does not show the function object's fields read at 0.1")
+    for name in RESTART_FIELDS:
+        a = open(os.path.join(runs["full"], "0.2", name)).read().split("internalField", 1)[1]
+        b = open(os.path.join(part, "0.2", name)).read().split("internalField", 1)[1]
+        if a != b:
+            fa = foamcase.read_field(runs["full"], "0.2", name)
+            fb = foamcase.read_field(part, "0.2", name)
+            worst = max(abs(x - y) for x, y in zip(fa.ravel(), fb.ravel()))
+            fail("restart: %s at 0.2 s differs from the uninterrupted run's (largest"
+                 " difference %.3g, largest value %.3g)" % (name, worst, abs(fa).max()))
+    full_rows = open(os.path.join(runs["full"], "postProcessing", "segregation", "0",
+                                  "layers.dat")).read().splitlines()
+    part_rows = open(os.path.join(part, "postProcessing", "segregation", "0.1",
+                                  "layers.dat")).read().splitlines()[1:]
+    if len(part_rows) < 3 or not set(part_rows) <= set(full_rows):
+        fail("restart: the %d layer rows after 0.1 s are not those of the uninterrupted run"
+             % len(part_rows))
+    print("PASS: restart at 0.1 s reproduces the uninterrupted run at 0.2 s bit for bit"
+          " (%s; %d layer rows)" % (", ".join(RESTART_FIELDS), len(part_rows)))
+
+
 # name: (file, edit, entry the error must name)
 def _replace(path, old, new):
     text = open(path).read()
@@ -313,6 +370,7 @@ def main():
     s.add_argument("--parallel", action="store_true")
     s.add_argument("--mean-diameter-field", action="store_true",
                    help="run with a registered depth-varying field dMean")
+    sub.add_parser("restart")
     b = sub.add_parser("bad")
     b.add_argument("--variant", choices=sorted(BAD_VARIANTS), required=True)
     args = parser.parse_args()
@@ -320,8 +378,10 @@ def main():
         steady(args)
     elif args.mode == "bad":
         bad(args)
+    elif args.mode == "restart":
+        restart(args)
     else:
-        parser.error("expected 'steady' or 'bad'")
+        parser.error("expected 'steady', 'restart' or 'bad'")
 
 
 if __name__ == "__main__":
