@@ -17,11 +17,18 @@ loop (interFoam without the function objects' execute()). The row
 "fieldMinMax only" runs a trivial OpenFOAM function object instead: what
 any function object adds to the loop apart from its own work.
 
+--malloc-tuning off runs the function object with mallocTuning false
+(glibc's default heap trimming), both runs each variant with true and
+false, and adds the row "none, MALLOC_* as mallocTuning": interFoam alone
+with the same heap policy set through glibc's environment variables.
+--only picks variants (1node, 2nodes, 3nodes, classes) for a quick rerun.
+
 Writes OUT/result.csv and OUT/result.md.
 
 Usage (with the OpenFOAM environment of scripts/foam-env.sh):
   benchmarks/dqmom/benchmark.py [--work DIR] [--out DIR] [--lib LIB] [--nx 500]
-                                [--steps 200] [--intervals 1,10]
+                                [--steps 200] [--intervals 1,10,auto]
+                                [--malloc-tuning on|off|both] [--only 2nodes,...]
 """
 
 import argparse
@@ -44,7 +51,8 @@ segregation
     alpha           alpha.solid;
     method          %(method)s;
     nodes           %(nodes)d;
-    transportInterval %(interval)d;
+    transportInterval %(interval)s;
+    mallocTuning    %(malloc)s;
     psdFile         "<constant>/psd.csv";
     c               6e4;
     D               1.2e-5;
@@ -123,6 +131,14 @@ def profiled(case, fo_name):
     return 1e3 * loop, runcase.function_object_share(entries, fo_name)
 
 
+# glibc's tunables of mallocTuning (mallocTuning.C), as environment variables
+MALLOC_ENV = {"MALLOC_TRIM_THRESHOLD_": str(1 << 30), "MALLOC_TOP_PAD_": str(64 << 20),
+              "MALLOC_MMAP_THRESHOLD_": str(32 << 20)}
+
+VARIANTS = {"1node": ("dqmom 1 node", "dqmom", 1), "2nodes": ("dqmom 2 nodes", "dqmom", 2),
+            "3nodes": ("dqmom 3 nodes", "dqmom", 3), "classes": ("classes (10)", "classes", 2)}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--work", default=os.path.join(TOP, "build", "benchmarks", "dqmom"))
@@ -131,12 +147,22 @@ def main():
     parser.add_argument("--nx", type=int, default=500)
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--intervals", default="1,10",
-                        help="transportInterval values (flow steps per population-balance step)")
+                        help="transportInterval values (flow steps per population-balance "
+                        "step, or auto)")
     parser.add_argument("--warmup", type=int, default=10)
+    parser.add_argument("--malloc-tuning", choices=("on", "off", "both"), default="on",
+                        help="the function object's mallocTuning (both: a row with each)")
+    parser.add_argument("--only", default=",".join(VARIANTS),
+                        help="variants among %s (default all)" % ",".join(VARIANTS))
     args = parser.parse_args()
-    args.intervals = [int(v) for v in args.intervals.split(",")]
-    if min(args.intervals) < 1:
-        parser.error("--intervals: values >= 1 expected")
+    args.intervals = args.intervals.split(",")
+    for v in args.intervals:
+        if v != "auto" and not (v.isdigit() and int(v) >= 1):
+            parser.error("--intervals: '%s' is not auto or a number >= 1" % v)
+    args.only = args.only.split(",")
+    for v in args.only:
+        if v not in VARIANTS:
+            parser.error("--only: unknown variant '%s' (expected %s)" % (v, ", ".join(VARIANTS)))
     args.work = os.path.abspath(args.work)
     if not args.lib and not os.environ.get("FOAM_USER_LIBBIN"):
         parser.error("no --lib and no FOAM_USER_LIBBIN: source scripts/foam-env.sh")
@@ -147,17 +173,21 @@ def main():
     base = prepare(args)
     # A trivial OpenFOAM function object: what any function object costs
     # interFoam's own loop, apart from its work
-    variants = [("none", None, 0, 1), ("fieldMinMax only", "fieldMinMax", 0, 1)]
+    malloc = {"on": ["true"], "off": ["false"], "both": ["true", "false"]}[args.malloc_tuning]
+    variants = [("none", None, 0, 1, None), ("fieldMinMax only", "fieldMinMax", 0, 1, None)]
+    if args.malloc_tuning == "both":
+        variants.append(("none, MALLOC_* as mallocTuning", None, 0, 1, None))
     for interval in args.intervals:
-        variants += [("dqmom 1 node", "dqmom", 1, interval),
-                     ("dqmom 2 nodes", "dqmom", 2, interval),
-                     ("dqmom 3 nodes", "dqmom", 3, interval),
-                     ("classes (10)", "classes", 2, interval)]
+        for key in args.only:
+            for tuning in malloc:
+                variants.append(VARIANTS[key] + (interval, tuning))
     rows = []
-    for label, method, nodes, interval in variants:
+    for label, method, nodes, interval, tuning in variants:
         dqmom = method in ("dqmom", "classes")
         if dqmom:
-            label += ", N = %d" % interval
+            label += ", N = %s" % interval
+            if tuning == "false":
+                label += ", mallocTuning false"
         case = os.path.join(args.work, re.sub(r"[^A-Za-z0-9]+", "_", label).strip("_"))
         if os.path.exists(case):
             shutil.rmtree(case)
@@ -165,13 +195,22 @@ def main():
         if dqmom:
             with open(os.path.join(case, "system", "functions"), "a") as f:
                 f.write(FUNCTION % {"lib": args.lib, "method": method, "nodes": nodes,
-                                    "interval": interval})
+                                    "interval": interval, "malloc": tuning})
         elif method == "fieldMinMax":
             with open(os.path.join(case, "system", "functions"), "a") as f:
                 f.write(MINMAX)
-        runcase.run(["interFoam"], case)
+        # glibc's own tunables only where asked for (they switch the
+        # function object's mallocTuning off)
+        env = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_")}
+        if "MALLOC_*" in label:
+            env.update(MALLOC_ENV)
+        runcase.run(["interFoam"], case, env=env)
         if dqmom and "dqmomSegregation segregation: segregation Co" not in runcase.read_log(case):
             raise ValueError("%s: the function object did not run" % case)
+        tuned = "mallocTuning: M_TRIM_THRESHOLD" in runcase.read_log(case)
+        if dqmom and tuned != (tuning == "true"):
+            raise ValueError("%s: mallocTuning %s, but the log says it was%s applied"
+                             % (case, tuning, "" if tuned else " not"))
         loop, share = profiled(case, "minMax" if method == "fieldMinMax" else "segregation")
         if method and share is None:
             raise ValueError("%s: no profiling entry of the function object" % case)
@@ -183,12 +222,12 @@ def main():
              % (cells, args.steps, args.warmup))
     print(title)
     print("N = transportInterval (flow time steps per population-balance step)")
-    print("%-24s %12s %14s %16s %18s %22s" % (
+    print("%-46s %12s %14s %16s %18s %22s" % (
         "variant", "s per step", "us/cell/step", "added to 'none'", "loop ms (prof.)",
         "FO/step (profiling)"))
     table = []
     for label, t, n, loop, share in rows:
-        print("%-24s %12.4g %14.3g %15.1f%% %18.2f %21.1f%%"
+        print("%-46s %12.4g %14.3g %15.1f%% %18.2f %21.1f%%"
               % (label, t, 1e6 * t / cells, 100 * (t - ref) / ref, loop, share or 0.0))
         table.append((label, "%.4g" % t, "%.3g" % (1e6 * t / cells),
                       "%.1f" % (100 * (t - ref) / ref), "%.2f" % loop,

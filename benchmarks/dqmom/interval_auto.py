@@ -59,8 +59,7 @@ def prepare_inclined(work, name, setting, args):
     runcase.enable_profiling(control)
     runcase.run(["blockMesh"], case)
     runcase.run(["setFields"], case)
-    end = float(foamdict.get_entry(os.path.join(case, "constant", "chuteParameters"),
-                                   "endTime"))
+    end = float(foamdict.get(os.path.join(case, "constant", "chuteParameters"), "endTime"))
     return case, end, lambda: runcase.run(["interFoam"], case)
 
 

@@ -571,7 +571,6 @@ def test_interval_auto(args):
                            ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
     print("  transportInterval auto, 2 ranks against serial: the same steps, fields agree"
           " to %.3g" % worst)
-    print("PASS intervalAuto")
 
 
 def write_initial_field(case, name, values, dims):
