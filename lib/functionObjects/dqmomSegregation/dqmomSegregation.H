@@ -120,7 +120,7 @@ Usage
         collapseTolerance | node collapse in the sources    | scalar | no    | 1e-6
         transportInterval | auto, or flow time steps N per population-balance step (1: the paper's scheme) | word/label | no | 1
         maxIntervalCo | auto: bound on segregation Co + diffusion number of a step | scalar | no | 0.5
-        maxDMeanLag  | auto: bound on the relative dMean change of a step | scalar | no | 0.01
+        maxDMeanLag  | auto: bound on the relative dMean change of a step | scalar | no | 1e-3
         maxTransportInterval | auto: most flow time steps per step | label | no | 20
         shareOperator | one transport matrix for all fields when possible | bool | no | true
         mallocTuning | keep glibc from trimming the heap every step | bool | no | true

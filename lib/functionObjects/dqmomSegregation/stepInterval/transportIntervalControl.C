@@ -48,7 +48,7 @@ Foam::transportIntervalControl::transportIntervalControl()
     adaptive_(false),
     maxSteps_(1),
     maxCo_(0.5),
-    maxLag_(1e-2),
+    maxLag_(1e-3),
     budget_(0),
     lastCo_(0),
     lastDi_(0),
@@ -196,7 +196,7 @@ void Foam::transportIntervalControl::read(const dictionary& dict)
             << "Entry 'maxIntervalCo' " << text(maxCo_).c_str() << ": expected a Courant"
             << " number in (0, 1]" << exit(FatalIOError);
     }
-    maxLag_ = dict.getOrDefault<scalar>("maxDMeanLag", 1e-2);
+    maxLag_ = dict.getOrDefault<scalar>("maxDMeanLag", 1e-3);
     if (!(maxLag_ > 0 && maxLag_ <= 0.1))
     {
         FatalIOErrorInFunction(dict)

@@ -71,6 +71,14 @@ Description
     the end time. All measures are global (reduced), so every rank
     decides alike.
 
+    The defaults come from the shipped cases against N = 1
+    (benchmarks/dqmom/interval_auto.py, README): maxIntervalCo 0.5 keeps
+    every layer M1 of the 0.5 mm periodic column and chute within about
+    0.015 % (1: 0.05 %). On the chute, whose bed develops downstream under
+    mu(I) fed by dMean, the difference grows with the lag of dMean instead
+    (about 0.01 % per flow step of lag: 0.2 % at 20 steps): maxDMeanLag
+    1e-3, the flow seeing dMean within 0.1 %, keeps it at about 0.05 %.
+
     The budget is kept in the function object's state
     (<time>/uniform/functionObjects/functionObjectProperties, as 17-digit
     text) at write times, so a restart makes the decisions of the
@@ -81,7 +89,7 @@ Usage
     \verbatim
     transportInterval       auto;
     maxIntervalCo           0.5;
-    maxDMeanLag             0.01;
+    maxDMeanLag             1e-3;
     maxTransportInterval    20;
     \endverbatim
 
@@ -89,7 +97,7 @@ Usage
         Property          | Description                              | Type   | Req'd | Dflt
         transportInterval | auto, or flow time steps N >= 1 per population-balance step | word/label | no | 1
         maxIntervalCo     | auto: bound on Co + Di of one step, (0, 1] | scalar | no | 0.5
-        maxDMeanLag       | auto: bound on the relative dMean change of one step, (0, 0.1] | scalar | no | 0.01
+        maxDMeanLag       | auto: bound on the relative dMean change of one step, (0, 0.1] | scalar | no | 1e-3
         maxTransportInterval | auto: most flow steps per step, >= 1  | label  | no    | 20
     \endtable
 
