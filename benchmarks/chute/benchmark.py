@@ -4,8 +4,9 @@
 Restarts copies of a finished or running cases/chute run from one of its
 written times and runs a fixed number of fixed time steps with
   ranks 1 and 2 (the parallel speed-up), each without and with the
-  segregation function object (when the library has it), and, on 2 ranks,
-  the function object with transportInterval 5 and the solver variants
+  segregation function object (when the library has it; transportInterval
+  1, the paper's scheme), and, on 2 ranks, the function object with
+  transportInterval 5 and auto and the solver variants
   below (nCorrectors, U solver),
 then prints a Markdown table: wall time per step, core-microseconds per
 cell and step, speed-up against 1 rank, and the function object's share of
@@ -35,10 +36,12 @@ from granseg import bench, foamdict, runcase  # noqa: E402
 VARIANTS = [
     # name, ranks, fvSolution edits, segregation
     ("1 rank", 1, {}, False),
-    ("1 rank, with dqmomSegregation", 1, {}, True),
+    ("1 rank, with dqmomSegregation", 1, {"transportInterval": 1}, True),
     ("2 ranks", 2, {}, False),
-    ("2 ranks, with dqmomSegregation", 2, {}, True),
+    ("2 ranks, with dqmomSegregation", 2, {"transportInterval": 1}, True),
     ("2 ranks, with dqmomSegregation, transportInterval 5", 2, {"transportInterval": 5}, True),
+    ("2 ranks, with dqmomSegregation, transportInterval auto", 2,
+     {"transportInterval": "auto"}, True),
     ("2 ranks, nCorrectors 2", 2, {"nCorrectors": "2"}, False),
     ("2 ranks, U: PBiCGStab/DILU", 2, {"Usolver": True}, False),
 ]
@@ -71,7 +74,7 @@ def prepare(src, time_name, work, name, ranks, edits, segregation, steps, dt):
         f.write("endTime %.10g;\nwriteInterval %.10g;\nnProcs %d;\nsegregation %s;\n"
                 % (t0 + steps * dt, steps * dt, ranks, "true" if segregation else "false"))
         if "transportInterval" in edits:
-            f.write("transportInterval %d;\n" % edits["transportInterval"])
+            f.write("transportInterval %s;\n" % edits["transportInterval"])
     control = os.path.join(case, "system", "controlDict")
     set_entry(control, "adjustTimeStep", "no")
     set_entry(control, "deltaT", repr(dt))

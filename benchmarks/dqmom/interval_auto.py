@@ -21,7 +21,6 @@ Usage (OpenFOAM environment of scripts/foam-env.sh):
 import argparse
 import math
 import os
-import re
 import shutil
 import sys
 import time
@@ -89,12 +88,6 @@ def set_interval(path, scope, setting, args):
         foamdict.set_entry(path, scope + "/" + key, value, add=True)
 
 
-def advances(log, flow_steps):
-    """Population-balance steps in a log (every flow step at N = 1)."""
-    n = len(re.findall(r"population-balance step of \d+ time step", log))
-    return n if n else flow_steps
-
-
 def layer_rows(case):
     rows = layers.read_function_object(case)
     if rows is None:
@@ -159,7 +152,7 @@ def main():
                                      % (case, len(common)))
                 worst = max(abs(m1[k] - reference[k]) / reference[k] for k in common)
                 diff = "%.4f" % (100 * worst)
-            rows.append((name, setting, steps, advances(log, steps), diff,
+            rows.append((name, setting, steps, len(runcase.population_balance_steps(log)), diff,
                          "%.1f" % share if share is not None else "-", "%.0f" % wall))
             print(" | ".join(str(v) for v in rows[-1]), flush=True)
     notes = ["Serial runs; cases/chute is the -coarse variant (250 x 8 + 8 cells) to "

@@ -9,6 +9,7 @@ committed result stands in its folder in benchmarks/.
 
 import os
 import shlex
+import subprocess
 import sys
 import time
 
@@ -42,6 +43,19 @@ def command(argv=None):
     return " ".join(shlex.quote(a) for a in argv)
 
 
+def version():
+    """The repository's commit (git describe --always --dirty), or
+    'unknown' outside a git checkout."""
+    top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    try:
+        out = subprocess.run(["git", "-C", top, "describe", "--always", "--dirty"],
+                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                             universal_newlines=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return out or "unknown"
+
+
 def write_atomic(path, text):
     with open(path + ".tmp", "w") as f:
         f.write(text)
@@ -65,9 +79,9 @@ def write_result(out, title, header, rows, csv_rows=None, notes=(), load_before=
                  + "".join(",".join(str(v) for v in r) + "\n" for r in csv_rows))
     md = ["# %s" % title, "",
           "Command: `%s`" % command(), "",
-          "Run %s UTC on %s%s." % (time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
-                                   machine(load_before),
-                                   "; %.0f s of wall time" % wall if wall is not None else ""),
+          "Run %s UTC on %s%s; version %s." % (
+              time.strftime("%Y-%m-%d %H:%M", time.gmtime()), machine(load_before),
+              "; %.0f s of wall time" % wall if wall is not None else "", version()),
           ""] + list(notes) + ([""] if notes else []) + [markdown_table(header, rows), ""]
     text = "\n".join(md)
     write_atomic(os.path.join(out, "result.md"), text)

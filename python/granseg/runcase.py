@@ -61,6 +61,17 @@ def solver_cost(text):
     }
 
 
+def population_balance_steps(text, name="segregation"):
+    """Flow time steps of each population-balance step of the
+    dqmomSegregation function object 'name' in a solver log's text: its
+    'population-balance step of n time step(s)' lines (transportInterval
+    N > 1 or auto), or 1 for each of its step lines (N = 1)."""
+    prefix = r"^dqmomSegregation %s: " % re.escape(name)
+    spans = [int(n) for n in re.findall(prefix + r"population-balance step of (\d+) time step",
+                                        text, flags=re.M)]
+    return spans or [1] * len(re.findall(prefix + "segregation Co ", text, flags=re.M))
+
+
 def per_step(series, skip=0):
     """Mean increment per step of a cumulative time series (ExecutionTime
     or ClockTime), leaving out the first skip + 1 steps (start-up)."""

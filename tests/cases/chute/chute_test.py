@@ -62,7 +62,7 @@ import sys
 import numpy as np
 
 from granseg import chute
-from granseg import layers, quadrature
+from granseg import layers, quadrature, runcase
 
 OPEN_PATCHES = ("inlet", "outlet", "top", "inletAbove")
 
@@ -237,9 +237,14 @@ def check_segregation(args):
     execs = re.findall(r"^dqmomSegregation segregation: segregation Co (\S+), sub-cycles (\d+), "
                        r"max\|sum w - 1\| (\S+), w in \[(\S+), (\S+)\], nodes outside the PSD "
                        r"range (\d+)", log, flags=re.M)
-    print("  dqmomSegregation executed %d times in %d time steps" % (len(execs), len(dts)))
-    expect(len(execs) == len(dts), "dqmomSegregation executed %d times in %d time steps"
-           % (len(execs), len(dts)))
+    # every time step in one population-balance step (N = 1: its own;
+    # transportInterval N > 1 or auto: a span of them)
+    spans = runcase.population_balance_steps(log)
+    print("  dqmomSegregation: %d population-balance steps covering %d of %d time steps"
+          % (len(execs), sum(spans), len(dts)))
+    expect(sum(spans) == len(dts) and len(spans) == len(execs),
+           "dqmomSegregation: %d population-balance steps (%d logged) covering %d of %d time"
+           " steps" % (len(execs), len(spans), sum(spans), len(dts)))
     sum_err = max(float(e[2]) for e in execs)
     w_min = min(float(e[3]) for e in execs)
     w_max = max(float(e[4]) for e in execs)

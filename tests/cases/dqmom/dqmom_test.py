@@ -515,8 +515,7 @@ def test_interval(args):
 
 def population_balance_steps(case):
     """Flow steps of each population-balance step in log.interFoam."""
-    return [int(n) for n in re.findall(r"population-balance step of (\d+) time step",
-                                       log_text(case))]
+    return runcase.population_balance_steps(log_text(case))
 
 
 def test_interval_auto(args):

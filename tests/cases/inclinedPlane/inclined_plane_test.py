@@ -64,6 +64,8 @@ import time
 
 import numpy as np
 
+from granseg import runcase
+
 OPEN_PATCHES = ("inlet", "outlet", "atmosphere")
 NODES = 2
 VOLUME_TOLERANCE = 1e-7
@@ -314,10 +316,15 @@ def check_log(case, log):
     execs = re.findall(r"^dqmomSegregation segregation: segregation Co (\S+), sub-cycles (\d+), "
                        r"max\|sum w - 1\| (\S+), w in \[(\S+), (\S+)\], nodes outside the PSD "
                        r"range (\d+)", log, flags=re.M)
-    print("  dqmomSegregation executed %d times in %d time steps" % (len(execs), steps))
+    # every time step in one population-balance step (N = 1: its own;
+    # transportInterval N > 1 or auto: a span of them)
+    spans = runcase.population_balance_steps(log)
+    print("  dqmomSegregation: %d population-balance steps covering %d of %d time steps"
+          % (len(execs), sum(spans), steps))
     check(execs, "log.interFoam: dqmomSegregation never executed")
-    expect(len(execs) == steps, "dqmomSegregation executed %d times in %d time steps"
-           % (len(execs), steps))
+    expect(sum(spans) == steps and len(spans) == len(execs),
+           "dqmomSegregation: %d population-balance steps (%d logged) covering %d of %d time"
+           " steps" % (len(execs), len(spans), sum(spans), steps))
     sum_err = max(float(e[2]) for e in execs)
     w_lo = min(float(e[3]) for e in execs)
     w_hi = max(float(e[4]) for e in execs)
