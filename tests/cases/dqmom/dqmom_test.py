@@ -476,6 +476,22 @@ def test_fused(args):
     print("PASS fused")
 
 
+def serial_against_parallel(args, prefix, interval):
+    """The column to 1 s with transportInterval interval, serial and on 2
+    ranks: (serial case, parallel case, largest field difference), fields
+    within 1e-6 as in 'parallel'."""
+    serial = prepare(args, prefix + "Serial", 1.0)
+    par = prepare(args, prefix + "Parallel", 1.0)
+    for case in (serial, par):
+        add_function_entry(case, "transportInterval", interval)
+    interfoam(serial)
+    interfoam(par, parallel=True)
+    run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
+    worst = compare_fields(serial, "1", par, "1",
+                           ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
+    return serial, par, worst
+
+
 def test_interval(args):
     # transportInterval 10: the population balance advances once every 10
     # flow steps (1e-2 s) with the mean phase flux. The same checks and
@@ -500,15 +516,7 @@ def test_interval(args):
           "transportInterval 7: population-balance steps of %s time steps, expected 7"
           " and shorter ones forced by the outputs" % sorted(set(steps)))
     # 2 ranks (processor patches across the bed) = serial, as 'parallel'
-    serial = prepare(args, "intervalSerial", 1.0)
-    par = prepare(args, "intervalParallel", 1.0)
-    for case in (serial, par):
-        add_function_entry(case, "transportInterval", "10")
-    interfoam(serial)
-    interfoam(par, parallel=True)
-    run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
-    worst = compare_fields(serial, "1", par, "1",
-                           ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
+    _, _, worst = serial_against_parallel(args, "interval", "10")
     print("  transportInterval 10, 2 ranks against serial: fields agree to %.3g" % worst)
     print("PASS interval")
 
@@ -561,17 +569,9 @@ def test_interval_auto(args):
     print("  transportInterval auto: %d population-balance steps for 2000 flow steps"
           " (%d to %d each); layer M1 within %.4f %% of N = 1"
           % (len(steps), min(steps), max(steps), 100 * worst))
-    serial = prepare(args, "autoSerial", 1.0)
-    par = prepare(args, "autoParallel", 1.0)
-    for case in (serial, par):
-        add_function_entry(case, "transportInterval", "auto")
-    interfoam(serial)
-    interfoam(par, parallel=True)
+    serial, par, worst = serial_against_parallel(args, "auto", "auto")
     check(population_balance_steps(serial) == population_balance_steps(par),
           "intervalAuto: 2 ranks chose other population-balance steps than serial")
-    run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
-    worst = compare_fields(serial, "1", par, "1",
-                           ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
     print("  transportInterval auto, 2 ranks against serial: the same steps, fields agree"
           " to %.3g" % worst)
 
