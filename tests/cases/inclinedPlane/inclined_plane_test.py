@@ -11,7 +11,8 @@ through the open patches), runs the case's own ./Allrun and checks:
            muI was selected and uses the pressure field p and the dMean
            field of the function object; dqmomSegregation was constructed
            with normal (0 0 1) and theta = 25 deg, and executed once per
-           time step with weights in [0, 1], sum 1 to 1e-8 and no node
+           time step (the test sets transportInterval 1: the bookkeeping
+           below needs the weights of every step) with weights in [0, 1], sum 1 to 1e-8 and no node
            outside the PSD range.
   volume   the inflow is u_in H w t (alpha = 1 and U fixed on the inlet) to
            1e-9; conservation for the solid (alpha), for each DQMOM node's
@@ -265,7 +266,17 @@ def prepare_case(args):
     start = text.find("\nfunctions\n{")
     check(start >= 0, "system/controlDict of the template has no 'functions' dictionary")
     end = text.find("\n}", start + 1)
-    open(path, "w").write(text[:end] + "\n    #include \"bookkeeping\"" + text[end:])
+    text = text[:end] + "\n    #include \"bookkeeping\"" + text[end:]
+    # The bookkeeping balances every time step with that step's weights:
+    # with the shipped transportInterval auto the weights between two
+    # population-balance steps are those of the last one (the balance of
+    # each class then closes only over whole intervals), so this test runs
+    # the paper's scheme, one population-balance step per time step (auto
+    # against it: benchmarks/dqmom/interval_auto.py; auto on the shipped
+    # case: case.dqmom.robust.shippedInclined)
+    text, count = re.subn(r"\btransportInterval\s+auto;", "transportInterval 1;", text)
+    check(count == 1, "system/controlDict of the template: no 'transportInterval auto;'")
+    open(path, "w").write(text)
     return case
 
 
