@@ -79,6 +79,13 @@ void Foam::functionObjects::dqmomSegregation::advance
     // Start-of-step state, for the non-finite check
     const sizeDistributionFields::state start(fields.store());
 
+    // (auto) the dMean mu(I) saw: its change is the lag of the next step
+    const scalarField dMeanStart
+    (
+        intervalControl_.adaptive()
+      ? fields.dMean().primitiveField() : scalarField()
+    );
+
     // The shear rate drives the segregation and a diffusivity field
     const bool diffusivityField = diffusing && !diffusivity_->uniform();
     const volScalarField* gammaDotPtr =
@@ -171,6 +178,16 @@ void Foam::functionObjects::dqmomSegregation::advance
             stepStartTime_
         )
     );
+    if (intervalControl_.adaptive())
+    {
+        intervalControl_.update
+        (
+            mesh_, alpha, granular_->alphaMin(), DPtr,
+            diffusing ? diffusivity_->value() : 0, dMeanStart,
+            fields.dMean().primitiveField(),
+            segregating ? segregationFlux_->courantNumber() : 0, deltaT
+        );
+    }
     Info<< type() << ' ' << name() << ": segregation Co "
         << segregationFlux_->courantNumber() << ", sub-cycles " << nSub
         << ", max|sum w - 1| " << b.sumError << ", w in [" << b.wMin
@@ -194,6 +211,12 @@ void Foam::functionObjects::dqmomSegregation::advancePending()
 
     advance(interval_.alphaStart(), interval_.meanPhaseFlux(), interval_.time());
     interval_.clear();
+
+    if (intervalControl_.adaptive())
+    {
+        Info<< type() << ' ' << name() << ": transportInterval auto: "
+            << intervalControl_.report().c_str() << endl;
+    }
 }
 
 
@@ -214,13 +237,8 @@ void Foam::functionObjects::dqmomSegregation::readParts
     const methodType method = sizeDistributionFields::readMethod(dict);
     const bool dqmom = (method == methodType::dqmom);
 
-    transportInterval_ = dict.getOrDefault<label>("transportInterval", 1);
-    if (transportInterval_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'transportInterval' " << transportInterval_
-            << ": expected a number of time steps >= 1" << exit(FatalIOError);
-    }
+    intervalControl_.read(dict);
+    intervalControl_.readState(propertyDict());
 
     // Closures, each reading its own entries
     velocity_ = segregationVelocity::New(dict);
@@ -288,7 +306,6 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
 :
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(obr_, name),
-    transportInterval_(1),
     stepStartTime_(0),
     pRefTolerance_(0.05)
 {
@@ -367,7 +384,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         checkAmbientPressure();
     }
 
-    if (transportInterval_ == 1)
+    if (intervalControl_.everyStep())
     {
         advance(alpha.oldTime(), alphaPhi, deltaT);
     }
@@ -378,7 +395,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         // Written fields and the end state are those of the current time
         if
         (
-            interval_.steps() >= transportInterval_
+            intervalControl_.due(interval_, deltaT)
          || runTime.writeTime()
          || runTime.value() >= runTime.endTime().value() - 0.5*deltaT
         )
@@ -390,6 +407,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     if (runTime.writeTime())
     {
         fields_->write();
+        intervalControl_.writeState(propertyDict());
     }
 
     return true;

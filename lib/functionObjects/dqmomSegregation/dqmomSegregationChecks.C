@@ -421,7 +421,7 @@ void Foam::functionObjects::dqmomSegregation::writeSettings
         << ", alphaMin " << granular_->alphaMin() << ", alphaRegularisation "
         << transport_->alphaRegularisation() << ", collapseTolerance "
         << sources_->collapseTolerance() << ", transportInterval "
-        << transportInterval_ << " time step(s), bulk convection "
+        << intervalControl_.description().c_str() << ", bulk convection "
         << (transport_->deferredCorrection() ? "upwind + deferred correction" : "upwind")
         << ", shareOperator " << transport_->shareOperator() << nl
         << "    schemes: " << transport_->bulkSchemeName() << ","

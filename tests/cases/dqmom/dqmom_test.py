@@ -36,6 +36,11 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              steps): the checks of 'column'; restart with 7 steps per
              interval (not a divisor of the write interval) to 1e-10;
              2 ranks against serial to 1e-6.
+  intervalAuto  transportInterval auto against N = 1 over 2 s: every layer
+             M1 within 0.1 %, conservation as 'column', fewer
+             population-balance steps; restart (0 -> 2 s against 1 + 1 s)
+             to 1e-10, the budget read from the restart time's state;
+             2 ranks against serial to 1e-6.
   nonFinite  a 1e300 weighted node: FatalError naming field, cell and time,
              last good state written.
   bad        a bad dictionary (--variant) stops at start-up with a
@@ -475,6 +480,22 @@ def test_fused(args):
     print("PASS fused")
 
 
+def serial_against_parallel(args, prefix, interval):
+    """The column to 1 s with transportInterval interval, serial and on 2
+    ranks: (serial case, parallel case, largest field difference), fields
+    within 1e-6 as in 'parallel'."""
+    serial = prepare(args, prefix + "Serial", 1.0)
+    par = prepare(args, prefix + "Parallel", 1.0)
+    for case in (serial, par):
+        add_function_entry(case, "transportInterval", interval)
+    interfoam(serial)
+    interfoam(par, parallel=True)
+    run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
+    worst = compare_fields(serial, "1", par, "1",
+                           ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
+    return serial, par, worst
+
+
 def test_interval(args):
     # transportInterval 10: the population balance advances once every 10
     # flow steps (1e-2 s) with the mean phase flux. The same checks and
@@ -499,17 +520,64 @@ def test_interval(args):
           "transportInterval 7: population-balance steps of %s time steps, expected 7"
           " and shorter ones forced by the outputs" % sorted(set(steps)))
     # 2 ranks (processor patches across the bed) = serial, as 'parallel'
-    serial = prepare(args, "intervalSerial", 1.0)
-    par = prepare(args, "intervalParallel", 1.0)
-    for case in (serial, par):
-        add_function_entry(case, "transportInterval", "10")
-    interfoam(serial)
-    interfoam(par, parallel=True)
-    run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
-    worst = compare_fields(serial, "1", par, "1",
-                           ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
+    _, _, worst = serial_against_parallel(args, "interval", "10")
     print("  transportInterval 10, 2 ranks against serial: fields agree to %.3g" % worst)
     print("PASS interval")
+
+
+def population_balance_steps(case):
+    """Flow steps of each population-balance step in log.interFoam."""
+    return runcase.population_balance_steps(log_text(case))
+
+
+def test_interval_auto(args):
+    # transportInterval auto against the paper's scheme (N = 1) on the
+    # column, 2 s: the automatic choice bounds the first-order error of a
+    # population-balance step (segregation Co + diffusion number <=
+    # maxIntervalCo, dMean change <= maxDMeanLag), so every layer M1 must
+    # stay within 0.1 % of N = 1 (the issue's bound; N = 10 leaves
+    # 0.1-0.2 %), with each node's volume conserved as in 'column' (1e-8)
+    # and fewer steps (the dMean lag bounds them early on). The run
+    # is the uninterrupted half of a restart (0 -> 2 s against 0 -> 1 s,
+    # then 1 -> 2 s): the restart must reproduce it to 1e-10 (the budget
+    # of the next step comes from the restart time's state).
+    reference = prepare(args, "autoReference", 2.0)
+    interfoam(reference)
+    test_restart(args, "autoRestart", ("transportInterval", "auto"))
+    auto = os.path.join(args.work, "autoRestartFull")
+    log = log_text(auto)
+    check("transportInterval auto (maxIntervalCo" in log,
+          "intervalAuto: the start-up report does not show transportInterval auto")
+    check("from the restart time's state" in log_text(os.path.join(args.work, "autoRestartPart")),
+          "intervalAuto: the restart did not read the budget from the restart time's state")
+    steps = population_balance_steps(auto)
+    check(sum(steps) == 2000, "intervalAuto: population-balance steps cover %d flow steps,"
+          " expected 2000" % sum(steps))
+    # The column segregates fast from its well-mixed start (dMean lag
+    # bound: one flow step per step for the first few tenths of a second),
+    # then takes several flow steps per step
+    check(len(steps) <= 1500 and max(steps) >= 3,
+          "intervalAuto: %d population-balance steps of at most %d flow steps for 2000 flow"
+          " steps (expected fewer than 1500, some of 3 or more)" % (len(steps), max(steps)))
+    check_conservation_and_bounds(auto, 2, True)
+    rows_ref = read_layers(layers_file(reference))
+    rows_auto = read_layers(layers_file(auto))
+    check(len(rows_ref) == len(rows_auto) and len(rows_ref) >= 60,
+          "intervalAuto: %d layer rows against %d" % (len(rows_auto), len(rows_ref)))
+    worst = 0.0
+    for key, ref in rows_ref.items():
+        e = abs(rows_auto[key][1] - ref[1]) / ref[1]
+        worst = max(worst, e)
+        check(e <= 1e-3, "intervalAuto: layer %s M1 %.6g mm against %.6g mm with N = 1"
+              " (%.3f %%, limit 0.1 %%)" % (key, rows_auto[key][1], ref[1], 100 * e))
+    print("  transportInterval auto: %d population-balance steps for 2000 flow steps"
+          " (%d to %d each); layer M1 within %.4f %% of N = 1"
+          % (len(steps), min(steps), max(steps), 100 * worst))
+    serial, par, worst = serial_against_parallel(args, "auto", "auto")
+    check(population_balance_steps(serial) == population_balance_steps(par),
+          "intervalAuto: 2 ranks chose other population-balance steps than serial")
+    print("  transportInterval auto, 2 ranks against serial: the same steps, fields agree"
+          " to %.3g" % worst)
 
 
 def write_initial_field(case, name, values, dims):
@@ -733,6 +801,8 @@ BAD = {
     "badMaxCo": ({}, "Entry 'maxSegregationCo'"),
     "badSegregationScheme": ({}, "div(segregation,dqmom)"),
     "badTransportInterval": ({}, "Entry 'transportInterval'"),
+    "wordTransportInterval": ({}, "Entry 'transportInterval' fast: expected auto or"),
+    "negativeIntervalCo": ({}, "Entry 'maxIntervalCo' -0.1: expected"),
 }
 
 
@@ -747,6 +817,11 @@ def test_bad(args):
         add_function_entry(case, "maxSegregationCo", "2")
     if args.variant == "badTransportInterval":
         add_function_entry(case, "transportInterval", "0")
+    if args.variant == "wordTransportInterval":
+        add_function_entry(case, "transportInterval", "fast")
+    if args.variant == "negativeIntervalCo":
+        add_function_entry(case, "transportInterval", "auto")
+        add_function_entry(case, "maxIntervalCo", "-0.1")
     if args.variant == "badSegregationScheme":
         set_entry(os.path.join(case, "system", "fvSchemes"), "divSchemes/div(segregation,dqmom)",
                   "Gauss linear")
@@ -794,6 +869,7 @@ TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "restart": test_restart, "parallel": test_parallel, "bad": test_bad,
          "sources": test_sources, "nonFinite": test_non_finite,
          "channel": test_channel, "unshared": test_unshared, "interval": test_interval,
+         "intervalAuto": test_interval_auto,
          "fused": test_fused, "deferred": test_deferred}
 
 
