@@ -277,6 +277,9 @@ def prepare_inclined_run(args, name, end, write_interval):
     for key, value in (("adjustTimeStep", "no"), ("deltaT", "4e-4"),
                        ("writePrecision", "17")):
         set_entry(control, key, value)
+    # every step a population-balance step: with transportInterval auto (the
+    # shipped setting) a write time forces a step and so changes the schedule
+    set_entry(control, "functions/segregation/transportInterval", "1")
     parameters = os.path.join(case, "constant", "chuteParameters")
     set_entry(parameters, "endTime", repr(end))
     set_entry(parameters, "writeInterval", repr(write_interval))
