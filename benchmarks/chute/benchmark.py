@@ -3,13 +3,15 @@
 
 Restarts copies of a finished or running cases/chute run from one of its
 written times and runs a fixed number of fixed time steps with
-  ranks 1 and 2 (the parallel speed-up), each without and with the
-  segregation function object (when the library has it; transportInterval
-  1, the paper's scheme), and, on 2 ranks, the function object with
-  transportInterval 5 and auto and the solver variants
-  below (nCorrectors, U solver),
+  ranks 1 and 2 (the parallel speed-up), each without the segregation
+  function object (with glibc's default heap policy and with the function
+  object's mallocTuning policy through MALLOC_* variables), with it
+  (transportInterval 1, the paper's scheme, and auto, the shipped setting),
+  and, on 2 ranks, with transportInterval 5 and the solver variants below
+  (nCorrectors, U solver),
 then prints a Markdown table: wall time per step, core-microseconds per
-cell and step, speed-up against 1 rank, and the function object's share of
+cell and step, speed-up against 1 rank, the 2-rank parallel efficiency of
+each configuration run on both, and the function object's share of
 the step from OpenFOAM's profiling of the same run (its execute() against
 interFoam's own time-step loop). Numbers depend on what else the
 machine runs: the table says how loaded it was (load average). Writes
@@ -33,11 +35,22 @@ TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 from granseg import bench, foamdict, runcase  # noqa: E402
 
+# glibc's heap policy of the function object's mallocTuning, given to a run
+# without it through the environment: timings then compare like with like
+# (README "How fast", heap trimming)
+MALLOC_ENV = {"MALLOC_TRIM_THRESHOLD_": "1073741824", "MALLOC_TOP_PAD_": "67108864",
+              "MALLOC_MMAP_THRESHOLD_": "1073741824"}
+SAME_HEAP = "same heap policy (MALLOC_*)"
+
 VARIANTS = [
     # name, ranks, fvSolution edits, segregation
     ("1 rank", 1, {}, False),
+    ("1 rank, " + SAME_HEAP, 1, {"malloc": True}, False),
     ("1 rank, with dqmomSegregation", 1, {"transportInterval": 1}, True),
+    ("1 rank, with dqmomSegregation, transportInterval auto", 1,
+     {"transportInterval": "auto"}, True),
     ("2 ranks", 2, {}, False),
+    ("2 ranks, " + SAME_HEAP, 2, {"malloc": True}, False),
     ("2 ranks, with dqmomSegregation", 2, {"transportInterval": 1}, True),
     ("2 ranks, with dqmomSegregation, transportInterval 5", 2, {"transportInterval": 5}, True),
     ("2 ranks, with dqmomSegregation, transportInterval auto", 2,
@@ -132,6 +145,7 @@ def main():
     cells = int(m.group(1)) if m else None
     rows, csv_rows = [], []
     base = None
+    timings = {}
     load0, t0 = os.getloadavg()[0], time.time()
     for name, ranks, edits, segregation in VARIANTS:
         if segregation and not has_fo:
@@ -144,12 +158,14 @@ def main():
         cmd = ["interFoam"] if ranks == 1 \
             else ["mpirun", "-np", str(ranks), "interFoam", "-parallel"]
         start = time.time()
-        run(cmd, case, "log.interFoam")
+        env = dict(os.environ, **MALLOC_ENV) if edits.get("malloc") else None
+        run(cmd, case, "log.interFoam", env=env)
         per_step, cpu_step = cost(case, ranks, args.steps)
         share = profiled_share(case, float(args.time) + args.steps * args.dt) \
             if segregation else None
         if base is None and ranks == 1:
             base = per_step
+        timings[name] = per_step
         core_us = 1e6 * per_step * ranks / cells if cells else float("nan")
         speedup = "%.2f" % (base / per_step) if base else "-"
         rows.append((name, "%.1f" % (1e3 * per_step), "%.1f" % (1e3 * cpu_step), "%.1f" % core_us,
@@ -163,8 +179,21 @@ def main():
     note = ("Restart of %s at t = %s s, %d fixed steps of %g s, %s cells."
             % (os.path.relpath(src, TOP) if src.startswith(TOP) else src, args.time,
                args.steps, args.dt, cells))
+    # 2-rank parallel efficiency T1 / (2 T2) of each configuration run on both
+    efficiencies = []
+    for name in timings:
+        if name.startswith("1 rank"):
+            twin = "2 ranks" + name[len("1 rank"):]
+            if twin in timings:
+                label = name[len("1 rank, "):] or "interFoam alone"
+                efficiency = 100 * timings[name] / (2 * timings[twin])
+                efficiencies.append("%s: %.0f %%" % (label, efficiency))
+    notes = [note]
+    if efficiencies:
+        notes.append("2-rank parallel efficiency, 1 rank / (2 x 2 ranks) of the same "
+                     "configuration: " + "; ".join(efficiencies) + ".")
     text = bench.write_result(args.out, "The paper's chute: cost per time step", header, rows,
-                              notes=[note], load_before=load0, wall=time.time() - t0)
+                              notes=notes, load_before=load0, wall=time.time() - t0)
     bench.write_atomic(os.path.join(args.out, "result.csv"),
                        "variant,wall_ms_per_step,cpu_ms_per_step,core_us_per_cell_step,"
                        "speedup_vs_1_rank,fo_share_of_step_pct\n"
