@@ -37,6 +37,7 @@ dqmom_case_test(channel channel)      # inlet / outlet / free-surface patches
 dqmom_case_test(unshared unshared)    # shared transport matrix = per-field matrices
 dqmom_case_test(interval interval)    # transportInterval: accuracy and restart
 dqmom_case_test(intervalAuto intervalAuto)  # transportInterval auto against N = 1, restart, 2 ranks
+dqmom_case_test(surfaceShear surfaceShear)  # the granular face shear rate at the free surface
 dqmom_case_test(fused fused)          # fusedGaussSeidel = PBiCGStab per field
 dqmom_case_test(deferred deferred)    # vanLeer / limitedLinear bulk schemes run bounded
 

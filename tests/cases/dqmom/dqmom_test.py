@@ -580,6 +580,75 @@ def test_interval_auto(args):
           " to %.3g" % worst)
 
 
+def test_surface_shear(args):
+    """The segregation flux takes the granular phase's shear rate at the
+    free surface. The frozen column with its first air cell nearly empty
+    (alpha 0.02) is run for one step twice: (A) the air moving with the bed
+    surface, (B) the air above that cell sheared at 2000 1/s, which puts
+    about 1000 1/s into the nearly empty cell's own shear rate. Only the
+    face between the bed's top cell and the nearly empty cell exchanges
+    sizes with it (D = 0, no phase flux across the column), so the change
+    of a weight there is proportional to that face's shear rate: B/A must
+    be the ratio of the alpha-weighted face values computed here from U
+    (the Gauss gradient of the column), not that of linear interpolation."""
+    dz = 0.5e-3
+    cases = {}
+    for name, shear in (("surfaceShearA", 0.0), ("surfaceShearB", 2000.0)):
+        case = prepare(args, name, 1e-3, {"D": "0"})
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "1e-3")
+        z = read_field(case, "0", "C")[:, 2]
+        alpha = read_field(case, "0", "alpha.solid")
+        U = read_field(case, "0", "U")
+        top = max(i for i in range(len(z)) if alpha[i] > 0.5)
+        alpha[top + 1] = 0.02
+        u = U[:, 0].copy()
+        for i in range(top + 2, len(z)):
+            u[i] = u[top + 1] + shear * (z[i] - z[top + 1])
+        U[:, 0] = u
+        foamcase.write_internal_field(os.path.join(case, "0", "alpha.solid"), "scalar", alpha)
+        foamcase.write_internal_field(os.path.join(case, "0", "U"), "vector", U)
+        interfoam(case)
+        cases[name] = (case, u, top, read_field(case, "0.001", "weight1")[top + 1])
+    for name in cases:
+        check("sub-cycles 1," in log_text(cases[name][0]),
+              "surfaceShear: %s: sub-cycled (expected one explicit step, for the flux to be"
+              " linear in the face shear rate)" % name)
+    # the well-mixed start: node 1's weight of the PSD's two-node quadrature
+    rows = [line.split(",") for line in open(os.path.join(args.top, "data",
+                                                          "seed_psd_10class.csv"))
+            .read().split()[1:]]
+    d = np.array([float(r[0]) for r in rows])
+    f = np.array([float(r[1]) for r in rows])
+    f = f / f.sum()
+    w_start = two_node_quadrature([float(np.sum(f * d ** k)) for k in range(4)])[0][0]
+
+    def gauss_shear(u, i):
+        up = 0.5 * (u[i] + u[i + 1]) if i + 1 < len(u) else u[i]
+        down = 0.5 * (u[i] + u[i - 1])
+        return abs(up - down) / dz
+
+    def face(u, top, weighted):
+        gP, gN = gauss_shear(u, top), gauss_shear(u, top + 1)
+        if weighted:
+            return (1.0 * gP + 0.02 * gN) / 1.02
+        return 0.5 * (gP + gN)
+
+    _, uA, top, wA = cases["surfaceShearA"]
+    _, uB, _, wB = cases["surfaceShearB"]
+    dA, dB = wA - w_start, wB - w_start
+    check(abs(dA) > 1e-12, "surfaceShear: no exchange at the surface in A (%.3g)" % dA)
+    measured = dB / dA
+    weighted = face(uB, top, True) / face(uA, top, True)
+    linear = face(uB, top, False) / face(uA, top, False)
+    print("  nearly empty cell's shear %.0f 1/s (B) against %.3g (A); weight change B/A %.5g:"
+          " alpha-weighted face shear predicts %.5g, linear %.5g"
+          % (gauss_shear(uB, top + 1), gauss_shear(uA, top + 1), measured, weighted, linear))
+    check(abs(measured - weighted) <= 1e-3 * abs(weighted),
+          "surfaceShear: weight change B/A %.6g, expected %.6g (alpha-weighted face shear"
+          " rate; linear interpolation: %.6g)" % (measured, weighted, linear))
+    print("PASS surfaceShear")
+
+
 def write_initial_field(case, name, values, dims):
     """0/<name> for the column: nonuniform internal field, zero-gradient at
     the base and the top, cyclic and empty as the mesh (repr: the shortest
@@ -869,6 +938,7 @@ TESTS = {"column": test_column, "classes": test_classes, "nodes": test_nodes,
          "restart": test_restart, "parallel": test_parallel, "bad": test_bad,
          "sources": test_sources, "nonFinite": test_non_finite,
          "channel": test_channel, "unshared": test_unshared, "interval": test_interval,
+         "surfaceShear": test_surface_shear,
          "intervalAuto": test_interval_auto,
          "fused": test_fused, "deferred": test_deferred}
 
