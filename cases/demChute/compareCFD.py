@@ -50,7 +50,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
-from granseg import foamcase, foamdict, layers, runcase  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "calibration"))
+from granseg import bench, foamcase, foamdict, layers, runcase  # noqa: E402
+import calibrate  # noqa: E402  (its loading, rheology fit and tables)
 
 PAPER_MU = {"muS": 0.176, "mu2": 0.643, "I0": 0.279}
 PAPER_FLAGS = ["--c", "6e4", "--D", "1.2e-5"]
@@ -61,41 +63,25 @@ P_REF = 100.0           # ambient pressure at the periodic chute's top [Pa]
 VEL_WINDOW = 0.5        # DEM velocity profile: mean over the last 0.5 s
 
 
-class Failure(Exception):
-    pass
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        raise Failure("%s: no data rows" % path)
-    return rows
+Failure = calibrate.Failure
+read_csv = calibrate.read_csv
 
 
 def load_dem(folder):
+    """A DEM run as calibrate.py loads it (the same depth, solid fraction,
+    PSD and layer M1), plus its PSD classes and velocity rows."""
     need = ("layers.csv", "velocity.csv", "bed.csv", "psd_realised.csv", "run.json")
     missing = [n for n in need if not os.path.isfile(os.path.join(folder, n))]
     if missing:
         raise Failure("%s: missing %s (expected a DEM result folder of cases/demChute/results)"
                       % (folder, ", ".join(missing)))
-    info = json.load(open(os.path.join(folder, "run.json")))
-    bed = [r for r in read_csv(os.path.join(folder, "bed.csv")) if float(r["t_s"]) > 0]
-    psd = [(float(r["diameter_mm"]), float(r["volume_fraction"]))
-           for r in read_csv(os.path.join(folder, "psd_realised.csv"))]
-    dem_layers = {}
-    for r in read_csv(os.path.join(folder, "layers.csv")):
-        t = float(r["t_s"])
-        if t > 0:
-            dem_layers[(round(t, 6), r["layer"])] = float(r["M1_mm"])
-    return {"name": os.path.basename(os.path.normpath(folder)), "folder": folder,
-            "theta": float(info["theta_deg"]), "t_end": float(info["flow_time_s"]),
-            # the same depth and solid fraction as the calibration (calibrate.py)
-            "depth": sum(float(r["depth_m"]) for r in bed) / len(bed),
-            "phi": sum(float(r["solid_fraction"]) for r in bed) / len(bed),
-            "psd": psd, "psd_file": os.path.join(folder, "psd_realised.csv"),
-            "layers": dem_layers,
-            "velocity": read_csv(os.path.join(folder, "velocity.csv"))}
+    run = calibrate.load_run(folder, float("inf"))
+    run["psd_file"] = run["psd"]
+    run["psd"] = [(float(r["diameter_mm"]), float(r["volume_fraction"]))
+                  for r in read_csv(run["psd_file"])]
+    run["layers"] = calibrate.layer_m1(run["layers"], run["t_end"])
+    run["velocity"] = read_csv(run["velocity"])
+    return run
 
 
 def table_row(table, model):
@@ -110,8 +96,6 @@ def fitted_mu(cal_exe, names):
     """mu(I) fitted to the DEM velocity of the runs NAMES exactly as
     calibration/calibrate.py fits it (its fit_rheology: the shear of the
     last 1 s, base slip removed)."""
-    sys.path.insert(0, os.path.join(HERE, "calibration"))
-    import calibrate  # noqa: E402
     data = os.path.join(HERE, "calibration", "data")
     runs = [calibrate.load_run(os.path.join(data, n), 6.0) for n in names]
     try:
@@ -290,12 +274,6 @@ def slug(model):
     return "-".join(words)
 
 
-def git_version(top):
-    p = subprocess.run(["git", "-C", top, "describe", "--always", "--dirty"],
-                       stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, universal_newlines=True)
-    return p.stdout.strip() or "unknown"
-
-
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--run", default="theta30", help="DEM run under results/ (default theta30)")
@@ -371,7 +349,7 @@ def main(argv):
         time_name, *profiles = end_profiles(case, t_end, r1d_out, dem)
         info = {
             "command": "cases/demChute/compareCFD.py " + " ".join(argv),
-            "version": git_version(args.top), "dem_run": dem["name"], "set": args.set,
+            "version": bench.version(), "dem_run": dem["name"], "set": args.set,
             "theta_deg": dem["theta"], "depth_m": dem["depth"], "solid_fraction": dem["phi"],
             "cells_across_bed": args.cells, "t_end_s": t_end, "end_time_written": time_name,
             "model": args.model if args.set != "paper" else "paper's values",

@@ -447,11 +447,10 @@ def load_cfd(results):
         if not os.path.isfile(os.path.join(path, "run.json")):
             continue
         info = json.load(open(os.path.join(path, "run.json")))
-        L = np.genfromtxt(os.path.join(path, "layers.csv"), delimiter=",", names=True,
-                          dtype=None, encoding="utf-8")
-        V = np.genfromtxt(os.path.join(path, "velocity.csv"), delimiter=",", names=True,
-                          dtype=None, encoding="utf-8")
-        out.append({"name": name, "info": info, "layers": L, "velocity": V})
+        # text columns (layer, source) as arrays too: compared element-wise
+        tables = [{k: np.asarray(v) for k, v in dem.read_csv(os.path.join(path, f)).items()}
+                  for f in ("layers.csv", "velocity.csv")]
+        out.append({"name": name, "info": info, "layers": tables[0], "velocity": tables[1]})
     order = {"paper": 0, "fitted": 1, "joint": 2, "predict": 3}
     out.sort(key=lambda c: (-c["info"]["theta_deg"], order.get(c["info"]["set"], 3)))
     return out

@@ -36,6 +36,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "dqmomSegregation.H"
+#include "muIReferencePressure.H"
 #include "chuteAxes.H"
 #include "granularFaces.H"
 #include "segregationFluxScheme.H"
@@ -204,27 +205,12 @@ void Foam::functionObjects::dqmomSegregation::readAmbientPressure
             << exit(FatalIOError);
     }
 
-    // pRef of the granular phase's muI viscosity (constant/transportProperties,
-    // which interFoam's mixture registers as an IOdictionary)
+    // pRef of the granular phase's muI viscosity
     muIPRef_.clear();
-    if (!mesh_.foundObject<IOdictionary>("transportProperties"))
+    scalar pRef = 0;
+    if (muIReferencePressure(mesh_, phaseName, pRef))
     {
-        return;
-    }
-    const dictionary& transport =
-        mesh_.lookupObject<IOdictionary>("transportProperties");
-    const dictionary* phaseDict = transport.findDict(phaseName);
-    if
-    (
-        phaseDict
-     && phaseDict->getOrDefault<word>("transportModel", word::null) == "muI"
-    )
-    {
-        const dictionary& coeffs = phaseDict->optionalSubDict("muICoeffs");
-        muIPRef_.append
-        (
-            dimensionedScalar("pRef", dimPressure, coeffs).value()
-        );
+        muIPRef_.append(pRef);
         Info<< "    muI pRef " << muIPRef_.first() << " Pa (phase "
             << phaseName << "): checked against the pressure of the air above"
             << " the bed, tolerance pRefTolerance " << pRefTolerance_

@@ -27,6 +27,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "powerDragCoefficient.H"
+#include "muIReferencePressure.H"
 #include "addToRunTimeSelectionTable.H"
 #include "linear.H"
 
@@ -58,27 +59,10 @@ Foam::scalar Foam::dragCoefficients::power::ambientPressure
         return dict.get<scalar>("pRef");
     }
     // The granular pressure of mu(I): pRef of the (first) muI phase
-    if (mesh.foundObject<IOdictionary>("transportProperties"))
+    scalar pRef = 0;
+    if (muIReferencePressure(mesh, word::null, pRef))
     {
-        const dictionary& transport =
-            mesh.lookupObject<IOdictionary>("transportProperties");
-        for (const entry& e : transport)
-        {
-            if
-            (
-                e.isDict()
-             && e.dict().getOrDefault<word>("transportModel", word::null)
-             == "muI"
-            )
-            {
-                return dimensionedScalar
-                (
-                    "pRef",
-                    dimPressure,
-                    e.dict().optionalSubDict("muICoeffs")
-                ).value();
-            }
-        }
+        return pRef;
     }
     FatalIOErrorInFunction(dict)
         << "Entry 'pRef' missing: dragCoefficient power needs the ambient"
