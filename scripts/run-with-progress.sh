@@ -12,14 +12,17 @@ interval=15
 if [ "$1" = "-i" ]; then interval=$2; shift 2; fi
 [ "$1" = "--" ] || { echo "$0: expected -- before the command" >&2; exit 2; }
 shift
-"$@" >"$log" 2>&1 &
+# appended (O_APPEND): a command that writes LOG itself as well, such as
+# scripts/run-parallel.sh's rank 0, then adds to it instead of overwriting
+: > "$log"
+"$@" >> "$log" 2>&1 &
 pid=$!
 t0=$SECONDS
 tstart=""
 while kill -0 "$pid" 2>/dev/null; do
     sleep 1
     [ $(( (SECONDS - t0) % interval )) -eq 0 ] || continue
-    t=$(grep -a '^Time = ' "$log" | tail -n 1 | awk '{print $3}')
+    t=$(tail -c 65536 "$log" | grep -a '^Time = ' | tail -n 1 | awk '{print $3}')
     [ -n "$t" ] || continue
     [ -n "$tstart" ] || tstart=$t
     awk -v t="$t" -v te="$tend" -v ts="$tstart" -v w=$((SECONDS - t0)) 'BEGIN {

@@ -7,20 +7,28 @@ written times and runs a fixed number of fixed time steps with
   function object (with glibc's default heap policy and with the function
   object's mallocTuning policy through MALLOC_* variables), with it
   (transportInterval 1, the paper's scheme, and auto, the shipped setting),
-  and, on 2 ranks, with transportInterval 5 and the solver variants below
-  (nCorrectors, U solver),
-then prints a Markdown table: wall time per step, core-microseconds per
+  the shipped set-up with the settings it replaced (corrected Laplacians,
+  every grad(U) computed), and, on 2 ranks, with transportInterval 5, with
+  the output through mpirun's forwarding instead of each rank writing its
+  own (scripts/run-parallel.sh, as the cases run) and the solver variants
+  below (nCorrectors, U solver).
+Each variant runs --repeat times, interleaved with the others, so that a
+slow spell of the machine does not bias one of them; the table gives the
+median and the range. It prints a Markdown table: wall time per step (of
+interFoam's time-step loop and the function objects, from OpenFOAM's
+profiling: the log's ClockTime has whole seconds), core-microseconds per
 cell and step, speed-up against 1 rank, the 2-rank parallel efficiency of
-each configuration run on both, and the function object's share of
-the step from OpenFOAM's profiling of the same run (its execute() against
-interFoam's own time-step loop). Numbers depend on what else the
-machine runs: the table says how loaded it was (load average). Writes
-OUT/result.csv and OUT/result.md. Exit status 77 (ctest: skipped) when the
-case has no run to restart from (run ./Allrun or cases/chute/Allrun first).
+each configuration run on both, and the function object's share of the
+step from the profiling of the same run (its execute() against interFoam's
+own time-step loop). Numbers depend on what else the machine runs: the
+table says how loaded it was (load average). Writes OUT/result.csv and
+OUT/result.md. Exit status 77 (ctest: skipped) when the case has no run to
+restart from (run ./Allrun or cases/chute/Allrun first).
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   benchmarks/chute/benchmark.py [--from CASE] [--time T] [--work DIR]
-                                [--steps N] [--dt S] [--out DIR]
+                                [--steps N] [--dt S] [--repeat N]
+                                [--only TEXT] [--out DIR]
 """
 
 import argparse
@@ -42,29 +50,31 @@ MALLOC_ENV = {"MALLOC_TRIM_THRESHOLD_": "1073741824", "MALLOC_TOP_PAD_": "671088
               "MALLOC_MMAP_THRESHOLD_": "1073741824"}
 SAME_HEAP = "same heap policy (MALLOC_*)"
 
+SHIPPED = "with dqmomSegregation, transportInterval auto"
+BEFORE = "corrected Laplacians, no grad(U) cache"
+
 VARIANTS = [
-    # name, ranks, fvSolution edits, segregation
+    # name, ranks, edits, segregation; a configuration on 1 rank is run
+    # just before the same on 2 ranks: the pair's parallel efficiency is
+    # then measured over half a minute, not across the whole benchmark
     ("1 rank", 1, {}, False),
-    ("1 rank, " + SAME_HEAP, 1, {"malloc": True}, False),
-    ("1 rank, with dqmomSegregation", 1, {"transportInterval": 1}, True),
-    ("1 rank, with dqmomSegregation, transportInterval auto", 1,
-     {"transportInterval": "auto"}, True),
     ("2 ranks", 2, {}, False),
+    ("1 rank, " + SAME_HEAP, 1, {"malloc": True}, False),
     ("2 ranks, " + SAME_HEAP, 2, {"malloc": True}, False),
+    ("1 rank, with dqmomSegregation", 1, {"transportInterval": 1}, True),
     ("2 ranks, with dqmomSegregation", 2, {"transportInterval": 1}, True),
+    ("1 rank, " + SHIPPED, 1, {"transportInterval": "auto"}, True),
+    ("2 ranks, " + SHIPPED, 2, {"transportInterval": "auto"}, True),
+    ("1 rank, " + SHIPPED + ", " + BEFORE, 1,
+     {"transportInterval": "auto", "corrected": True}, True),
+    ("2 ranks, " + SHIPPED + ", " + BEFORE, 2,
+     {"transportInterval": "auto", "corrected": True}, True),
+    ("2 ranks, " + SHIPPED + ", output through mpirun", 2,
+     {"transportInterval": "auto", "mpirunOutput": True}, True),
     ("2 ranks, with dqmomSegregation, transportInterval 5", 2, {"transportInterval": 5}, True),
-    ("2 ranks, with dqmomSegregation, transportInterval auto", 2,
-     {"transportInterval": "auto"}, True),
     ("2 ranks, nCorrectors 2", 2, {"nCorrectors": "2"}, False),
     ("2 ranks, U: PBiCGStab/DILU", 2, {"Usolver": True}, False),
 ]
-
-
-def profiled_share(case, end_time):
-    """The function object's execute() per call in % of interFoam's own
-    time-step loop (OpenFOAM profiling of the same run, rank 0), or None."""
-    entries = runcase.profiling(case, end_time)
-    return runcase.function_object_share(entries, "segregation") if entries else None
 
 
 set_entry = foamdict.set_entry
@@ -96,6 +106,14 @@ def prepare(src, time_name, work, name, ranks, edits, segregation, steps, dt):
     solution = os.path.join(case, "system", "fvSolution")
     if "nCorrectors" in edits:
         set_entry(solution, "PIMPLE/nCorrectors", edits["nCorrectors"])
+    if edits.get("corrected"):
+        # the settings before the shipped ones: Laplacians and snGrad with
+        # the (here zero) non-orthogonal correction, every grad(U) computed
+        schemes = os.path.join(case, "system", "fvSchemes")
+        text = open(schemes).read().replace("uncorrected;", "corrected;")
+        open(schemes, "w").write(text)
+        text = re.sub(r"\ncache\s*\{[^}]*\}", "\n", open(solution).read())
+        open(solution, "w").write(text)
     if edits.get("Usolver"):
         text = open(solution).read()
         text = re.sub(r'("U\.\*"\s*\{)[^}]*\}', r'\1\n        solver PBiCGStab;\n'
@@ -107,15 +125,42 @@ def prepare(src, time_name, work, name, ranks, edits, segregation, steps, dt):
     return case
 
 
-def cost(case, ranks, steps):
+def cost(case, steps):
+    """Wall and rank-0 CPU seconds per time step of a finished run: wall
+    from OpenFOAM's profiling of interFoam's time-step loop (microsecond
+    clock; the log's ClockTime has whole seconds), CPU from the log's
+    ExecutionTime, the first step (start-up, first touch) left out."""
     c = runcase.solver_cost(runcase.read_log(case))
     n = c["steps"]
-    if n < steps or len(c["clock"]) < 2:
+    if n < steps or len(c["cpu"]) < 2:
         raise ValueError("%s/log.interFoam: %d of %d steps" % (case, n, steps))
-    # the first step (start-up, first-touch) is left out; ClockTime is
-    # printed in whole seconds: use a few hundred steps
-    return ((c["clock"][-1] - c["clock"][0]) / (n - 1),
-            (c["cpu"][-1] - c["cpu"][0]) / (n - 1))
+    entries = runcase.profiling(case)
+    loop = runcase.time_step_loop(entries) if entries else None
+    if loop is None:
+        raise ValueError("%s: no profiling of the time-step loop" % case)
+    # profiling's loop is interFoam's own step; the function objects run
+    # outside it
+    functions = entries.get("functionObjects.execute()", 0.0)
+    return loop + functions, runcase.per_step(c["cpu"]), entries
+
+
+def clear_later_times(case, start):
+    """Remove the time folders after start (a previous repeat's end), in
+    the case and its processor folders."""
+    for root in [case] + [os.path.join(case, d) for d in os.listdir(case)
+                          if d.startswith("processor")]:
+        for name in os.listdir(root):
+            try:
+                later = float(name) > start + 1e-9
+            except ValueError:
+                continue
+            if later:
+                shutil.rmtree(os.path.join(root, name))
+
+
+def median(values):
+    v = sorted(values)
+    return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
 
 
 def main():
@@ -124,10 +169,17 @@ def main():
                     help="a cases/chute run (default: %(default)s)")
     ap.add_argument("--time", default="3", help="its written time to restart from (default 3)")
     ap.add_argument("--work", default=os.path.join(TOP, "build", "benchmarks", "chute"))
-    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--steps", type=int, default=500)
     ap.add_argument("--dt", type=float, default=1e-3)
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="runs of each variant, interleaved; the table gives the median "
+                         "and the range (default %(default)s)")
+    ap.add_argument("--only", default="",
+                    help="run only the variants whose name contains this text")
     ap.add_argument("--out", default=HERE, help="result.csv, result.md (default: %(default)s)")
     args = ap.parse_args()
+    if args.steps < 2 or args.repeat < 1:
+        ap.error("--steps needs at least 2 and --repeat at least 1")
     src = os.path.abspath(args.src)
     if not os.path.isdir(os.path.join(src, args.time)) \
             and os.path.isdir(os.path.join(src, "processor0", args.time)):
@@ -139,64 +191,97 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     lib = os.path.join(os.environ.get("FOAM_USER_LIBBIN", ""), "libgranularSegregation.so")
     has_fo = os.path.isfile(lib) and b"dqmomSegregation" in open(lib, "rb").read()
-    cells = None
     owner = os.path.join(src, "constant", "polyMesh", "owner")
     m = re.search(r"nCells:\s*(\d+)", open(owner, errors="replace").read(4000))
     cells = int(m.group(1)) if m else None
-    rows, csv_rows = [], []
-    base = None
-    timings = {}
+    variants = [v for v in VARIANTS if args.only in v[0]]
+    if not variants:
+        ap.error("--only %r matches no variant" % args.only)
     load0, t0 = os.getloadavg()[0], time.time()
-    for name, ranks, edits, segregation in VARIANTS:
-        if segregation and not has_fo:
+    cases = {}
+    for name, ranks, edits, segregation in variants:
+        if not segregation or has_fo:
+            cases[name] = prepare(src, args.time, args.work, name, ranks, edits, segregation,
+                                  args.steps, args.dt)
+    # interleaved repeats: a slow spell of the machine spreads over all
+    # variants instead of biasing one
+    walls, cpus, shares = {}, {}, {}
+    t_end = float(args.time) + args.steps * args.dt
+    for rep in range(args.repeat):
+        for name, ranks, edits, segregation in variants:
+            if name not in cases:
+                continue
+            case = cases[name]
+            clear_later_times(case, float(args.time))
+            if ranks == 1:
+                cmd = ["interFoam"]
+            elif edits.get("mpirunOutput"):
+                cmd = ["mpirun", "-np", str(ranks), "interFoam", "-parallel"]
+            else:
+                cmd = runcase.parallel_command("log.interFoam", ranks, "interFoam")
+            env = dict(os.environ, **MALLOC_ENV) if edits.get("malloc") else None
+            run(cmd, case, "log.interFoam", env=env)
+            wall, cpu, entries = cost(case, args.steps)
+            walls.setdefault(name, []).append(wall)
+            cpus.setdefault(name, []).append(cpu)
+            if segregation:
+                shares.setdefault(name, []).append(
+                    runcase.function_object_share(entries, "segregation"))
+            print("repeat %d/%d: %s: %.1f ms/step" % (rep + 1, args.repeat, name, 1e3 * wall),
+                  flush=True)
+    rows, csv_rows = [], []
+    base = median(walls["1 rank"]) if "1 rank" in walls else None
+    timings = {}
+    for name, ranks, edits, segregation in variants:
+        if name not in cases:
             rows.append((name, "-", "-", "-", "-", "-",
                          "not run: the library has no dqmomSegregation"))
-            csv_rows.append((name, "", "", "", "", ""))
+            csv_rows.append((name, "", "", "", "", "", ""))
             continue
-        case = prepare(src, args.time, args.work, name, ranks, edits, segregation,
-                       args.steps, args.dt)
-        cmd = ["interFoam"] if ranks == 1 \
-            else ["mpirun", "-np", str(ranks), "interFoam", "-parallel"]
-        start = time.time()
-        env = dict(os.environ, **MALLOC_ENV) if edits.get("malloc") else None
-        run(cmd, case, "log.interFoam", env=env)
-        per_step, cpu_step = cost(case, ranks, args.steps)
-        share = profiled_share(case, float(args.time) + args.steps * args.dt) \
-            if segregation else None
-        if base is None and ranks == 1:
-            base = per_step
-        timings[name] = per_step
-        core_us = 1e6 * per_step * ranks / cells if cells else float("nan")
-        speedup = "%.2f" % (base / per_step) if base else "-"
-        rows.append((name, "%.1f" % (1e3 * per_step), "%.1f" % (1e3 * cpu_step), "%.1f" % core_us,
-                     speedup, "%.1f %%" % share if share is not None else "-",
-                     "%.0f s in all" % (time.time() - start)))
-        csv_rows.append((name, "%.6g" % (1e3 * per_step), "%.6g" % (1e3 * cpu_step),
-                         "%.6g" % core_us, speedup, "%.4g" % share if share is not None else ""))
+        wall, cpu = median(walls[name]), median(cpus[name])
+        timings[name] = wall
+        spread = "%.1f-%.1f" % (1e3 * min(walls[name]), 1e3 * max(walls[name]))
+        core_us = 1e6 * wall * ranks / cells if cells else float("nan")
+        speedup = "%.2f" % (base / wall) if base else "-"
+        share = median(shares[name]) if shares.get(name) and None not in shares[name] else None
+        rows.append((name, "%.1f" % (1e3 * wall), spread, "%.1f" % (1e3 * cpu), "%.2f" % core_us,
+                     speedup, "%.1f %%" % share if share is not None else "-"))
+        csv_rows.append((name, "%.6g" % (1e3 * wall), "%.6g" % (1e3 * min(walls[name])),
+                         "%.6g" % (1e3 * max(walls[name])), "%.6g" % (1e3 * cpu),
+                         "%.6g" % core_us, speedup,
+                         "%.4g" % share if share is not None else ""))
         print("| " + " | ".join(rows[-1]) + " |", flush=True)
-    header = ["variant", "wall ms/step", "CPU ms/step (rank 0)", "core-us per cell-step (wall)",
-              "speed-up vs 1 rank", "function object / interFoam step (profiling, same run)", ""]
-    note = ("Restart of %s at t = %s s, %d fixed steps of %g s, %s cells."
+    header = ["variant", "wall ms/step (median)", "range of the %d runs" % args.repeat,
+              "CPU ms/step (rank 0)", "core-us per cell-step (wall)", "speed-up vs 1 rank",
+              "function object / interFoam step (profiling, same run)"]
+    note = ("Restart of %s at t = %s s, %d fixed steps of %g s, %s cells; each variant run "
+            "%d times, interleaved; wall time of interFoam's time-step loop and the function "
+            "objects from OpenFOAM's profiling; the first step left out of the CPU time; "
+            "2 ranks as the cases run them (scripts/run-parallel.sh) unless the row says "
+            "otherwise."
             % (os.path.relpath(src, TOP) if src.startswith(TOP) else src, args.time,
-               args.steps, args.dt, cells))
-    # 2-rank parallel efficiency T1 / (2 T2) of each configuration run on both
+               args.steps, args.dt, cells, args.repeat))
+    # 2-rank parallel efficiency T1 / (2 T2) of each configuration run on
+    # both, from each repeat's adjacent pair of runs
     efficiencies = []
     for name in timings:
         if name.startswith("1 rank"):
             twin = "2 ranks" + name[len("1 rank"):]
             if twin in timings:
                 label = name[len("1 rank, "):] or "interFoam alone"
-                efficiency = 100 * timings[name] / (2 * timings[twin])
-                efficiencies.append("%s: %.0f %%" % (label, efficiency))
+                pairs = [100 * t1 / (2 * t2) for t1, t2 in zip(walls[name], walls[twin])]
+                efficiencies.append("%s: %.0f %% (%.0f-%.0f %%)"
+                                    % (label, median(pairs), min(pairs), max(pairs)))
     notes = [note]
     if efficiencies:
         notes.append("2-rank parallel efficiency, 1 rank / (2 x 2 ranks) of the same "
-                     "configuration: " + "; ".join(efficiencies) + ".")
+                     "configuration, median (range) of the %d repeats' pairs of runs: "
+                     % args.repeat + "; ".join(efficiencies) + ".")
     text = bench.write_result(args.out, "The paper's chute: cost per time step", header, rows,
                               notes=notes, load_before=load0, wall=time.time() - t0)
     bench.write_atomic(os.path.join(args.out, "result.csv"),
-                       "variant,wall_ms_per_step,cpu_ms_per_step,core_us_per_cell_step,"
-                       "speedup_vs_1_rank,fo_share_of_step_pct\n"
+                       "variant,wall_ms_per_step,wall_min,wall_max,cpu_ms_per_step,"
+                       "core_us_per_cell_step,speedup_vs_1_rank,fo_share_of_step_pct\n"
                        + "".join(",".join(r) + "\n" for r in csv_rows))
     print(text)
     return 0

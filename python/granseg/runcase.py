@@ -26,18 +26,33 @@ def run(cmd, cwd, log=None, check=True, env=None):
     path = os.path.join(cwd, log)
     # PWD as the cwd: OpenFOAM warns when they differ
     env = dict(env if env is not None else os.environ, PWD=os.path.abspath(cwd))
-    with open(path, "w") as f:
+    # truncated, then appended to (O_APPEND): a command that writes the log
+    # itself as well (run-parallel.sh's rank 0) adds to it, not over it
+    open(path, "w").close()
+    with open(path, "a") as f:
         rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT, env=env)
     if rc != 0 and check:
         raise RunError("%s failed (exit %d), see %s" % (" ".join(cmd), rc, path))
     return rc
 
 
+RUN_PARALLEL = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "scripts", "run-parallel.sh")
+
+
+def parallel_command(log, ranks, *command):
+    """The command line that runs command (with -parallel added) on ranks
+    MPI ranks with each rank writing its output itself, rank 0 to log
+    (scripts/run-parallel.sh: not through mpirun's forwarding, which costs
+    a core's share on a small machine)."""
+    return [RUN_PARALLEL, log, str(ranks)] + list(command) + ["-parallel"]
+
+
 def interfoam(case, ranks=1, check=True, log="log.interFoam"):
     """interFoam in case, on ranks MPI ranks (decomposePar first)."""
     if ranks > 1:
         run(["decomposePar", "-force"], case, "log.decomposePar")
-        return run(["mpirun", "-np", str(ranks), "interFoam", "-parallel"], case, log, check)
+        return run(parallel_command(log, ranks, "interFoam"), case, log, check)
     return run(["interFoam"], case, log, check)
 
 

@@ -16,13 +16,16 @@
   bagnold     mu(I_theta) = tan(theta); Eq. 41 (Simpson) with a constant d
               equals the closed-form profile to 1e-9; p linear
   foamcase    internalField write/read round trip; time folders in order
-  runcase     solver_cost and per_step of a synthetic log
+  runcase     solver_cost and per_step of a synthetic log; run-parallel.sh on
+              2 ranks: rank 0's output in the log, empty rank files removed,
+              a failing rank's output kept and shown, a bad rank count refused
 
 Usage: test_granseg.py [--reduced1d EXE] [unittest options]
 """
 
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -39,6 +42,11 @@ if "--reduced1d" in sys.argv:
     i = sys.argv.index("--reduced1d")
     REDUCED1D = sys.argv[i + 1]
     del sys.argv[i:i + 2]
+
+
+def read(path):
+    with open(path) as f:
+        return f.read()
 
 
 def write(path, text):
@@ -279,6 +287,43 @@ class RunCase(unittest.TestCase):
                 runcase.run(["false"], d)
             self.assertIn("log.false", str(e.exception))
             self.assertEqual(runcase.run(["true"], d), 0)
+
+    # scripts/run-parallel.sh on 2 MPI ranks: each rank's output straight to
+    # its own file; shell commands stand in for the solver, one line per rank
+    RANK_LINE = 'echo "rank $OMPI_COMM_WORLD_RANK of $OMPI_COMM_WORLD_SIZE"'
+
+    def run_parallel(self, d, script):
+        return runcase.run([runcase.RUN_PARALLEL, "log.x", "2", "sh", "-c", script], d,
+                           "log.x", check=False)
+
+    @unittest.skipUnless(shutil.which("mpirun"), "no mpirun")
+    def test_run_parallel_logs_rank0_and_drops_empty_rank_files(self):
+        with tempfile.TemporaryDirectory() as d:
+            rc = self.run_parallel(d, 'if [ "$OMPI_COMM_WORLD_RANK" = 0 ]; then %s; fi'
+                                   % self.RANK_LINE)
+            self.assertEqual(rc, 0)
+            self.assertEqual(read(os.path.join(d, "log.x")), "rank 0 of 2\n")
+            self.assertEqual(sorted(os.listdir(d)), ["log.x"])
+
+    @unittest.skipUnless(shutil.which("mpirun"), "no mpirun")
+    def test_run_parallel_keeps_a_failing_rank_s_output(self):
+        with tempfile.TemporaryDirectory() as d:
+            rc = self.run_parallel(d, '%s; [ "$OMPI_COMM_WORLD_RANK" = 0 ] || exit 3'
+                                   % self.RANK_LINE)
+            self.assertNotEqual(rc, 0)
+            self.assertEqual(read(os.path.join(d, "log.x.rank1")), "rank 1 of 2\n")
+            log = read(os.path.join(d, "log.x"))
+            # rank 0's own line, then the failing rank's output as the script's message
+            self.assertTrue(log.startswith("rank 0 of 2\n"), log)
+            self.assertIn("log.x.rank1 (exit 3):\nrank 1 of 2", log)
+
+    def test_run_parallel_rejects_a_bad_rank_count(self):
+        with tempfile.TemporaryDirectory() as d:
+            for bad in ("0", "two", ""):
+                rc = runcase.run([runcase.RUN_PARALLEL, "log.x", bad, "true"], d, "log.y",
+                                 check=False)
+                self.assertEqual(rc, 2, bad)
+                self.assertIn("NP must be a positive integer", read(os.path.join(d, "log.y")))
 
 
 if __name__ == "__main__":
