@@ -313,8 +313,10 @@ class RunCase(unittest.TestCase):
             self.assertNotEqual(rc, 0)
             self.assertEqual(read(os.path.join(d, "log.x.rank1")), "rank 1 of 2\n")
             log = read(os.path.join(d, "log.x"))
-            # rank 0's own line, then the failing rank's output as the script's message
-            self.assertTrue(log.startswith("rank 0 of 2\n"), log)
+            # rank 0's own line and, as the script's message, the failing
+            # rank's output; mpirun's own notice may come before or between
+            self.assertIn("rank 0 of 2", log.splitlines())
+            self.assertEqual(log.count("rank 1 of 2"), 1, log)
             self.assertIn("log.x.rank1 (exit 3):\nrank 1 of 2", log)
 
     def test_run_parallel_rejects_a_bad_rank_count(self):
