@@ -31,6 +31,14 @@ foreach(variant mu2BelowMuS missingD negativeRhoP unknownLaw gNotNormal)
     seg_case_test(periodicChute.bad.${variant} bad --variant ${variant})
 endforeach()
 
+# The shipped cases' 'uncorrected' schemes need an orthogonal mesh
+# (checkMesh non-orthogonality 0) and come with the grad(U) cache
+add_test(NAME case.shippedSchemes
+    COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+        "${CMAKE_CURRENT_SOURCE_DIR}/shipped_schemes_test.py"
+        --work "${CMAKE_CURRENT_BINARY_DIR}/shippedSchemes")
+set_tests_properties(case.shippedSchemes PROPERTIES TIMEOUT 120 LABELS case)
+
 # Further case suites, each in its own folder
 foreach(suite chute dqmom inclinedPlane)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
