@@ -112,33 +112,28 @@ def calibration_runs():
                   if os.path.isfile(os.path.join(data, n, "layers.csv")))
 
 
-def flag_values(flags):
-    out, k = {}, 0
-    while k < len(flags):
-        if not flags[k].startswith("--") or k + 1 >= len(flags):
-            raise Failure("cannot read the model flags '%s'" % " ".join(flags))
-        out[flags[k][2:]] = flags[k + 1]
-        k += 2
-    return out
-
-
-def function_object_entries(flags):
-    """The dqmomSegregation entries of a set of reduced1d closure flags
-    (the same names: README, 'Closures')."""
-    f = flag_values(flags)
-    entries = {"segregationVelocity": f.get("segregation-velocity", "marks2012")}
-    if f.get("drag", "constant") == "power":
-        entries["dragCoefficient"] = (
-            "{ type power; c0 %s; p0 %s; betaP %s; Ir %s; betaI %s; rhoP %g; pRef %g; }"
-            % (f["c0"], f["p0"], f.get("beta-p", "0"), f["I-r"], f.get("beta-I", "0"),
-               RHO_P, P_REF))
-    else:
-        entries["c"] = f["c"]
-    if f.get("diffusivity", "constant") == "shearScaled":
-        entries["diffusivityModel"] = ("{ type shearScaled; a %s; D0 %s; }"
-                                       % (f["D-a"], f.get("D0", "0")))
-    else:
-        entries["D"] = f["D"]
+def function_object_entries(exe, flags):
+    """The dqmomSegregation entries of a set of reduced1d closure flags, as
+    reduced1d itself writes them (--print-entries): one source for both
+    models. {entry: value}, a value either a word or number or a { }
+    sub-dictionary."""
+    p = subprocess.run([exe, "--rho-p", "%g" % RHO_P] + flags + ["--print-entries"],
+                       stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True)
+    if p.returncode != 0:
+        raise Failure("reduced1d %s --print-entries failed: %s"
+                      % (" ".join(flags), p.stderr.strip() or p.stdout.strip()))
+    entries = {}
+    for line in p.stdout.splitlines():
+        line = line.strip()
+        if not line or line.startswith("//"):
+            continue
+        key, _, value = line.partition(" ")
+        value = value.strip()
+        entries[key] = value if value.startswith("{") else value.rstrip(";").strip()
+    if "segregationVelocity" not in entries:
+        raise Failure("reduced1d --print-entries wrote no segregationVelocity entry:\n"
+                      + p.stdout)
     return entries
 
 
@@ -322,7 +317,7 @@ def main(argv):
         mu_source = "fitted to the DEM velocity of " + ", ".join(names)
     if args.closures:
         flags = args.closures.split()
-    entries = function_object_entries(flags)
+    entries = function_object_entries(exe, flags)
     work = args.work or tempfile.mkdtemp(prefix="compareCFD-")
     os.makedirs(work, exist_ok=True)
     case = os.path.join(work, "case")
@@ -332,7 +327,7 @@ def main(argv):
                  args.cells, t_end))
         print("  mu(I) %s: %s" % (mu_source, mu))
         for k, v in entries.items():
-            print("  %s %s;" % (k, v))
+            print("  %s %s%s" % (k, v, "" if v.startswith("{") else ";"))
         set_up_case(case, dem, mu, entries, args.cells, t_end)
         print("  interFoam in %s ..." % case, flush=True)
         wall = run_case(case)

@@ -171,6 +171,10 @@ std::string helpText(const std::string& defaultPsd)
           "                   an earlier result is replaced at once, or not at all on\n"
           "                   failure; a DIR holding other than .csv/.png files is refused\n"
           "  --no-plots       CSV files only (figures need /usr/bin/python3 + matplotlib)\n"
+          "  --print-entries  print the closures given (segregation velocity, drag,\n"
+          "                   diffusivity) as the dqmomSegregation function object's\n"
+          "                   dictionary entries, and exit without solving: the same model\n"
+          "                   in the CFD\n"
           "  --help           this text\n"
           "\n"
           "layers.csv: t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2 (every 0.1 s, or\n"
@@ -413,6 +417,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--no-plots")
         {
             cl.plots = false;
+        }
+        else if (f == "--print-entries")
+        {
+            cl.printEntries = true;
         }
         else
         {

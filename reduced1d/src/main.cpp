@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "r1d/calibrateCommand.hpp"
 #include "r1d/commandLine.hpp"
 #include "r1d/figures.hpp"
 #include "r1d/output.hpp"
@@ -19,6 +20,11 @@ int main(int argc, char** argv)
         if (cl.help)
         {
             std::cout << r1d::helpText(R1D_DEFAULT_PSD);
+            return 0;
+        }
+        if (cl.printEntries)
+        {
+            std::cout << r1d::dictionaryEntries(cl.options.model);
             return 0;
         }
         // the output folder checked before the solve, written whole after it

@@ -128,6 +128,16 @@ r1d_cli(c_tiny fail ARGS --c 1e-300 --t-end 0.1 PATTERN "too stiff.*--c")
 # word) are refused after a bounded number of halvings, naming the inputs
 r1d_cli(theta_at_mu2_edge fail ARGS --theta 32.74101 PATTERN "step halvings.*--theta at the edge")
 r1d_cli(D_huge fail ARGS --D 1e20 --time-scheme euler PATTERN "step halvings.*a huge --D")
+# --print-entries: the closures given as the function object's entries,
+# the values as given, and no solve (no summary line)
+r1d_cli(print_entries_power ok ARGS --drag power --c0 53813 --p0 80 --beta-p 1.48901 --I-r 0.1
+        --beta-I 0.65 --diffusivity shearScaled --D-a 0.0421 --D0 0 --rho-p 2500 --out run
+        --print-entries
+        PATTERN "segregationVelocity marks2012;.*dragCoefficient { type power; c0 53813; p0 80; betaP 1.48901; Ir 0.1; betaI 0.65; rhoP 2500; }.*diffusivityModel { type shearScaled; a 0.0421; D0 0; }"
+        ABSENT run)
+r1d_cli(print_entries_constant ok ARGS --c 3e4 --D 2e-5 --print-entries
+        PATTERN "dragCoefficient { type constant; c 30000; }.*diffusivityModel { type constant; D 2e-05; }")
+r1d_cli(print_entries_bad fail ARGS --c -1 --print-entries PATTERN "--c -1: expected a drag coefficient > 0")
 # issue 13 section 3: layers of a CFD's or an experiment's thickness
 r1d_cli(layer_thickness_too_thick ok ARGS --layer-thickness 0.02 --cells 30 --t-end 0.1
         PATTERN "layers \\(20 mm\\) are thicker than the bed \\(15 mm\\)")

@@ -17,6 +17,7 @@ struct CommandLine
     std::string outDir;      // empty: no files
     bool plots = true;
     bool help = false;
+    bool printEntries = false;      // --print-entries: the closures as dictionary entries
     bool timeSchemeGiven = false;   // --time-scheme on the command line
 };
 
