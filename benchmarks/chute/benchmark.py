@@ -18,12 +18,14 @@ median and the range. It prints a Markdown table: wall time per step (of
 interFoam's time-step loop and the function objects, from OpenFOAM's
 profiling: the log's ClockTime has whole seconds), core-microseconds per
 cell and step, speed-up against 1 rank, the 2-rank parallel efficiency of
-each configuration run on both, and the function object's share of the
+each configuration run on both, the function object's share of the
 step from the profiling of the same run (its execute() against interFoam's
-own time-step loop). Numbers depend on what else the machine runs: the
-table says how loaded it was (load average). Writes OUT/result.csv and
-OUT/result.md. Exit status 77 (ctest: skipped) when the case has no run to
-restart from (run ./Allrun or cases/chute/Allrun first).
+own time-step loop) and the machine's context switches per step; and how
+much the shipped schemes change the fields (1 rank, after the same
+steps). Numbers depend on what else the machine runs: the table says how
+loaded it was (load average). Writes OUT/result.csv and OUT/result.md.
+Exit status 77 (ctest: skipped) when the case has no run to restart from
+(run ./Allrun or cases/chute/Allrun first).
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   benchmarks/chute/benchmark.py [--from CASE] [--time T] [--work DIR]
@@ -35,13 +37,14 @@ import argparse
 import os
 import re
 import shutil
+import statistics
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
-from granseg import bench, foamdict, runcase  # noqa: E402
+from granseg import bench, foamcase, foamdict, runcase  # noqa: E402
 
 # glibc's heap policy of the function object's mallocTuning, given to a run
 # without it through the environment: timings then compare like with like
@@ -144,23 +147,43 @@ def cost(case, steps):
     return loop + functions, runcase.per_step(c["cpu"]), entries
 
 
+def context_switches():
+    """The machine's context switches since boot (/proc/stat ctxt), or None."""
+    try:
+        with open("/proc/stat") as f:
+            for line in f:
+                if line.startswith("ctxt "):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return None
+
+
+def rounding_difference(shipped, before, time_name):
+    """Largest differences of U, p_rgh, alpha and dMean at time_name between
+    two serial runs of the same steps (the shipped schemes and the ones
+    they replaced), from their fields converted to ascii at 17 digits (an
+    exact copy of the binary ones)."""
+    fields = {}
+    for case in (shipped, before):
+        control = os.path.join(case, "system", "controlDict")
+        set_entry(control, "writeFormat", "ascii")
+        set_entry(control, "writePrecision", "17")
+        run(["foamFormatConvert", "-time", time_name], case, "log.foamFormatConvert")
+        fields[case] = {n: foamcase.read_field(case, time_name, n)
+                        for n in ("U", "p_rgh", "alpha.solid", "dMean")}
+    return {n: float(abs(fields[shipped][n] - fields[before][n]).max())
+            for n in fields[shipped]}
+
+
 def clear_later_times(case, start):
     """Remove the time folders after start (a previous repeat's end), in
     the case and its processor folders."""
     for root in [case] + [os.path.join(case, d) for d in os.listdir(case)
                           if d.startswith("processor")]:
-        for name in os.listdir(root):
-            try:
-                later = float(name) > start + 1e-9
-            except ValueError:
-                continue
-            if later:
-                shutil.rmtree(os.path.join(root, name))
-
-
-def median(values):
-    v = sorted(values)
-    return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+        for t, path in foamcase.time_dirs(root):
+            if t > start + 1e-9:
+                shutil.rmtree(path)
 
 
 def main():
@@ -205,7 +228,7 @@ def main():
                                   args.steps, args.dt)
     # interleaved repeats: a slow spell of the machine spreads over all
     # variants instead of biasing one
-    walls, cpus, shares = {}, {}, {}
+    walls, cpus, shares, switches_per_step = {}, {}, {}, {}
     t_end = float(args.time) + args.steps * args.dt
     for rep in range(args.repeat):
         for name, ranks, edits, segregation in variants:
@@ -220,7 +243,11 @@ def main():
             else:
                 cmd = runcase.parallel_command("log.interFoam", ranks, "interFoam")
             env = dict(os.environ, **MALLOC_ENV) if edits.get("malloc") else None
+            switches = context_switches()
             run(cmd, case, "log.interFoam", env=env)
+            if switches is not None:
+                switches_per_step.setdefault(name, []).append(
+                    (context_switches() - switches) / args.steps)
             wall, cpu, entries = cost(case, args.steps)
             walls.setdefault(name, []).append(wall)
             cpus.setdefault(name, []).append(cpu)
@@ -230,30 +257,36 @@ def main():
             print("repeat %d/%d: %s: %.1f ms/step" % (rep + 1, args.repeat, name, 1e3 * wall),
                   flush=True)
     rows, csv_rows = [], []
-    base = median(walls["1 rank"]) if "1 rank" in walls else None
+    base = statistics.median(walls["1 rank"]) if "1 rank" in walls else None
     timings = {}
     for name, ranks, edits, segregation in variants:
         if name not in cases:
             rows.append((name, "-", "-", "-", "-", "-",
-                         "not run: the library has no dqmomSegregation"))
-            csv_rows.append((name, "", "", "", "", "", ""))
+                         "not run: the library has no dqmomSegregation", "-"))
+            csv_rows.append((name, "", "", "", "", "", "", "", ""))
             continue
-        wall, cpu = median(walls[name]), median(cpus[name])
+        wall, cpu = statistics.median(walls[name]), statistics.median(cpus[name])
         timings[name] = wall
         spread = "%.1f-%.1f" % (1e3 * min(walls[name]), 1e3 * max(walls[name]))
         core_us = 1e6 * wall * ranks / cells if cells else float("nan")
         speedup = "%.2f" % (base / wall) if base else "-"
-        share = median(shares[name]) if shares.get(name) and None not in shares[name] else None
+        measured = shares.get(name)
+        share = statistics.median(measured) if measured and None not in measured else None
+        switches = statistics.median(switches_per_step[name]) \
+            if switches_per_step.get(name) else None
         rows.append((name, "%.1f" % (1e3 * wall), spread, "%.1f" % (1e3 * cpu), "%.2f" % core_us,
-                     speedup, "%.1f %%" % share if share is not None else "-"))
+                     speedup, "%.1f %%" % share if share is not None else "-",
+                     "%.0f" % switches if switches is not None else "-"))
         csv_rows.append((name, "%.6g" % (1e3 * wall), "%.6g" % (1e3 * min(walls[name])),
                          "%.6g" % (1e3 * max(walls[name])), "%.6g" % (1e3 * cpu),
                          "%.6g" % core_us, speedup,
-                         "%.4g" % share if share is not None else ""))
+                         "%.4g" % share if share is not None else "",
+                         "%.4g" % switches if switches is not None else ""))
         print("| " + " | ".join(rows[-1]) + " |", flush=True)
     header = ["variant", "wall ms/step (median)", "range of the %d runs" % args.repeat,
               "CPU ms/step (rank 0)", "core-us per cell-step (wall)", "speed-up vs 1 rank",
-              "function object / interFoam step (profiling, same run)"]
+              "function object / interFoam step (profiling, same run)",
+              "context switches per step (machine, /proc/stat)"]
     note = ("Restart of %s at t = %s s, %d fixed steps of %g s, %s cells; each variant run "
             "%d times, interleaved; wall time of interFoam's time-step loop and the function "
             "objects from OpenFOAM's profiling; the first step left out of the CPU time; "
@@ -271,18 +304,25 @@ def main():
                 label = name[len("1 rank, "):] or "interFoam alone"
                 pairs = [100 * t1 / (2 * t2) for t1, t2 in zip(walls[name], walls[twin])]
                 efficiencies.append("%s: %.0f %% (%.0f-%.0f %%)"
-                                    % (label, median(pairs), min(pairs), max(pairs)))
+                                    % (label, statistics.median(pairs), min(pairs), max(pairs)))
     notes = [note]
     if efficiencies:
         notes.append("2-rank parallel efficiency, 1 rank / (2 x 2 ranks) of the same "
                      "configuration, median (range) of the %d repeats' pairs of runs: "
                      % args.repeat + "; ".join(efficiencies) + ".")
-    text = bench.write_result(args.out, "The paper's chute: cost per time step", header, rows,
-                              notes=notes, load_before=load0, wall=time.time() - t0)
-    bench.write_atomic(os.path.join(args.out, "result.csv"),
-                       "variant,wall_ms_per_step,wall_min,wall_max,cpu_ms_per_step,"
-                       "core_us_per_cell_step,speedup_vs_1_rank,fo_share_of_step_pct\n"
-                       + "".join(",".join(r) + "\n" for r in csv_rows))
+    shipped, before = "1 rank, " + SHIPPED, "1 rank, " + SHIPPED + ", " + BEFORE
+    if shipped in cases and before in cases:
+        d = rounding_difference(cases[shipped], cases[before], "%.10g" % t_end)
+        notes.append("The shipped schemes against the ones they replaced, the fields after the "
+                     "same %d steps on 1 rank (largest difference): U %.2g m/s, p_rgh %.2g Pa, "
+                     "alpha %.2g, dMean %.2g m." % (args.steps, d["U"], d["p_rgh"],
+                                                    d["alpha.solid"], d["dMean"]))
+    text = bench.write_result(
+        args.out, "The paper's chute: cost per time step", header, rows, csv_rows=csv_rows,
+        csv_header=["variant", "wall_ms_per_step", "wall_min", "wall_max", "cpu_ms_per_step",
+                    "core_us_per_cell_step", "speedup_vs_1_rank", "fo_share_of_step_pct",
+                    "context_switches_per_step"],
+        notes=notes, load_before=load0, wall=time.time() - t0)
     print(text)
     return 0
 

@@ -7,11 +7,15 @@ date, the machine and its load), both through temporary names; the latest
 committed result stands in its folder in benchmarks/.
 """
 
+import csv
+import io
 import os
 import shlex
 import subprocess
 import sys
 import time
+
+from granseg import REPOSITORY
 
 
 def cpu_model():
@@ -36,7 +40,7 @@ def machine(load_before=None):
 def command(argv=None):
     """The command line as typed, relative to the repository when inside it."""
     argv = list(sys.argv if argv is None else argv)
-    top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    top = REPOSITORY
     script = os.path.abspath(argv[0])
     if script.startswith(top + os.sep):
         argv[0] = os.path.relpath(script, top)
@@ -46,7 +50,7 @@ def command(argv=None):
 def version():
     """The repository's commit (git describe --always --dirty), or
     'unknown' outside a git checkout."""
-    top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    top = REPOSITORY
     try:
         out = subprocess.run(["git", "-C", top, "describe", "--always", "--dirty"],
                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
@@ -68,15 +72,24 @@ def markdown_table(header, rows):
     return "\n".join(lines)
 
 
+def csv_text(header, rows):
+    """header and rows as CSV text, fields holding a comma or a quote
+    quoted (variant names such as '2 ranks, with ...')."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    w.writerows([str(v) for v in r] for r in rows)
+    return buf.getvalue()
+
+
 def write_result(out, title, header, rows, csv_rows=None, notes=(), load_before=None,
-                 wall=None):
-    """OUT/result.csv (csv_rows, default rows) and OUT/result.md; returns
-    the Markdown text."""
+                 wall=None, csv_header=None):
+    """OUT/result.csv (csv_rows under csv_header, default rows under
+    header) and OUT/result.md; returns the Markdown text."""
     os.makedirs(out, exist_ok=True)
-    csv_rows = rows if csv_rows is None else csv_rows
     write_atomic(os.path.join(out, "result.csv"),
-                 ",".join(header) + "\n"
-                 + "".join(",".join(str(v) for v in r) + "\n" for r in csv_rows))
+                 csv_text(header if csv_header is None else csv_header,
+                          rows if csv_rows is None else csv_rows))
     md = ["# %s" % title, "",
           "Command: `%s`" % command(), "",
           "Run %s UTC on %s%s; version %s." % (

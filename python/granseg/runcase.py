@@ -11,7 +11,7 @@ import os
 import re
 import subprocess
 
-from granseg import foamcase
+from granseg import REPOSITORY, foamcase
 
 
 class RunError(RuntimeError):
@@ -36,8 +36,7 @@ def run(cmd, cwd, log=None, check=True, env=None):
     return rc
 
 
-RUN_PARALLEL = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "scripts", "run-parallel.sh")
+RUN_PARALLEL = os.path.join(REPOSITORY, "scripts", "run-parallel.sh")
 
 
 def parallel_command(log, ranks, *command):

@@ -16,6 +16,7 @@
   bagnold     mu(I_theta) = tan(theta); Eq. 41 (Simpson) with a constant d
               equals the closed-form profile to 1e-9; p linear
   foamcase    internalField write/read round trip; time folders in order
+  bench       csv_text quotes a field with a comma or a quote (csv reads it back)
   runcase     solver_cost and per_step of a synthetic log; run-parallel.sh on
               2 ranks: rank 0's output in the log, empty rank files removed,
               a failing rank's output kept and shown, a bad rank count refused
@@ -23,6 +24,8 @@
 Usage: test_granseg.py [--reduced1d EXE] [unittest options]
 """
 
+import csv
+import io
 import math
 import os
 import shutil
@@ -34,7 +37,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
-from granseg import bagnold, foamcase, foamdict, layers, quadrature, runcase  # noqa: E402
+from granseg import bagnold, bench, foamcase, foamdict, layers, quadrature, runcase  # noqa: E402
 
 # reduced1d to test as a writer of layers.csv: --reduced1d EXE or $REDUCED1D
 REDUCED1D = os.environ.get("REDUCED1D")
@@ -326,6 +329,16 @@ class RunCase(unittest.TestCase):
                                  check=False)
                 self.assertEqual(rc, 2, bad)
                 self.assertIn("NP must be a positive integer", read(os.path.join(d, "log.y")))
+
+
+class Bench(unittest.TestCase):
+    def test_csv_text_quotes_names_with_commas(self):
+        rows = [["2 ranks, with dqmomSegregation", 16.3, "-"], ['say "auto"', 1, ""]]
+        text = bench.csv_text(["variant", "ms", "speed-up"], rows)
+        back = list(csv.reader(io.StringIO(text)))
+        self.assertEqual(back, [["variant", "ms", "speed-up"],
+                                ["2 ranks, with dqmomSegregation", "16.3", "-"],
+                                ['say "auto"', "1", ""]])
 
 
 if __name__ == "__main__":
