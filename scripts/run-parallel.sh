@@ -5,8 +5,8 @@
 # go there). Through mpirun's own output forwarding, every line OpenFOAM
 # flushes (each endl) wakes mpirun, which then takes a core from a rank and
 # the other rank waits for it: on the 2-core machine this cost the paper's
-# chute 5-12 % of a step (25 000 context switches in 500 steps, 3 500 this
-# way; benchmarks/chute, row "output through mpirun").
+# chute 2-5 % of a step (84 context switches of the machine per step, 12
+# this way; benchmarks/chute, rows "output through mpirun").
 #
 # Usage: scripts/run-parallel.sh LOG NP COMMAND [ARGS...]
 #   e.g. scripts/run-parallel.sh log.interFoam 2 interFoam -parallel
