@@ -35,5 +35,8 @@ endforeach()
 # restarts a finished cases/chute run (./Allrun): skipped without one
 seg_benchmark(chute 7200 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/chute/benchmark.py
     --work ${out}/chute/work --out ${out}/chute)
+# the two ranks' balance and the cores' speed (needs perf: skipped without)
+seg_benchmark(chute.balance 3600 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/chute/rank_balance.py
+    --work ${out}/chute/balance/work --out ${out}/chute/balance)
 seg_benchmark(chuteConvergence 14400 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/chuteConvergence/benchmark.py
     --work ${out}/chuteConvergence/work --out ${out}/chuteConvergence)

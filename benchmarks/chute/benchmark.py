@@ -30,7 +30,7 @@ Exit status 77 (ctest: skipped) when the case has no run to restart from
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   benchmarks/chute/benchmark.py [--from CASE] [--time T] [--work DIR]
                                 [--steps N] [--dt S] [--repeat N]
-                                [--only TEXT] [--out DIR]
+                                [--only REGEX] [--out DIR]
 """
 
 import argparse
@@ -198,7 +198,9 @@ def main():
                     help="runs of each variant, interleaved; the table gives the median "
                          "and the range (default %(default)s)")
     ap.add_argument("--only", default="",
-                    help="run only the variants whose name contains this text")
+                    help="run only the variants whose name matches this regular expression "
+                         "(re.search: a plain text matches the names containing it; "
+                         "'transportInterval auto$' the shipped pair alone)")
     ap.add_argument("--out", default=HERE, help="result.csv, result.md (default: %(default)s)")
     args = ap.parse_args()
     if args.steps < 2 or args.repeat < 1:
@@ -217,7 +219,11 @@ def main():
     owner = os.path.join(src, "constant", "polyMesh", "owner")
     m = re.search(r"nCells:\s*(\d+)", open(owner, errors="replace").read(4000))
     cells = int(m.group(1)) if m else None
-    variants = [v for v in VARIANTS if args.only in v[0]]
+    try:
+        only = re.compile(args.only)
+    except re.error as e:
+        ap.error("--only %r is not a regular expression: %s" % (args.only, e))
+    variants = [v for v in VARIANTS if only.search(v[0])]
     if not variants:
         ap.error("--only %r matches no variant" % args.only)
     load0, t0 = os.getloadavg()[0], time.time()
