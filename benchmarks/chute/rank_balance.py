@@ -67,6 +67,20 @@ def remove_perf_data(case):
             os.remove(os.path.join(case, name))
 
 
+def cpu_times(cpus):
+    """{cpu: (busy, steal) jiffies} from /proc/stat (steal: time the host
+    ran something else while this core had work, as far as it tells)."""
+    times = {}
+    with open("/proc/stat") as f:
+        for line in f:
+            m = re.match(r"cpu(\d+)\s+(.*)", line)
+            if m and int(m.group(1)) in cpus:
+                v = [int(x) for x in m.group(2).split()]
+                # user nice system idle iowait irq softirq steal
+                times[int(m.group(1))] = (v[0] + v[1] + v[2] + v[5] + v[6], v[7])
+    return times
+
+
 def perf_works():
     try:
         return subprocess.run(["perf", "record", "-q", "-o", os.devnull, "true"],
@@ -161,6 +175,7 @@ def main():
                              args.steps, args.dt)
     t_start = float(args.time)
     load0, t0 = os.getloadavg()[0], time.time()
+    times0 = cpu_times((a, b))
     kinds = [("1 rank on core %d alone" % a, "serial", [a]),
              ("1 rank on core %d alone" % b, "serial", [b]),
              ("1 rank on each core at once (two copies)", "serial", [a, b]),
@@ -184,6 +199,10 @@ def main():
             print("repeat %d/%d: %s: %s ms/step" % (rep + 1, args.repeat, name,
                   ", ".join("%.1f" % (1e3 * x) for x in walls[name][-len(where)
                             if kind == "serial" else -1:])), flush=True)
+    times1 = cpu_times((a, b))
+    steal = "; ".join("core %d %.1f %%" % (c, 100 * (times1[c][1] - times0[c][1])
+                                           / max(1, times1[c][0] - times0[c][0]))
+                      for c in (a, b) if c in times0 and c in times1)
     # each repeat's 2-rank runs against the same repeat's 1-rank runs alone
     # on the faster and on the slower core: with cores of unequal speed the
     # second is what an equal split of the cells can reach
@@ -222,7 +241,9 @@ def main():
              "the rank's perf samples (time waiting for the other rank). Efficiency: each "
              "repeat's 2-rank run against the same repeat's 1-rank runs, T1 / (2 T2)."
              % (os.path.relpath(src, TOP) if src.startswith(TOP) else src, args.time,
-                args.steps, args.dt, args.frequency, args.repeat)]
+                args.steps, args.dt, args.frequency, args.repeat),
+             "Steal time the machine reports over the benchmark (/proc/stat, of each core's "
+             "busy time): %s." % (steal or "not reported")]
     text = bench.write_result(
         args.out, "The paper's chute: the two ranks' balance and the cores' speed", header, rows,
         csv_rows=csv_rows,
