@@ -14,8 +14,12 @@ namespace
 
 // Below this shear rate the tangent of the partially regularised law is
 // evaluated here (it is infinite at gammaDot = 0); the stress itself is not
-// regularised.
+// regularised, except in a step that does not converge without (advance).
 constexpr double gammaDotMin = 1e-3;   // [1/s]
+// Width of the sign regularisation of such a step: tau gammaDot /
+// sqrt(gammaDot^2 + w^2), a relative change of w^2 / (2 gammaDot^2), 5e-7
+// at 1 /s.
+constexpr double signWidth = 1e-3;     // [1/s]
 constexpr int maxNewton = 60;
 constexpr double newtonTolerance = 1e-11;
 
@@ -93,7 +97,15 @@ double StartupFlow::residual(double dt, const std::vector<double>& d, const std:
         const double gd = j == 0 ? u[0] / (0.5 * dz_) : (u[j] - u[j - 1]) / dz_;
         const double dFace = j == 0 ? d[0] : 0.5 * (d[j - 1] + d[j]);
         double slope;
-        const double t = rheology_.stress(std::fabs(gd), p_[j], dFace, slope);
+        double t = rheology_.stress(std::fabs(gd), p_[j], dFace, slope);
+        if (regularised_)
+        {
+            // t rises over signWidth, not over a vanishing shear rate
+            const double root = std::sqrt(gd * gd + signWidth * signWidth);
+            const double sign = std::fabs(gd) / root;
+            slope = slope * sign + t * signWidth * signWidth / (root * root * root);
+            t *= sign;
+        }
         tau_[j] = gd < 0.0 ? -t : t;
         slope_[j] = slope;
     }
@@ -197,7 +209,36 @@ void StartupFlow::advance(double dt, const std::vector<double>& dCell)
     {
         throw seg::InputError("startup flow: expected a step > 0 and one diameter per cell");
     }
-    stepWithin(dt, dCell, 0);
+    const std::vector<double> start = u_;
+    try
+    {
+        stepWithin(dt, dCell, 0);
+    }
+    catch (const seg::InputError&)
+    {
+        // From a bed at rest every shear rate is 0, where the stress rises
+        // from 0 to about mu_s p within a vanishing shear rate (the partially
+        // regularised law; a jump between -mu_s p and +mu_s p for a law with
+        // mu(0) = mu_s): for steps of about 2e-4 s and below Newton then
+        // finds no step that lowers the residual, at any step length, and
+        // halving the step makes it worse. The same step with the sign
+        // regularised over signWidth converges; later steps have the law's
+        // stress again, and a run whose steps all converge without it is
+        // unchanged to the last bit.
+        u_ = start;
+        regularised_ = true;
+        try
+        {
+            stepWithin(dt, dCell, 0);
+        }
+        catch (...)
+        {
+            regularised_ = false;
+            throw;
+        }
+        regularised_ = false;
+        ++regularisedSteps_;
+    }
     time_ += dt;
 }
 

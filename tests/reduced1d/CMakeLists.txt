@@ -189,3 +189,7 @@ r1d_cli(time_tolerance_bad fail ARGS --time-tolerance 0 PATTERN "--time-toleranc
 r1d_cli(time_scheme_adaptive_startup fail ARGS --flow startup --time-scheme adaptive
         PATTERN "--time-scheme adaptive: needs --flow bagnold")
 r1d_cli(time_scheme_startup_default ok ARGS --flow startup --cells 30 --t-end 0.1 PATTERN "\\(10 bdf2 steps")
+# small steps from rest: Newton's fallback to the sign-regularised stress
+# (before it: "the momentum balance did not converge down to a step of ...")
+r1d_cli(flow_startup_small_steps ok ARGS --flow startup --cells 50 --dt 1e-4 --t-end 0.01 --no-plots
+        PATTERN "bottom")

@@ -33,9 +33,24 @@ double fourI2erfc(double x)
     return (1.0 + 2.0 * x * x) * std::erfc(x) - 2.0 * x * std::exp(-x * x) / std::sqrt(M_PI);
 }
 
+// max |u - u_Bagnold| / u_surface of a startup flow with uniform diameter d
+double bagnoldError(const StartupFlow& flow, const seg::ChuteParameters& chute,
+                    const seg::MuILaw& law, double d)
+{
+    const seg::BagnoldFlow bagnold(chute, law);
+    const int N = flow.cells();
+    const double dz = chute.depth / N;
+    double err = 0.0;
+    for (int i = 0; i < N; ++i)
+    {
+        err = std::fmax(err, std::fabs(flow.velocity()[i] - bagnold.velocity((i + 0.5) * dz, d)));
+    }
+    return err / bagnold.surfaceVelocity(d);
+}
+
 } // namespace
 
-TEST_CASE("flows: startup at long times = the steady Bagnold profile of the core", "[flows]")
+TEST_CASE("flows: startup = the steady Bagnold profile of the core at long times, from rest in any steps", "[flows]")
 {
     // partially regularised mu(I) (as --flow startup uses it), uniform d
     const seg::ChuteParameters chute = paperChuteParameters();
@@ -44,26 +59,55 @@ TEST_CASE("flows: startup at long times = the steady Bagnold profile of the core
     const int N = 200;
     StartupFlow flow(chute, rheology, N);
     const std::vector<double> d(N, 1.25e-3);
-    for (int k = 0; k < 300; ++k)
+    SECTION("large steps")
     {
-        flow.advance(0.2, d);   // 60 s: some ten time constants of the paper's values
+        for (int k = 0; k < 300; ++k)
+        {
+            flow.advance(0.2, d);   // 60 s: some ten time constants of the paper's values
+        }
+        const double err = bagnoldError(flow, chute, law, 1.25e-3);
+        const double uS = seg::BagnoldFlow(chute, law).surfaceVelocity(1.25e-3);
+        INFO("max |u - u_Bagnold| / u_surface = " << err << " (u_surface " << uS << " m/s)");
+        // the discrete shear (two-point differences) is second order except
+        // below the free surface, where gammaDot ~ sqrt(H - z): about 3e-5 here
+        CHECK(err < 2e-4);
+        // and it started from rest: at t = 0.2 s a fresh run is far from it
+        StartupFlow early(chute, rheology, N);
+        early.advance(0.2, d);
+        CHECK(early.velocity()[N - 1] < 0.5 * uS);
     }
-    const seg::BagnoldFlow bagnold(chute, law);
-    double err = 0.0;
-    const double dz = chute.depth / N;
-    for (int i = 0; i < N; ++i)
+    SECTION("small steps from rest (the stress's sign regularised where Newton fails)")
     {
-        err = std::fmax(err, std::fabs(flow.velocity()[i] - bagnold.velocity((i + 0.5) * dz, 1.25e-3)));
+        // Steps of 1e-4 s from rest: every shear rate is 0, where the law's
+        // stress rises from 0 to about mu_s p within a vanishing shear rate,
+        // and Newton found no step lowering the residual (it threw before
+        // the fallback to the sign-regularised stress).
+        const double dt = 1e-4;
+        for (int k = 0; k < 100; ++k)
+        {
+            REQUIRE_NOTHROW(flow.advance(dt, d));
+        }
+        CHECK(flow.regularisedSteps() >= 1);
+        // the bed above the base layer moves as a block: between rest and
+        // frictionless sliding, g sin(theta) t, and close to the Coulomb block
+        // of friction mu_s, g (sin(theta) - mu_s cos(theta)) t (the shear, and
+        // with it mu(I) - mu_s, is still small at t = 0.01 s)
+        const double t = 100 * dt;
+        const double sliding = chute.g * std::sin(chute.theta) * t;
+        const double coulomb = chute.g * (std::sin(chute.theta) - paperChute().muI.muS * std::cos(chute.theta)) * t;
+        const double uMid = flow.velocity()[N / 2];
+        INFO("u(H/2) = " << uMid << " m/s; Coulomb block " << coulomb << ", sliding " << sliding);
+        CHECK(uMid > 0.0);
+        CHECK(uMid < sliding);
+        CHECK(std::fabs(uMid - coulomb) < 0.05 * coulomb);
+        // and the regularised steps do not move where it ends: the steady
+        // Bagnold profile, as from large steps (the section above)
+        for (int k = 0; k < 300; ++k)
+        {
+            flow.advance(0.2, d);
+        }
+        CHECK(bagnoldError(flow, chute, law, 1.25e-3) < 2e-4);
     }
-    const double uS = bagnold.surfaceVelocity(1.25e-3);
-    INFO("max |u - u_Bagnold| / u_surface = " << err / uS << " (u_surface " << uS << " m/s)");
-    // the discrete shear (two-point differences) is second order except
-    // below the free surface, where gammaDot ~ sqrt(H - z): about 3e-5 here
-    CHECK(err / uS < 2e-4);
-    // and it started from rest: at t = 0.2 s a fresh run is far from it
-    StartupFlow early(chute, rheology, N);
-    early.advance(0.2, d);
-    CHECK(early.velocity()[N - 1] < 0.5 * uS);
 }
 
 TEST_CASE("flows: startup with a Newtonian stress = the analytic layer set in motion by gravity", "[flows]")

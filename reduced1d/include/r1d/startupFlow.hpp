@@ -17,7 +17,12 @@
 // tangent d tau / d gammaDot (evaluated at max(gammaDot, gammaDotMin) where
 // the partially regularised law's tangent is infinite at gammaDot = 0) and
 // a backtracking line search on the residual norm; a step whose Newton
-// iteration does not converge is redone as two half steps.
+// iteration does not converge is redone as two half steps, and a step that
+// does not converge down to 2^-30 of it is redone with the stress's sign
+// regularised, tau gammaDot / sqrt(gammaDot^2 + w^2) with w = 1e-3 /s (at
+// rest the stress rises from 0 to about mu_s p within a vanishing shear
+// rate: the first steps from rest of about 2e-4 s and below; a relative
+// change of 5e-7 at 1 /s).
 // At long times the solution is the steady Bagnold profile of the same law
 // (seg::BagnoldFlow), to the O(dz^1.5) error of the discrete shear near the
 // free surface, where gammaDot ~ sqrt(H - z).
@@ -81,7 +86,8 @@ public:
 
     // Advance by dt > 0 with the mean diameter d [m] of every cell (the
     // mu(I) law's inertial number uses it; a Newtonian stress ignores it).
-    // Throws seg::InputError when even 2^-30 dt does not converge.
+    // Throws seg::InputError when even 2^-30 dt does not converge, with the
+    // law's stress and with its sign regularised.
     void advance(double dt, const std::vector<double>& dCell);
 
     double time() const { return time_; }
@@ -97,6 +103,8 @@ public:
     double shearRate(double z) const;
     // Newton iterations and step halvings so far.
     long iterations() const { return iterations_; }
+    // Steps solved with the stress's sign regularised so far.
+    long regularisedSteps() const { return regularisedSteps_; }
 
 private:
     bool tryStep(double dt, const std::vector<double>& dCell);
@@ -111,6 +119,8 @@ private:
     double rhoB_;
     double time_ = 0.0;
     long iterations_ = 0;
+    long regularisedSteps_ = 0;
+    bool regularised_ = false;
     std::vector<double> u_, uOld_, p_, tau_, slope_, a_, b_, c_, r_, delta_, trial_;
 };
 
