@@ -129,11 +129,9 @@ def prepare(args, name, end_time, functions=None, template="column"):
 
 
 def interfoam(case, parallel=False, allow_failure=False):
-    if parallel:
-        run(["decomposePar", "-force"], case, "log.decomposePar")
-        return run(["mpirun", "-np", "2", "interFoam", "-parallel"], case,
-                   "log.interFoam", allow_failure)
-    return run(["interFoam"], case, "log.interFoam", allow_failure)
+    """interFoam in case, on 2 ranks as the shipped cases run it
+    (granseg.runcase.interfoam: rank 0 writes log.interFoam)."""
+    return runcase.interfoam(case, 2 if parallel else 1, check=not allow_failure)
 
 
 # ----------------------------------------------------------------- reading
