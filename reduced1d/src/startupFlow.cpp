@@ -87,7 +87,8 @@ double StartupFlow::velocityAt(double z) const
     return (1.0 - s) * u_[i] + s * u_[i + 1];
 }
 
-double StartupFlow::residual(double dt, const std::vector<double>& d, const std::vector<double>& u)
+double StartupFlow::residual(double dt, const std::vector<double>& d, const std::vector<double>& u,
+                             bool regularised)
 {
     const double drive = rhoB_ * chute_.g * std::sin(chute_.theta);
     const double inertia = rhoB_ / dt;
@@ -98,7 +99,7 @@ double StartupFlow::residual(double dt, const std::vector<double>& d, const std:
         const double dFace = j == 0 ? d[0] : 0.5 * (d[j - 1] + d[j]);
         double slope;
         double t = rheology_.stress(std::fabs(gd), p_[j], dFace, slope);
-        if (regularised_)
+        if (regularised)
         {
             // t rises over signWidth, not over a vanishing shear rate
             const double root = std::sqrt(gd * gd + signWidth * signWidth);
@@ -121,10 +122,10 @@ double StartupFlow::residual(double dt, const std::vector<double>& d, const std:
     return norm;
 }
 
-bool StartupFlow::tryStep(double dt, const std::vector<double>& d)
+bool StartupFlow::tryStep(double dt, const std::vector<double>& d, bool regularised)
 {
     const double inertia = rhoB_ / dt;
-    double norm = residual(dt, d, u_);
+    double norm = residual(dt, d, u_, regularised);
     for (int it = 0; it < maxNewton; ++it)
     {
         ++iterations_;
@@ -163,7 +164,7 @@ bool StartupFlow::tryStep(double dt, const std::vector<double>& d)
                 trial_[i] = u_[i] + step * delta_[i];
                 change = std::max(change, std::fabs(step * delta_[i]));
             }
-            trialNorm = residual(dt, d, trial_);
+            trialNorm = residual(dt, d, trial_, regularised);
             if (trialNorm <= (1.0 - 1e-4 * step) * norm || change <= newtonTolerance * (uMax + chute_.g * dt))
             {
                 break;
@@ -183,11 +184,11 @@ bool StartupFlow::tryStep(double dt, const std::vector<double>& d)
     return false;
 }
 
-void StartupFlow::stepWithin(double dt, const std::vector<double>& d, int depth)
+void StartupFlow::stepWithin(double dt, const std::vector<double>& d, int depth, bool regularised)
 {
     const std::vector<double> start = u_;
     uOld_ = start;
-    if (tryStep(dt, d))
+    if (tryStep(dt, d, regularised))
     {
         return;
     }
@@ -199,8 +200,8 @@ void StartupFlow::stepWithin(double dt, const std::vector<double>& d, int depth)
         throw seg::InputError(os.str());
     }
     u_ = start;
-    stepWithin(0.5 * dt, d, depth + 1);
-    stepWithin(0.5 * dt, d, depth + 1);
+    stepWithin(0.5 * dt, d, depth + 1, regularised);
+    stepWithin(0.5 * dt, d, depth + 1, regularised);
 }
 
 void StartupFlow::advance(double dt, const std::vector<double>& dCell)
@@ -212,7 +213,7 @@ void StartupFlow::advance(double dt, const std::vector<double>& dCell)
     const std::vector<double> start = u_;
     try
     {
-        stepWithin(dt, dCell, 0);
+        stepWithin(dt, dCell, 0, false);
     }
     catch (const seg::InputError&)
     {
@@ -226,17 +227,7 @@ void StartupFlow::advance(double dt, const std::vector<double>& dCell)
         // stress again, and a run whose steps all converge without it is
         // unchanged to the last bit.
         u_ = start;
-        regularised_ = true;
-        try
-        {
-            stepWithin(dt, dCell, 0);
-        }
-        catch (...)
-        {
-            regularised_ = false;
-            throw;
-        }
-        regularised_ = false;
+        stepWithin(dt, dCell, 0, true);
         ++regularisedSteps_;
     }
     time_ += dt;

@@ -107,10 +107,12 @@ public:
     long regularisedSteps() const { return regularisedSteps_; }
 
 private:
-    bool tryStep(double dt, const std::vector<double>& dCell);
+    // regularised: the stress's sign regularised over signWidth (advance)
+    bool tryStep(double dt, const std::vector<double>& dCell, bool regularised);
     // |R|^2 of the backward-Euler residual at u (fills r_, tau_, slope_).
-    double residual(double dt, const std::vector<double>& dCell, const std::vector<double>& u);
-    void stepWithin(double dt, const std::vector<double>& dCell, int depth);
+    double residual(double dt, const std::vector<double>& dCell, const std::vector<double>& u,
+                    bool regularised);
+    void stepWithin(double dt, const std::vector<double>& dCell, int depth, bool regularised);
 
     seg::ChuteParameters chute_;
     const Rheology& rheology_;
@@ -120,7 +122,6 @@ private:
     double time_ = 0.0;
     long iterations_ = 0;
     long regularisedSteps_ = 0;
-    bool regularised_ = false;
     std::vector<double> u_, uOld_, p_, tau_, slope_, a_, b_, c_, r_, delta_, trial_;
 };
 
