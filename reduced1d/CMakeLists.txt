@@ -19,6 +19,7 @@ add_library(reduced1dlib STATIC
     src/layers.cpp
     src/prediction.cpp
     src/output.cpp
+    src/stagedOutput.cpp
     src/commandLine.cpp)
 target_include_directories(reduced1dlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reduced1dlib PUBLIC segcore)

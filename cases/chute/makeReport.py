@@ -25,7 +25,6 @@ scripts/foam-env.sh sets)
 """
 
 import argparse
-import glob
 import math
 import os
 import re
@@ -34,7 +33,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import numpy as np  # noqa: E402
 
-from granseg import chute, layers, quadrature, reduced1d  # noqa: E402
+from granseg import chute, layers, outdir, quadrature, reduced1d  # noqa: E402
 from granseg.report import Report, fmt  # noqa: E402
 
 LAYERS = layers.LAYERS
@@ -81,6 +80,7 @@ class Run(object):
     def __init__(self, args):
         self.case = os.path.abspath(args.case)
         self.out = args.out
+        self.final_out = args.out
         self.top = os.path.abspath(args.top)
         self.params = chute.read_parameters(self.case)
         p = self.params
@@ -534,7 +534,8 @@ def section_cost(rep, run):
         rep.add("reduced1d commands:")
         rep.add()
         for m, (cmd, rc, text, folder) in sorted(run.r1d_runs.items()):
-            rep.add("    " + " ".join(cmd) + ("" if rc == 0 else "   # FAILED (exit %d)" % rc))
+            shown = " ".join(cmd).replace(run.out, run.final_out)
+            rep.add("    " + shown + ("" if rc == 0 else "   # FAILED (exit %d)" % rc))
         rep.add()
 
 
@@ -550,20 +551,29 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    run = Run(args)
-    os.makedirs(args.out, exist_ok=True)
-    for f in glob.glob(os.path.join(args.out, "*.png")):
-        os.remove(f)
-    run.travel = travel_time(run)
-    rep = Report(args.out)
-    section_header(rep, run)
-    section_window_history(rep, run, plt)
-    section_velocity_profile(rep, run, plt)
-    section_chute_profiles(rep, run, plt)
-    section_segregation(rep, run, plt)
-    section_accuracy(rep, run)
-    section_cost(rep, run)
-    print("makeReport: wrote %s" % rep.write())
+    # the report folder is replaced only when it is an earlier report
+    try:
+        folder = outdir.OwnedFolder(args.out, "cases/chute/makeReport.py")
+    except outdir.OutputError as e:
+        sys.stderr.write("makeReport: error: --out %s\n" % e)
+        return 2
+    with folder as staging:
+        run = Run(args)
+        run.out = staging
+        run.final_out = args.out
+        run.travel = travel_time(run)
+        rep = Report(staging)
+        section_header(rep, run)
+        section_window_history(rep, run, plt)
+        section_velocity_profile(rep, run, plt)
+        section_chute_profiles(rep, run, plt)
+        section_segregation(rep, run, plt)
+        section_accuracy(rep, run)
+        section_cost(rep, run)
+        rep.write()
+    for note in folder.notes:
+        print("makeReport: note: %s" % note)
+    print("makeReport: wrote %s" % os.path.join(args.out, "README.md"))
     return 0
 
 

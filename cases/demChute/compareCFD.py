@@ -37,7 +37,6 @@ Needs the OpenFOAM environment (source scripts/foam-env.sh), the library
 (./Allwmake) and build/cmake/reduced1d/reduced1d. About 1-3 min per run.
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -51,7 +50,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 sys.path.insert(0, os.path.join(HERE, "calibration"))
-from granseg import bench, foamcase, foamdict, layers, runcase  # noqa: E402
+from granseg import bench, foamcase, foamdict, layers, outdir, runcase  # noqa: E402
 import calibrate  # noqa: E402  (its loading, rheology fit and tables)
 
 PAPER_MU = {"muS": 0.176, "mu2": 0.643, "I0": 0.279}
@@ -229,8 +228,10 @@ def end_profiles(case, t_end, r1d_out, dem):
 
 
 def write_results(dest, dem, data, profiles):
-    tmp = tempfile.mkdtemp(prefix=".tmp-", dir=os.path.dirname(dest))
-    try:
+    """The result folder dest, replaced only when it is an earlier result of
+    this script (granseg.outdir)."""
+    folder = outdir.OwnedFolder(dest, "compareCFD.py")
+    with folder as tmp:
         with open(os.path.join(tmp, "layers.csv"), "w") as f:
             f.write("t_s,layer,M1_cfd_mm,M1_reduced1d_mm,M1_dem_mm\n")
             for k in data["keys"]:
@@ -250,17 +251,8 @@ def write_results(dest, dem, data, profiles):
         with open(os.path.join(tmp, "run.json"), "w") as f:
             json.dump(data["info"], f, indent=1)
             f.write("\n")
-        if os.path.isdir(dest):
-            old = dest + ".old"
-            shutil.rmtree(old, ignore_errors=True)
-            os.rename(dest, old)
-            os.rename(tmp, dest)
-            shutil.rmtree(old)
-        else:
-            os.rename(tmp, dest)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+    for note in folder.notes:
+        print("compareCFD.py: note: %s" % note)
 
 
 def slug(model):
@@ -294,8 +286,12 @@ def main(argv):
     exe = os.path.join(args.top, "build", "cmake", "reduced1d", "reduced1d")
     if not os.access(exe, os.X_OK):
         raise Failure("%s not found: run ./Allwmake" % exe)
+    if args.end is not None and not (args.end > 0 and math.isfinite(args.end)):
+        raise Failure("--end %s: expected a positive end time [s]" % args.end)
+    if args.cells is not None and args.cells < 3:
+        raise Failure("--cells %d: expected at least 3 cells across the bed" % args.cells)
     dem = load_dem(os.path.join(HERE, "results", args.run))
-    t_end = args.end or dem["t_end"]
+    t_end = dem["t_end"] if args.end is None else args.end
     cal = os.path.join(HERE, "calibration")
     if args.set == "paper":
         mu, flags = dict(PAPER_MU), list(PAPER_FLAGS)
@@ -318,6 +314,16 @@ def main(argv):
     if args.closures:
         flags = args.closures.split()
     entries = function_object_entries(exe, flags)
+    tag = "" if args.set == "paper" or args.model == DEFAULT_MODEL else "-" + slug(args.model)
+    if args.closures:
+        tag += "-closures"
+    dest = os.path.abspath(args.out or os.path.join(HERE, "results", "cfd",
+                                                    "%s-%s%s" % (dem["name"], args.set, tag)))
+    outdir.OwnedFolder(dest, "compareCFD.py", stage=False)   # refused now, not after the run
+    if args.work and os.path.exists(args.work) and os.listdir(args.work) \
+            and not os.path.isdir(os.path.join(args.work, "case")):
+        raise Failure("--work %s: holds files of its own, expected an empty or new folder"
+                      % args.work)
     work = args.work or tempfile.mkdtemp(prefix="compareCFD-")
     os.makedirs(work, exist_ok=True)
     case = os.path.join(work, "case")
@@ -361,14 +367,9 @@ def main(argv):
                 name: rms(cfd, dem["layers"], [k for k in keys if k[1] == name])
                 for name in layers.LAYERS},
         }
-        tag = "" if args.set == "paper" or args.model == DEFAULT_MODEL else "-" + slug(args.model)
-        if args.closures:
-            tag += "-closures"
-        dest = args.out or os.path.join(HERE, "results", "cfd",
-                                        "%s-%s%s" % (dem["name"], args.set, tag))
-        os.makedirs(os.path.dirname(os.path.abspath(dest)), exist_ok=True)
-        write_results(os.path.abspath(dest), dem, {"keys": keys, "cfd": cfd, "r1d": r1d,
-                                                   "fo_rows": cfd_rows, "info": info}, profiles)
+        os.makedirs(os.path.dirname(dest), exist_ok=True)
+        write_results(dest, dem, {"keys": keys, "cfd": cfd, "r1d": r1d,
+                                  "fo_rows": cfd_rows, "info": info}, profiles)
         r = info["rms_M1_mm"]
         print("  %d steps, %.0f s of interFoam" % (steps, wall))
         print("  RMS of layer M1 over (0, %g] s: CFD - DEM %.4f mm, reduced1d - DEM %.4f mm,"
@@ -384,6 +385,8 @@ def main(argv):
 if __name__ == "__main__":
     try:
         sys.exit(main(sys.argv[1:]))
-    except (Failure, runcase.RunError, foamdict.DictionaryError, OSError) as e:
+    except (Failure, runcase.RunError, foamdict.DictionaryError, outdir.OutputError,
+            foamcase.CopyError,
+            OSError) as e:
         print("compareCFD.py: error: %s" % e, file=sys.stderr)
         sys.exit(1)

@@ -51,7 +51,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 
-from granseg import dem, dem_psd  # noqa: E402
+from granseg import outdir, dem, dem_psd  # noqa: E402
 
 LAYERS = ("bottom", "middle", "top")
 COLOURS = {"bottom": "tab:green", "middle": "tab:orange", "top": "tab:blue"}
@@ -611,9 +611,20 @@ def main(argv=None):
         sys.stderr.write("makeReport.py: %s\n" % e)
         return 1
 
-    tmp_out = out + ".tmp"
-    shutil.rmtree(tmp_out, ignore_errors=True)
-    os.makedirs(tmp_out)
+    try:
+        folder = outdir.OwnedFolder(out, "cases/demChute/makeReport.py")
+    except outdir.OutputError as e:
+        sys.stderr.write("makeReport.py: error: --out %s\n" % e)
+        return 2
+    with folder as tmp_out:
+        write_report(tmp_out, results, main_run, models, runs, target, sensitivity)
+    for note in folder.notes:
+        print("makeReport.py: note: %s" % note)
+    print("makeReport.py: wrote %s" % os.path.join(out, "README.md"))
+    return 0
+
+
+def write_report(tmp_out, results, main_run, models, runs, target, sensitivity):
     figures(tmp_out, main_run, models, runs, target)
     sensitivity_figure(tmp_out, main_run, sensitivity)
 
@@ -786,9 +797,6 @@ def main(argv=None):
     w("")
     with open(os.path.join(tmp_out, "README.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
-    shutil.rmtree(out, ignore_errors=True)
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    os.replace(tmp_out, out)
 
     print("Layer M1 RMS error against the DEM (%s), t in (0, %g] s [mm]:" % (main_run["name"], T))
     print("%-38s %8s %8s %8s %8s" % ("model", "bottom", "middle", "top", "overall"))
@@ -802,8 +810,6 @@ def main(argv=None):
     for r, u_dem, u_b, u_bb in speed_rows:
         print("  %-14s theta %4g  H %.2f mm  DEM %s  Bagnold u(H) %s (top 1 mm %s)"
               % (r["name"], r["theta"], 1e3 * r["depth"], fmt(u_dem, 3), fmt(u_b, 3), fmt(u_bb, 3)))
-    print("makeReport.py: wrote %s" % os.path.join(out, "README.md"))
-    return 0
 
 
 if __name__ == "__main__":

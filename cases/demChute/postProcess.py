@@ -8,6 +8,7 @@ Reads RUN/run.json (time step, dump interval) and RUN/dumps/dump.<step>.txt
 layers, moments) in python/granseg/dem.py.
 """
 import argparse
+import math
 import os
 import sys
 
@@ -15,7 +16,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
 sys.path.insert(0, os.path.join(top, "python"))
 
-from granseg import dem, dem_psd  # noqa: E402
+from granseg import dem, dem_psd, outdir  # noqa: E402
 
 
 class Parser(argparse.ArgumentParser):
@@ -40,12 +41,24 @@ def main(argv=None):
     p.add_argument("--upto", type=float,
                    help="use the dumps up to this time [s] only (a run still going)")
     a = p.parse_args(argv)
-    if a.dz <= 0 or a.thickness <= 0 or a.window < 0:
-        p.error("--dz and --thickness must be positive and --window non-negative")
+    for flag, v, ok in (("--dz", a.dz, a.dz > 0), ("--thickness", a.thickness, a.thickness > 0),
+                        ("--window", a.window, a.window >= 0),
+                        ("--upto", a.upto, a.upto is None or a.upto > 0)):
+        if v is not None and not (math.isfinite(v) and ok):
+            p.error("%s %s: expected a finite %s value" % (
+                flag, v, "non-negative" if flag == "--window" else "positive"))
     try:
-        written = dem.process_run(a.run, a.psd, a.out, dz=a.dz, window=a.window,
-                                  thickness=a.thickness, upto=a.upto)
-    except (dem.DemError, dem_psd.PsdError) as e:
+        if a.out:
+            # a folder of the user's is replaced only when it is an earlier result
+            folder = outdir.OwnedFolder(a.out, "cases/demChute/postProcess.py", inputs=[a.psd])
+            with folder as staging:
+                dem.process_run(a.run, a.psd, staging, dz=a.dz, window=a.window,
+                                thickness=a.thickness, upto=a.upto)
+            written = [a.out]
+        else:
+            written = dem.process_run(a.run, a.psd, a.out, dz=a.dz, window=a.window,
+                                      thickness=a.thickness, upto=a.upto)
+    except (dem.DemError, dem_psd.PsdError, outdir.OutputError) as e:
         sys.stderr.write("postProcess.py: error: %s\n" % e)
         return 1
     print("postProcess.py: wrote " + ", ".join(written))

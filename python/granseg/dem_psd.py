@@ -161,6 +161,10 @@ def main(argv=None):
     except PsdError as e:
         sys.stderr.write("error: %s\n" % e)
         return 1
+    if os.path.exists(args.out) and os.path.samefile(args.out, args.psd):
+        sys.stderr.write("error: %s: is the PSD input, expected another file to write\n"
+                         % args.out)
+        return 1
     tmp = args.out + ".tmp"
     with open(tmp, "w") as f:
         f.write(liggghts_include(d, phi))

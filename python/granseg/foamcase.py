@@ -50,14 +50,30 @@ def latest_time(case):
     return names[-1]
 
 
+COPY_MARK = ".granseg-case-copy"
+
+
+class CopyError(Exception):
+    """dest of copy_case is not a copy copy_case made; str() is one line."""
+
+
 def copy_case(source, dest, keep_zero=False):
     """A clean copy of a case's inputs (0.orig, constant, system, scripts)
-    in dest (replaced): no time folders but 0.orig (and 0 with keep_zero),
-    no mesh, processor folders, postProcessing, logs or run variants."""
+    in dest: no time folders but 0.orig (and 0 with keep_zero), no mesh,
+    processor folders, postProcessing, logs or run variants. An existing
+    dest is replaced only when it is a copy made here (its COPY_MARK file:
+    the copy and whatever ran in it are this tool's); any other existing
+    folder raises CopyError and is left as it is."""
     patterns = RUN_OUTPUTS + (() if keep_zero else ("0",))
-    if os.path.exists(dest):
+    if os.path.lexists(dest):
+        if os.path.islink(dest) or not os.path.isfile(os.path.join(dest, COPY_MARK)):
+            raise CopyError("%s: exists and is not a case copy made by granseg.foamcase "
+                            "(no %s), expected a new folder (nothing replaced)" % (dest, COPY_MARK))
         shutil.rmtree(dest)
-    shutil.copytree(source, dest, ignore=shutil.ignore_patterns(*patterns))
+    shutil.copytree(source, dest, ignore=shutil.ignore_patterns(*(patterns + (COPY_MARK,))))
+    with open(os.path.join(dest, COPY_MARK), "w") as f:
+        f.write("a copy of %s made by granseg.foamcase.copy_case; replaced by its next copy\n"
+                % os.path.abspath(source))
     return dest
 
 

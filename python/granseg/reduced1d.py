@@ -23,10 +23,10 @@ def find(top, given=None):
 
 
 def run(cmd, out, log=None):
-    """Run a reduced1d command line writing to out (replaced); returns
-    (exit status, output text). The output goes to log too when given."""
-    if os.path.isdir(out):
-        shutil.rmtree(out)
+    """Run a reduced1d command line writing to out (its --out, which
+    reduced1d itself replaces when it holds an earlier result of its own);
+    returns (exit status, output text). The output goes to log too when
+    given."""
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True)
     if log:

@@ -84,7 +84,9 @@ std::string calibrateHelpText()
         "  --sigma-u M_S         noise of velocities [m/s]                      (0.02)\n"
         "  --max-iterations N    trust-region iterations                        (100)\n"
         "  --out DIR             fit.csv, fit_layers.csv, fit_velocity.csv, correlation.csv,\n"
-        "                        figures (written through a temporary folder)\n"
+        "                        figures (written through a temporary folder; an earlier\n"
+        "                        reduced1d-calibrate result is replaced, a folder holding\n"
+        "                        anything else or the data is refused)\n"
         "  --no-plots            no figures\n"
         "Exit status 0 on success, 1 with one line on stderr on any error.\n";
 }
@@ -274,6 +276,15 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
             throw seg::InputError("--out: give it once for the calibration, not inside a data set");
         }
         ds.options = parsed.options;
+        cl.inputs.insert(cl.inputs.end(), parsed.inputs.begin(), parsed.inputs.end());
+        if (!ps.layers.empty())
+        {
+            cl.inputs.push_back({"--data", ps.layers});
+        }
+        if (!ps.velocity.empty())
+        {
+            cl.inputs.push_back({"--velocity", ps.velocity});
+        }
         if (!parsed.timeSchemeGiven)
         {
             // equal steps: the model is then a smooth function of the

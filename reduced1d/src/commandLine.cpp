@@ -167,9 +167,11 @@ std::string helpText(const std::string& defaultPsd)
           "                   mid-depth) and top (down from the surface) layers [m],\n"
           "                   0 < M <= depth; match a CFD's or an experiment's    (0.004)\n"
           "  --out DIR        write layers.csv, profile.csv, case.csv, input_psd.csv and\n"
-          "                   figures into DIR, built in DIR.tmp-PID and swapped in whole:\n"
-          "                   an earlier result is replaced at once, or not at all on\n"
-          "                   failure; a DIR holding other than .csv/.png files is refused\n"
+          "                   figures into DIR, built in DIR.tmp-PID-N and swapped in whole:\n"
+          "                   an earlier reduced1d result (its .granseg-output manifest\n"
+          "                   lists its files) is replaced at once, or not at all on\n"
+          "                   failure; a DIR holding anything else, or an input of the\n"
+          "                   run, is refused; a link to a folder is followed\n"
           "  --no-plots       CSV files only (figures need /usr/bin/python3 + matplotlib)\n"
           "  --print-entries  print the closures given (segregation velocity, drag,\n"
           "                   diffusivity) as the dqmomSegregation function object's\n"
@@ -475,6 +477,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         o.model.flow = FlowModel::kinematics;
         o.model.kinematics = std::make_shared<Kinematics>(Kinematics::readCsv(kinematicsPath));
+        cl.inputs.push_back({"--kinematics", kinematicsPath});
         if (!depthGiven)
         {
             o.model.chute.depth = o.model.kinematics->depth();
@@ -522,6 +525,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     o.psdDiameterMm = psd.diameters();
     o.psdFraction = psd.fractions();
     o.psdSource = cl.psdPath.empty() ? path + " (default)" : path;
+    cl.inputs.push_back({cl.psdPath.empty() ? "the default PSD" : "--psd", path});
     return cl;
 }
 

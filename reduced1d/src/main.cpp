@@ -31,7 +31,11 @@ int main(int argc, char** argv)
         std::unique_ptr<r1d::StagedOutput> out;
         if (!cl.outDir.empty())
         {
-            out.reset(new r1d::StagedOutput(cl.outDir, "--out"));
+            out.reset(new r1d::StagedOutput(cl.outDir, "--out", "reduced1d", cl.inputs));
+            for (const std::string& n : out->notes())
+            {
+                std::cout << "reduced1d: note: " << n << "\n";
+            }
         }
         const r1d::Prediction p = r1d::predict(cl.options);
         std::string figures;
@@ -42,7 +46,12 @@ int main(int argc, char** argv)
             {
                 figures = r1d::makeFigures(R1D_PYTHON, R1D_PLOT_SCRIPT, out->path());
             }
+            const std::size_t before = out->notes().size();
             out->commit();
+            for (std::size_t k = before; k < out->notes().size(); ++k)
+            {
+                std::cout << "reduced1d: note: " << out->notes()[k] << "\n";
+            }
         }
         r1d::printSummary(p, std::cout);
         if (out)

@@ -150,24 +150,11 @@ r1d_cli(summary_echo ok ARGS --fixed-d 1.25 --steady --method classes --layer-th
         PATTERN "theta 30 deg, depth 0.015 m, PSD .*seed_psd_10class.csv \\(default\\) \\(10 classes, 0.5 to 1.85 mm\\).*segregationVelocity marks2012, drag constant \\(c 60000 s\\^-2\\), diffusivity constant \\(D 1.2e-05 m\\^2/s\\).*mu_s 0.176, mu_2 0.643, I0 0.279.*method classes \\(10 classes\\), 200 cells, steady state.*flow at steady state: surface velocity 3.866 m/s, flux per unit width 0.0348 m\\^2/s.*I_theta 1.706.*at steady state \\(3 mm layers\\)")
 r1d_cli(summary_power_drag ok ARGS --drag power --c0 5e4 --beta-p 0.3 --diffusivity shearScaled --D-a 0.05 --D0 1e-6
         --cells 40 --t-end 0.2 PATTERN "drag power \\(c0 50000 s\\^-2, p0 100 Pa, betaP 0.3, Ir 1, betaI 0\\), diffusivity shearScaled \\(a 0.05, D0 1e-06 m\\^2/s\\).*flow at t = 0.2 s: surface velocity")
-# issue 12 item 5: --out replaces an earlier result whole or not at all
-# (2 records x 3 layers + header = 7 lines: the new layers.csv, not the
-# one-line earlier one; the earlier figure gone with --no-plots)
-r1d_cli(out_replaces_earlier ok ARGS --cells 30 --t-end 0.1 --out run --no-plots OUT run
-        PREPDIRS run PREPFILES run/layers.csv run/layer_psd.png run/profiles.png
-        FILES layers.csv profile.csv LINES layers.csv:7 ABSENT run/layer_psd.png run/profiles.png)
-# a user's folder inside: refused before the solve, the earlier layers.csv kept
-r1d_cli(out_user_folder_inside fail ARGS --cells 30 --t-end 0.1 --out run --no-plots OUT run
-        PREPDIRS run run/profile.csv PREPFILES run/layers.csv run/profile.csv/notes.txt LINES layers.csv:1
-        PATTERN "--out run: run/profile.csv is a folder, expected an empty folder or an earlier result \\(nothing replaced\\)")
-# a failed solve leaves the earlier result as it was
-r1d_cli(out_failed_run_keeps_earlier fail ARGS --c 1e-300 --t-end 0.1 --out run OUT run
-        PREPDIRS run PREPFILES run/layers.csv LINES layers.csv:1 PATTERN "too stiff")
+# --out: what it replaces and refuses is tested in tests/robustness
+# (test_output_folders.py: earlier results, users' files, inputs, links,
+# stale and killed runs)
 r1d_cli(out_trailing_slash ok ARGS --cells 30 --t-end 0.1 --out newdir/ --no-plots OUT newdir
         FILES layers.csv profile.csv PATTERN "wrote newdir/layers.csv")
-r1d_cli(calibrate_out_replaces_earlier ok TOOL reduced1d-calibrate
-        ARGS --cells 60 --dt 0.02 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --out fit --no-plots OUT fit
-        PREPDIRS fit PREPFILES fit/fit.csv fit/fit_layers.png FILES fit.csv correlation.csv ABSENT fit/fit_layers.png)
 # issue 12 item 7 (reduced1d): PSD files and flags a user gets wrong
 # a spreadsheet's UTF-8 byte-order mark is accepted (2 classes 1 and 2 mm, 50/50: M1 1.5 mm)
 r1d_cli(psd_utf8_bom ok ARGS --psd ${R1D_DATA}/psd_bom.csv --method classes --cells 30 --t-end 0.1

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "r1d/calibration.hpp"
+#include "r1d/stagedOutput.hpp"
 
 namespace r1d
 {
@@ -23,6 +24,7 @@ struct CalibrateCommandLine
     std::vector<DataSet> data;
     CalibrationOptions options;
     std::string outDir;
+    std::vector<RunInput> inputs;   // every data file and every data set's --psd/--kinematics
     bool plots = true;
     bool help = false;
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "r1d/prediction.hpp"
+#include "r1d/stagedOutput.hpp"
 
 namespace r1d
 {
@@ -15,6 +16,7 @@ struct CommandLine
     PredictionOptions options;
     std::string psdPath;     // empty: the shipped default
     std::string outDir;      // empty: no files
+    std::vector<RunInput> inputs;   // the files the run reads (--psd, --kinematics, the default PSD)
     bool plots = true;
     bool help = false;
     bool printEntries = false;      // --print-entries: the closures as dictionary entries
