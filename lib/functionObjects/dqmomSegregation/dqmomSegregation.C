@@ -307,6 +307,7 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(obr_, name),
     stepStartTime_(0),
+    lastExecutedIndex_(-1),
     pRefTolerance_(0.05)
 {
     read(dict);
@@ -334,6 +335,7 @@ bool Foam::functionObjects::dqmomSegregation::read
         return true;
     }
 
+    checkExecuteControl(functionDict);
     fvMeshFunctionObject::read(functionDict);
     writeFile::read(functionDict);
 
@@ -376,6 +378,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     const surfaceScalarField& alphaPhi =
         mesh_.lookupObject<surfaceScalarField>(alphaPhiName_);
     const scalar deltaT = runTime.deltaTValue();
+    checkNoSkippedStep();
 
     // pRef against the air's pressure at write times (not at the first
     // step: the start from rest has pressure transients of kPa in the bed)

@@ -148,6 +148,14 @@ Note
     - interFoam must not sub-cycle alpha: nAlphaSubCycles 1 (its
       alphaPhi0 is then the flux of the whole step); anything else is a
       fatal error.
+    - The function object must execute every flow time step: each call
+      integrates the step just taken (its deltaT, alpha.oldTime and phase
+      flux), so an executeControl or executeInterval that skips steps would
+      lose their physical time. Anything but the default (timeStep, 1) is
+      a FatalIOError pointing to transportInterval, and a call that finds
+      a step missed since the last (a run-time edit, a trigger) stops the
+      run with a FatalError. writeControl/writeInterval set the layer
+      output as usual.
     - transportInterval N > 1 advances the population balance once every
       N solver time steps, by their sum, with the time-averaged phase flux:
       the phase continuity of the N steps holds exactly (the alpha change
@@ -295,6 +303,10 @@ class dqmomSegregation
         //- Start time of the population-balance step being taken [s]
         scalar stepStartTime_;
 
+        //- Time index of the last execute() (-1: none yet in this run):
+        //  every flow step must reach the population balance
+        label lastExecutedIndex_;
+
         //- pRef of the muI viscosity (empty without muI) and the check's
         //  tolerance, a fraction of the bed's overburden
         DynamicList<scalar> muIPRef_;
@@ -338,6 +350,17 @@ class dqmomSegregation
             const dictionary& dict,
             const wordHashSet& asked
         ) const;
+
+        //- FatalIOError for an executeControl/executeInterval that would
+        //  skip flow steps: the population balance integrates the step it
+        //  is called in (its alpha.oldTime, deltaT and phase flux), so a
+        //  skipped step is lost physical time. transportInterval is the
+        //  way to take fewer population-balance steps.
+        void checkExecuteControl(const dictionary& dict) const;
+
+        //- FatalError when execute() missed a flow time step (a timeStart
+        //  or trigger gap, a run-time edit of the controls)
+        void checkNoSkippedStep();
 
         //- One FatalIOError listing every missing scheme and solver entry
         void checkSchemesAndSolvers

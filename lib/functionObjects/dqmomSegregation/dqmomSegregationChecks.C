@@ -100,6 +100,48 @@ void Foam::functionObjects::dqmomSegregation::readSolverFields
 }
 
 
+void Foam::functionObjects::dqmomSegregation::checkExecuteControl
+(
+    const dictionary& dict
+) const
+{
+    const word control =
+        dict.getOrDefault<word>("executeControl", "timeStep");
+    const label interval = dict.getOrDefault<label>("executeInterval", 1);
+    if (control != "timeStep" || interval != 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'executeControl " << control << "; executeInterval "
+            << interval << "': " << type() << " must execute every time"
+            << " step (it integrates the step it is called in, so skipped"
+            << " steps would be lost physical time). Remove both entries"
+            << " (default: timeStep, 1) and set 'transportInterval N' or"
+            << " 'transportInterval auto' for fewer population-balance steps"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkNoSkippedStep()
+{
+    const label index = mesh_.time().timeIndex();
+    if (lastExecutedIndex_ >= 0 && index != lastExecutedIndex_ + 1)
+    {
+        FatalErrorInFunction
+            << type() << ' ' << name() << ": executed at time step " << index
+            << " (t = " << mesh_.time().timeName() << " s) after step "
+            << lastExecutedIndex_ << ": " << (index - lastExecutedIndex_ - 1)
+            << " flow step(s) did not reach the population balance, whose"
+            << " state would lag the flow. Something switched the function"
+            << " object off between them (a run-time edit of 'enabled',"
+            << " 'executeControl' or a trigger); keep it executing every"
+            << " step and use 'transportInterval' for fewer steps"
+            << exit(FatalError);
+    }
+    lastExecutedIndex_ = index;
+}
+
+
 void Foam::functionObjects::dqmomSegregation::checkKnownEntries
 (
     const dictionary& dict,

@@ -23,6 +23,10 @@ bad start or a bad input stops with a message naming the cause:
   shippedInclined the shipped cases/inclinedPlane: both checks run quietly;
                   depth.dat and layers.dat headers read by Python's csv
                   module without leading spaces.
+  executeInterval, executeControlWriteTime
+                  executeInterval 5 / executeControl writeTime: a FatalIOError
+                  naming the entry and pointing to transportInterval (the
+                  function object integrates only the step it is called in).
   unknownEntry    'nodse 3' in the function object (two edits from 'nodes'):
                   FatalIOError listing it, the suggestion and the valid ones
                   (other unknown entries, e.g. #included macro parameters,
@@ -477,6 +481,15 @@ TESTS = {
     "restartMissing": test_restart_missing,
     "tinyC": test_tiny_c,
     # a misspelt entry is not ignored: the unknown key and the valid ones
+    # executeInterval/executeControl would skip flow steps (issue 23 item 1)
+    "executeInterval": start_up_error(
+        "executeInterval", lambda case: add_function_entry(case, "executeInterval", "5"),
+        ["executeControl timeStep; executeInterval 5", "must execute every time step",
+         "transportInterval"]),
+    "executeControlWriteTime": start_up_error(
+        "executeControlWriteTime",
+        lambda case: add_function_entry(case, "executeControl", "writeTime"),
+        ["executeControl writeTime; executeInterval 1", "transportInterval"]),
     "unknownEntry": start_up_error(
         "unknownEntry", lambda case: add_function_entry(case, "nodse", "3"),
         ["Unknown entry", "nodse", "nodes", "valid entries"]),
