@@ -47,6 +47,7 @@ FUNCTION = """
 segregation
 {
     type            dqmomSegregation;
+    segregationDirection chute;
     libs            ("%(lib)s");
     alpha           alpha.solid;
     method          %(method)s;

@@ -28,6 +28,7 @@ License
 
 #include "dqmomSegregation.H"
 #include "chuteAxes.H"
+#include "segregationDirection.H"
 #include "granularFaces.H"
 #include "segregationFluxScheme.H"
 #include "dqmomSourceTerms.H"
@@ -143,7 +144,7 @@ void Foam::functionObjects::dqmomSegregation::advance
                 talphaFace0(),
                 *gammaDotPtr,
                 drag_->faceValues(*gammaDotPtr, fields.dMean())(),
-                axes_->segregationAreaFlux()
+                direction_->areaFlux()
             )
         );
         nSub = segregationFlux_->segregate
@@ -248,7 +249,7 @@ void Foam::functionObjects::dqmomSegregation::readParts
     readAmbientPressure(dict, alpha.group());
 
     inflow_.reset(new inflowDistribution(dict, dqmom));
-    axes_.reset(new chuteAxes(mesh_, dict));
+    direction_ = segregationDirection::New(mesh_, dict);
 
     checkSchemesAndSolvers(dict, dqmom);
 
@@ -271,12 +272,22 @@ void Foam::functionObjects::dqmomSegregation::readParts
 
     if (dict.found("layers"))
     {
+        const chuteAxes* axes = direction_->axes();
+        if (!axes)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'layers': the layer statistics are counted from a"
+                << " chute's base, expected segregationDirection chute (in"
+                << " other geometries use the mixing statistics this function"
+                << " object writes, or sets/probes/volFieldValue of dMean)"
+                << exit(FatalIOError);
+        }
         layers_.reset
         (
             new layerStatistics
             (
-                mesh_, dict.subDict("layers"), axes_->normal(),
-                axes_->flowDirection()
+                mesh_, dict.subDict("layers"), axes->normal(),
+                axes->flowDirection()
             )
         );
     }
@@ -308,7 +319,8 @@ Foam::functionObjects::dqmomSegregation::dqmomSegregation
     writeFile(obr_, name),
     stepStartTime_(0),
     lastExecutedIndex_(-1),
-    pRefTolerance_(0.05)
+    pRefTolerance_(0.05),
+    ambientNotCheckedReported_(false)
 {
     read(dict);
 }
@@ -363,6 +375,7 @@ bool Foam::functionObjects::dqmomSegregation::read
     {
         createLayerFiles();
     }
+    createMixingFile();
 
     Info<< endl;
 
@@ -411,6 +424,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     {
         fields_->write();
         intervalControl_.writeState(propertyDict());
+        writeMixing();
     }
 
     return true;
@@ -434,7 +448,7 @@ bool Foam::functionObjects::dqmomSegregation::write()
         fields_->moments(),
         mesh_.time().value(),
         writePrecision_,
-        Pstream::master() ? &file() : nullptr,
+        Pstream::master() && writeToFile() ? &file() : nullptr,
         Pstream::master() ? depthFilePtr_.get() : nullptr
     );
 

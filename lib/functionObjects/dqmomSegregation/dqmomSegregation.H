@@ -48,10 +48,14 @@ Description
     with the segregation velocity (Eqs. 7-10; marks2012)
     \f[
         \vec v_{s,a} = \frac{\dot\gamma}{c}\left(\frac{\xi_a}{M_1} - 1\right)
-        |\vec g| (\sin\theta\, \vec e_f + \cos\theta\, \vec e_n),
+        \vec a_s,
         \qquad \dot\gamma = \sqrt{2}\,|\symm(\grad \vec u)|
     \f]
-    (large grains move up and downstream) and the sources of Eq. 18 with
+    where the segregationDirection model gives \f$\vec a_s\f$: chute, the
+    paper's \f$|\vec g| (\sin\theta\, \vec e_f + \cos\theta\, \vec e_n)\f$
+    (large grains move up and downstream); gravity, \f$-\vec g\f$; or
+    pressureGradient, \f$-\grad p/\rho\f$ (any geometry:
+    segregationDirection.H) and the sources of Eq. 18 with
     \f$\chi_a = D \phi_a |\grad \xi_a|^2\f$ (Eq. 20). Method classes:
     each sieve class is a transported fraction with its fixed diameter (the
     same fluxes, no sigma equations, no sources), the accuracy reference
@@ -71,8 +75,11 @@ Description
     where there are no grains: see Note). Every output interval it writes the layer
     statistics of a streamwise window to
     postProcessing/<name>/<startTime>/layers.dat (columns
-    t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2; layerStatistics.H)
-    and the local bed depth to depth.dat.
+    t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2; layerStatistics.H;
+    chute mode only) and the local bed depth to depth.dat; at every write
+    time, in any geometry, mixing.dat: the granular volume of each class or
+    node, the segregation index and Lacey mixing indices
+    (mixingStatistics.H).
 
 Usage
     Minimal example in system/controlDict.functions:
@@ -83,6 +90,7 @@ Usage
         libs            ("$FOAM_USER_LIBBIN/libgranularSegregation.so");
         alpha           alpha.solid;
         method          dqmom;
+        segregationDirection gravity;
         psdFile         "<constant>/psd.csv";
         c               6e4;
         D               1.2e-5;
@@ -97,6 +105,7 @@ Usage
         U            | velocity field                       | word | no    | U
         alphaPhi     | phase flux of alpha                  | word | no    | alphaPhi0.<phase>
         method       | dqmom or classes                     | word | yes   | -
+        segregationDirection | chute, gravity or pressureGradient | word | yes | -
         nodes        | quadrature nodes n (1..5, dqmom)     | label | no   | 2
         psdFile      | CSV diameter_mm,volume_fraction      | fileName | psdFile or psd | -
         psd          | ((diameter_m fraction) ...)          | list | psdFile or psd | -
@@ -107,10 +116,10 @@ Usage
         D            | constant diffusivity [m^2/s]         | scalar | if constant | -
         a            | shearScaled D = a gammaDot dMean^2 + D0 | scalar | if shearScaled | -
         D0           | floor of shearScaled [m^2/s]         | scalar | no    | 0
-        normal       | base normal, pointing up             | vector | without chuteSlopeForce | -
+        normal       | chute: base normal, pointing up      | vector | chute without chuteSlopeForce | -
         gravity      | gravity override [m/s^2]             | vector | no    | g + chuteSlopeForce
-        flowDirection| downslope direction                  | vector | if theta = 0 | -
-        layers       | layer statistics (centre, halfWidth, thickness, base) | dict | no | -
+        flowDirection| chute: downslope direction           | vector | chute, if theta = 0 | -
+        layers       | chute: layer statistics (centre, halfWidth, thickness, base) | dict | no | -
         segregationScheme | upwind, vanLeer or Minmod       | word | no    | divSchemes div(segregation,dqmom)
         maxSegregationCo | sub-cycling limit of the segregation | scalar | no | 0.5
         maxSegregationSubCycles | bound on the sub-cycles per step | label | no | 1000
@@ -131,7 +140,9 @@ Usage
     (constantDragCoefficient.H, powerDragCoefficient.H), diffusivityModel.H
     (constantDiffusivity.H, shearScaledDiffusivity.H); the numerics':
     segregationFluxScheme.H, phaseWeightedTransport.H, granularFaces.H,
-    dqmomSourceTerms.H, chuteAxes.H, inflowDistribution.H, mallocTuning.H.
+    dqmomSourceTerms.H, segregationDirection.H (chuteAxes.H),
+    inflowDistribution.H, mallocTuning.H; the output: layerStatistics.H,
+    mixingStatistics.H.
 
     The inherited entries are elaborated in:
      - \link functionObject.H \endlink
@@ -233,6 +244,7 @@ SourceFiles
 #include "diffusivityModel.H"
 #include "transportIntervalAccumulator.H"
 #include "transportIntervalControl.H"
+#include "mixingStatistics.H"
 #include "shearRate.H"
 #include "trackedDictionary.H"
 
@@ -243,7 +255,7 @@ SourceFiles
 namespace Foam
 {
 
-class chuteAxes;
+class segregationDirection;
 class granularFaces;
 class segregationFluxScheme;
 class dqmomSourceTerms;
@@ -274,7 +286,8 @@ class dqmomSegregation
         transportIntervalControl intervalControl_;
 
         //- Gravity and the chute's axes
-        std::unique_ptr<chuteAxes> axes_;
+        //- Direction and magnitude of the segregation (chute, gravity, ...)
+        autoPtr<segregationDirection> direction_;
 
         //- The PSD and the fields of the population balance
         std::unique_ptr<inflowDistribution> inflow_;
@@ -297,6 +310,9 @@ class dqmomSegregation
         std::unique_ptr<layerStatistics> layers_;
         autoPtr<OFstream> depthFilePtr_;
 
+        //- mixing.dat: class volumes, segregation and mixing indices
+        autoPtr<OFstream> mixingFilePtr_;
+
         //- The pending interval (transportInterval > 1)
         transportIntervalAccumulator interval_;
 
@@ -311,6 +327,9 @@ class dqmomSegregation
         //  tolerance, a fraction of the bed's overburden
         DynamicList<scalar> muIPRef_;
         scalar pRefTolerance_;
+
+        //- The closed-domain note of checkAmbientPressure is printed once
+        mutable bool ambientNotCheckedReported_;
 
         //- Shear rate [1/s], kept between steps
         shearRate gammaDot_;
@@ -382,13 +401,20 @@ class dqmomSegregation
             const sizeDistributionFields::methodType method
         ) const;
 
-        //- FatalError when pRef differs from the pressure of the air above
-        //  the bed or granular cells lie below pRef (a wrong pRef gives a
-        //  wrong flow without another symptom)
+        //- FatalError when pRef differs from the ambient pressure the case
+        //  imposes (p on the air faces of the patches with a fixed p_rgh):
+        //  a wrong pRef gives a wrong flow without another symptom. Not
+        //  checked in a closed domain (a note)
         void checkAmbientPressure() const;
 
         //- Open layers.dat and depth.dat
         void createLayerFiles();
+
+        //- Open mixing.dat
+        void createMixingFile();
+
+        //- A row of mixing.dat for the current state (mixingStatistics.H)
+        void writeMixing();
 
         //- No copy construct
         dqmomSegregation(const dqmomSegregation&) = delete;

@@ -263,73 +263,112 @@ void Foam::functionObjects::dqmomSegregation::readAmbientPressure
 
 void Foam::functionObjects::dqmomSegregation::checkAmbientPressure() const
 {
-    if (muIPRef_.empty() || !mesh_.foundObject<volScalarField>("p"))
+    if
+    (
+        muIPRef_.empty()
+     || !mesh_.foundObject<volScalarField>("p")
+     || !mesh_.foundObject<volScalarField>("p_rgh")
+    )
     {
         return;
     }
     const scalar pRef = muIPRef_.first();
-    const scalarField& p = mesh_.lookupObject<volScalarField>("p");
-    const scalarField& alpha =
-        mesh_.lookupObject<volScalarField>(alphaName_).primitiveField();
-    const scalarField& V = mesh_.V();
+    const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
+    const volScalarField& pRgh = mesh_.lookupObject<volScalarField>("p_rgh");
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_);
 
-    // The air (alpha < 0.01): its pressure is the ambient one to within its
-    // own weight (rho_air g h, 0.06 Pa over 5 mm); the granular cells
-    // (alpha > 0.5): their mean pressure gives the bed's overburden
-    scalar airPV = 0, airV = 0, granularPV = 0, granularV = 0;
-    label nGranular = 0;
+    // The ambient pressure is where the case imposes it: the faces of the
+    // patches with a fixed p_rgh (fixedValue, totalPressure, prgh...)
+    // that air passes. Not the air cells' mean: a falling jet, a bed
+    // surging into the top or air trapped under a heap carry pressures of
+    // their own there.
+    scalar airPA = 0, airA = 0;
+    wordHashSet openPatches;
+    forAll(pRgh.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pp = pRgh.boundaryField()[patchi];
+        if (!pp.fixesValue() || pp.coupled())
+        {
+            continue;
+        }
+        const scalarField& a = alpha.boundaryField()[patchi];
+        const scalarField& pb = p.boundaryField()[patchi];
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        forAll(a, facei)
+        {
+            if (a[facei] < 0.01)
+            {
+                airPA += pb[facei]*magSf[facei];
+                airA += magSf[facei];
+                openPatches.insert(pp.patch().name());
+            }
+        }
+    }
+    reduce(airPA, sumOp<scalar>());
+    reduce(airA, sumOp<scalar>());
+    if (!(airA > 0))
+    {
+        // (closed domain, or no air on the open patches)
+        if (!ambientNotCheckedReported_)
+        {
+            ambientNotCheckedReported_ = true;
+            Info<< type() << ' ' << name() << ": no patch with a fixed"
+                << " p_rgh passes air (a closed domain?): muI pRef " << pRef
+                << " Pa not checked against an ambient pressure; the"
+                << " granular pressure is p - pRef" << endl;
+        }
+        return;
+    }
+    const scalar pAmbient = airPA/airA;
+
+    // The bed's mean overburden sets the tolerance
+    scalar granularPV = 0, granularV = 0;
+    const scalarField& V = mesh_.V();
     forAll(alpha, celli)
     {
-        if (alpha[celli] < 0.01)
-        {
-            airPV += p[celli]*V[celli];
-            airV += V[celli];
-        }
-        else if (alpha[celli] > 0.5)
+        if (alpha[celli] > 0.5)
         {
             granularPV += p[celli]*V[celli];
             granularV += V[celli];
-            ++nGranular;
         }
     }
-    reduce(airPV, sumOp<scalar>());
-    reduce(airV, sumOp<scalar>());
     reduce(granularPV, sumOp<scalar>());
     reduce(granularV, sumOp<scalar>());
-    reduce(nGranular, sumOp<label>());
-    if (!(airV > 0) || nGranular == 0)
-    {
-        return;
-    }
-    const scalar pAmbient = airPV/airV;
-    // The bed's mean overburden (half the base pressure of a uniform bed)
-    const scalar overburden = granularPV/granularV - pAmbient;
+    const scalar overburden =
+        granularV > 0 ? granularPV/granularV - pAmbient : 0;
     const scalar tolerance = max(1.0, pRefTolerance_*mag(overburden));
 
-    label nBelow = 0;
-    forAll(alpha, celli)
+    if (mag(pAmbient - pRef) > tolerance)
     {
-        if (alpha[celli] > 0.5 && p[celli] < pRef - tolerance)
+        List<wordList> names(Pstream::nProcs());
+        names[Pstream::myProcNo()] = openPatches.sortedToc();
+        Pstream::gatherList(names);
+        Pstream::scatterList(names);
+        wordHashSet all;
+        for (const wordList& n : names)
         {
-            ++nBelow;
+            all.insert(n);
         }
-    }
-    reduce(nBelow, sumOp<label>());
-    const scalar shareBelow = scalar(nBelow)/nGranular;
-
-    if (mag(pAmbient - pRef) > tolerance || shareBelow > 0.01)
-    {
+        string patchNames;
+        for (const word& n : all.sortedToc())
+        {
+            patchNames += (patchNames.empty() ? "" : ", ") + n;
+        }
         FatalErrorInFunction
             << "pRef " << pRef << " Pa of the muI viscosity (constant/"
-            << "transportProperties) differs from the measured ambient"
-            << " pressure " << pAmbient << " Pa (mean p of the air cells)"
-            << " by more than " << tolerance << " Pa (pRefTolerance "
-            << pRefTolerance_ << " of the bed's mean overburden "
-            << overburden << " Pa, at least 1 Pa); "
-            << 100*shareBelow << " % of the granular cells have p < pRef."
+            << "transportProperties) differs from the ambient pressure "
+            << pAmbient << " Pa that the case imposes (mean p on the air"
+            << " faces of the patches " << patchNames.c_str()
+            << " with a fixed p_rgh) by more than " << tolerance
+            << " Pa (pRefTolerance " << pRefTolerance_ << " of the bed's"
+            << " mean overburden " << overburden << " Pa, at least 1 Pa)."
             << " The granular pressure is p - pRef: set pRef to the"
-            << " pressure the atmosphere imposes (0/p_rgh)"
-            << exit(FatalError);
+            << " pressure of the atmosphere (0/p_rgh on those patches)."
+            << " If pRef is that already, the patch pressure itself is off:"
+            << " a total-pressure patch with fast air (its dynamic pressure)"
+            << " or a diverged flow (check the log's Courant numbers and"
+            << " velocities)" << exit(FatalError);
     }
 }
 
@@ -413,8 +452,57 @@ void Foam::functionObjects::dqmomSegregation::checkSchemesAndSolvers
 }
 
 
+void Foam::functionObjects::dqmomSegregation::createMixingFile()
+{
+    if (!writeToFile() || !Pstream::master())
+    {
+        return;
+    }
+    const bool dqmom = fields_->withSigma();
+    wordList members(fields_->size());
+    forAll(members, k)
+    {
+        OStringStream name;
+        if (dqmom)
+        {
+            name << "node" << k + 1;
+        }
+        else
+        {
+            name << 1e3*inflow_->nodes()[k] << "mm";
+        }
+        members[k] = name.str();
+    }
+    mixingFilePtr_ = createFile("mixing");
+    mixingFilePtr_().width(0);
+    mixingFilePtr_() << mixingStatistics::csvHeader(members).c_str() << endl;
+}
+
+
+void Foam::functionObjects::dqmomSegregation::writeMixing()
+{
+    const mixingStatistics::row r = mixingStatistics::compute
+    (
+        mesh_, mesh_.lookupObject<volScalarField>(alphaName_),
+        fields_->weights(), fields_->dMean(), granular_->alphaMin()
+    );
+    mixingStatistics::write
+    (
+        mixingFilePtr_.get(), mesh_.time().value(), r, writePrecision_
+    );
+    Info<< type() << ' ' << name() << ": granular volume "
+        << r.granularVolume << " m^3, segregation index "
+        << r.segregationIndex << endl;
+}
+
+
 void Foam::functionObjects::dqmomSegregation::createLayerFiles()
 {
+    if (!writeToFile())
+    {
+        // (writeToFile false: layers in the log only)
+        return;
+    }
     resetFile("layers");
     if (Pstream::master())
     {

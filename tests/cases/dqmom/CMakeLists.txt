@@ -68,3 +68,12 @@ foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
             --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/robust" ${test})
     set_tests_properties(case.dqmom.robust.${test} PROPERTIES TIMEOUT 300 LABELS case)
 endforeach()
+
+# Segregation direction models and mixing statistics (direction_test.py)
+foreach(test gravityColumn pressureGradientColumn rotatedChute mixing noDirection layersNeedChute)
+    add_test(NAME case.dqmom.direction.${test}
+        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+            "${CMAKE_CURRENT_SOURCE_DIR}/direction_test.py"
+            --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/direction" ${test})
+    set_tests_properties(case.dqmom.direction.${test} PROPERTIES TIMEOUT 600 LABELS case)
+endforeach()

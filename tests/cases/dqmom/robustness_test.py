@@ -16,7 +16,8 @@ bad start or a bad input stops with a message naming the cause:
                   non-zero exit, within 60 s (1e-3 took 1.4 million
                   sub-cycles per step, 1e-200 a SIGFPE before the bound).
   wrongPRef       cases/inclinedPlane with muI pRef 100 Pa above an
-                  atmosphere at 0 Pa: FatalError naming pRef and the
+                  atmosphere at 0 Pa: FatalError naming pRef, the open
+                  patch it measured and the other possible cause, and the
                   measured ambient pressure.
   tiltedNormal    cases/inclinedPlane with the real-world (tilted) normal:
                   FatalIOError naming 'normal' and explaining the convention.
@@ -466,7 +467,8 @@ TESTS = {
         "wrongPRef",
         lambda case: set_entry(os.path.join(case, "constant", "transportProperties"),
                                "solid/muICoeffs/pRef", "100"),
-        ["pRef 100 Pa", "measured ambient pressure", "p < pRef"], "FOAM FATAL ERROR"),
+        ["pRef 100 Pa", "differs from the ambient pressure", "patches atmosphere with a fixed p_rgh",
+         "diverged flow"], "FOAM FATAL ERROR"),
     # the real-world normal of a 25 deg chute on the base-aligned mesh
     "tiltedNormal": inclined_error(
         "tiltedNormal",

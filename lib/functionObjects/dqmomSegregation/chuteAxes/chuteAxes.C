@@ -33,21 +33,22 @@ License
 #include "unitConversion.H"
 #include "wallPolyPatch.H"
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
 
-Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const trackedDictionary& dict)
-:
-    mesh_(mesh),
-    gravity_(Zero),
-    normal_(Zero),
-    flowDirection_(Zero),
-    segregationAcceleration_(Zero)
+Foam::vector Foam::chuteAxes::readGravity
+(
+    const fvMesh& mesh,
+    const trackedDictionary& dict,
+    vector& g0,
+    const fv::chuteSlopeForce*& slope
+)
 {
+    vector gravity(Zero);
     // Constant/g as interFoam registered it, else read it
-    vector g0(Zero);
-    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+    g0 = Zero;
+    if (mesh.foundObject<uniformDimensionedVectorField>("g"))
     {
-        g0 = mesh_.lookupObject<uniformDimensionedVectorField>("g").value();
+        g0 = mesh.lookupObject<uniformDimensionedVectorField>("g").value();
     }
     else if (!dict.found("gravity"))
     {
@@ -56,8 +57,8 @@ Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const trackedDictionary& dict)
             IOobject
             (
                 "g",
-                mesh_.time().constant(),
-                mesh_,
+                mesh.time().constant(),
+                mesh,
                 IOobject::MUST_READ,
                 IOobject::NO_WRITE,
                 false
@@ -67,11 +68,11 @@ Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const trackedDictionary& dict)
     }
 
     // Downslope acceleration of a chuteSlopeForce fvOption
-    const fv::chuteSlopeForce* slope = nullptr;
-    if (mesh_.foundObject<fv::options>(fv::options::typeName))
+    slope = nullptr;
+    if (mesh.foundObject<fv::options>(fv::options::typeName))
     {
         const fv::optionList& options =
-            mesh_.lookupObject<fv::options>(fv::options::typeName);
+            mesh.lookupObject<fv::options>(fv::options::typeName);
         forAll(options, i)
         {
             const fv::chuteSlopeForce* s =
@@ -86,24 +87,42 @@ Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const trackedDictionary& dict)
 
     if (dict.found("gravity"))
     {
-        gravity_ = dict.get<vector>("gravity");
-        Info<< "    gravity " << gravity_ << " (entry 'gravity')" << endl;
+        gravity = dict.get<vector>("gravity");
+        Info<< "    gravity " << gravity << " (entry 'gravity')" << endl;
     }
     else
     {
-        gravity_ = g0;
+        gravity = g0;
         if (slope)
         {
-            gravity_ += slope->acceleration();
-            Info<< "    gravity " << gravity_ << " = g " << g0
+            gravity += slope->acceleration();
+            Info<< "    gravity " << gravity << " = g " << g0
                 << " + chuteSlopeForce '" << slope->name() << "' "
                 << slope->acceleration() << endl;
         }
         else
         {
-            Info<< "    gravity " << gravity_ << " (constant/g)" << endl;
+            Info<< "    gravity " << gravity << " (constant/g)" << endl;
         }
     }
+
+    return gravity;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::chuteAxes::chuteAxes(const fvMesh& mesh, const trackedDictionary& dict)
+:
+    mesh_(mesh),
+    gravity_(Zero),
+    normal_(Zero),
+    flowDirection_(Zero),
+    segregationAcceleration_(Zero)
+{
+    vector g0(Zero);
+    const fv::chuteSlopeForce* slope = nullptr;
+    gravity_ = readGravity(mesh_, dict, g0, slope);
 
     if (dict.found("normal"))
     {

@@ -71,6 +71,7 @@ SourceFiles
 
 #include "trackedDictionary.H"
 #include "surfaceFields.H"
+#include "chuteSlopeForce.H"
 
 #include <memory>
 
@@ -117,6 +118,20 @@ class chuteAxes
 
 
 public:
+
+    // Static Member Functions
+
+        //- The gravity the grains feel [m/s^2]: the entry 'gravity', else
+        //  constant/g plus the acceleration of a chuteSlopeForce fvOption
+        //  (g0: constant/g, slope: the fvOption or nullptr); logged
+        static vector readGravity
+        (
+            const fvMesh& mesh,
+            const trackedDictionary& dict,
+            vector& g0,
+            const fv::chuteSlopeForce*& slope
+        );
+
 
     // Constructors
 

@@ -1,0 +1,61 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularSegregation authors
+-------------------------------------------------------------------------------
+License
+    This file is part of granularSegregation, an add-on library for
+    OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+
+\*---------------------------------------------------------------------------*/
+
+#include "chuteSegregationDirection.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace segregationDirections
+{
+    defineTypeNameAndDebug(chute, 0);
+    addToRunTimeSelectionTable(segregationDirection, chute, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::segregationDirections::chute::chute
+(
+    const fvMesh& mesh,
+    const trackedDictionary& dict
+)
+:
+    segregationDirection(mesh),
+    axes_(mesh, dict)
+{
+    Info<< "    segregationDirection chute: a_s = |g| (sin(theta) e_f"
+        << " + cos(theta) e_n)" << endl;
+}
+
+
+// ************************************************************************* //
