@@ -467,8 +467,8 @@ TESTS = {
         "wrongPRef",
         lambda case: set_entry(os.path.join(case, "constant", "transportProperties"),
                                "solid/muICoeffs/pRef", "100"),
-        ["pRef 100 Pa", "differs from the ambient pressure", "patches atmosphere with a fixed p_rgh",
-         "diverged flow"], "FOAM FATAL ERROR"),
+        ["pRef 100 Pa", "differs from the ambient pressure",
+         "patches atmosphere with a fixed p_rgh", "diverged flow"], "FOAM FATAL ERROR"),
     # the real-world normal of a 25 deg chute on the base-aligned mesh
     "tiltedNormal": inclined_error(
         "tiltedNormal",
