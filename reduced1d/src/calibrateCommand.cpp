@@ -257,10 +257,31 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
         {
             ds.layers = readLayerSeries(ps.layers, ps.tMax);
             ds.hasLayers = true;
-            if (!has(a, "--depth") && ds.layers.meanDepth > 0.0)
+            if (!has(a, "--depth"))
             {
-                a.push_back("--depth");
-                a.push_back(g(ds.layers.meanDepth));
+                if (ds.layers.meanDepth > 0.0)
+                {
+                    a.push_back("--depth");
+                    a.push_back(g(ds.layers.meanDepth));
+                    ds.notes.push_back(ps.layers + ": depth " + g(ds.layers.meanDepth)
+                                       + " m, the mean of its depth_m column (no --depth given)");
+                }
+                else if (!has(a, "--kinematics"))
+                {
+                    throw seg::InputError("--data " + ps.layers + ": no depth for this data set (the file has"
+                                          " no depth_m column), expected --depth M with the data set"
+                                          " (or a depth_m column, or --kinematics)");
+                }
+                else
+                {
+                    ds.notes.push_back(ps.layers + ": depth from the --kinematics file (its largest z;"
+                                       " no --depth, no depth_m column)");
+                }
+            }
+            else if (ds.layers.meanDepth > 0.0)
+            {
+                ds.notes.push_back(ps.layers + ": --depth given; the file's mean depth_m "
+                                   + g(ds.layers.meanDepth) + " m not used");
             }
         }
         if (!ps.velocity.empty() && !has(a, "--depth") && !has(a, "--kinematics"))
@@ -354,6 +375,23 @@ std::string dictionaryEntries(const ModelParameters& m)
     return os.str();
 }
 
+namespace
+{
+
+std::string boundFlag(int side)
+{
+    return side < 0 ? "AT LOWER BOUND" : (side > 0 ? "AT UPPER BOUND" : "");
+}
+
+std::string relative(double se, double v)
+{
+    std::ostringstream os;
+    os << std::setprecision(3) << (v != 0.0 ? 100.0 * se / std::fabs(v) : HUGE_VAL) << " %";
+    return os.str();
+}
+
+} // namespace
+
 void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& data, std::ostream& os)
 {
     os << "reduced1d-calibrate: " << r.names.size() << " parameters, " << data.size() << " data set"
@@ -365,18 +403,28 @@ void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& da
     }
     os << ", " << std::fixed << std::setprecision(2) << r.seconds << " s (stop: " << r.stopReason << ")\n";
     os << std::defaultfloat;
+    for (const std::string& n : r.notes)
+    {
+        os << "  note: " << n << "\n";
+    }
     os << "  chi^2 " << std::setprecision(4) << r.chi2Initial << " -> " << r.chi2 << ", reduced chi^2 "
-       << r.chi2 / (r.residuals - static_cast<double>(r.names.size())) << "\n";
-    os << "  parameter       value   std.error       rel.      initial   bounds\n";
+       << r.reducedChi2 << " (" << r.degreesOfFreedom << " degrees of freedom), p " << r.pValue << "\n";
+    os << "  goodness of fit: " << r.verdict << "\n";
+    os << "  parameter       value   std.error       rel.  given-sigma       rel.      initial   bounds\n";
     for (std::size_t k = 0; k < r.names.size(); ++k)
     {
-        const double rel = r.value[k] != 0.0 ? 100.0 * r.standardError[k] / std::fabs(r.value[k]) : HUGE_VAL;
+        const int side = k < r.atBound.size() ? r.atBound[k] : 0;
+        const double seSigma = k < r.standardErrorSigma.size() ? r.standardErrorSigma[k] : NAN;
         os << "  " << std::left << std::setw(10) << r.names[k] << std::right << std::setw(12)
            << std::setprecision(5) << r.value[k] << std::setw(12) << std::setprecision(3)
-           << r.standardError[k] << std::setw(10) << std::setprecision(3) << rel << " %" << std::setw(11)
-           << std::setprecision(4) << r.initial[k] << "   [" << std::setprecision(3) << r.lower[k] << ", "
-           << r.upper[k] << "]" << (r.determined[k] ? "" : "  NOT DETERMINED") << "\n";
+           << r.standardError[k] << std::setw(11) << relative(r.standardError[k], r.value[k])
+           << std::setw(13) << std::setprecision(3) << seSigma << std::setw(11) << relative(seSigma, r.value[k])
+           << std::setw(13) << std::setprecision(4) << r.initial[k] << "   [" << std::setprecision(3)
+           << r.lower[k] << ", " << r.upper[k] << "]" << (r.determined[k] ? "" : "  NOT DETERMINED")
+           << (side != 0 ? "  " + boundFlag(side) + " (standard errors not meaningful)" : "") << "\n";
     }
+    os << "  (std.error: data-scaled, the covariance times the reduced chi^2; given-sigma: the covariance\n"
+          "   with --sigma-M1, --sigma-phi, --sigma-u as the noise)\n";
     if (r.names.size() > 1)
     {
         os << "  correlation:\n  " << std::setw(10) << "";
@@ -437,12 +485,27 @@ std::vector<std::pair<std::string, std::string>> calibrationFiles(const Calibrat
                                                                   const std::vector<DataSet>& data)
 {
     std::ostringstream fit, layers, velocity, corr;
-    fit << "parameter,value,standard_error,initial,lower,upper,determined\n";
+    // standard_error: data-scaled; standard_error_given_sigma: --sigma-* as the noise
+    fit << "parameter,value,standard_error,initial,lower,upper,determined,standard_error_given_sigma,"
+           "at_bound,note\n";
     for (std::size_t k = 0; k < r.names.size(); ++k)
     {
+        const int side = k < r.atBound.size() ? r.atBound[k] : 0;
+        std::string note;
+        if (side != 0)
+        {
+            note = std::string("at its ") + (side < 0 ? "lower" : "upper")
+                   + " bound: standard errors not meaningful";
+        }
+        if (!r.determined[k])
+        {
+            note += (note.empty() ? "" : "; ") + std::string("not determined by the data");
+        }
         fit << r.names[k] << ',' << csvNumber(r.value[k]) << ',' << csvNumber(r.standardError[k]) << ','
             << csvNumber(r.initial[k]) << ',' << csvNumber(r.lower[k]) << ',' << csvNumber(r.upper[k]) << ','
-            << (r.determined[k] ? "yes" : "no") << '\n';
+            << (r.determined[k] ? "yes" : "no") << ','
+            << csvNumber(k < r.standardErrorSigma.size() ? r.standardErrorSigma[k] : NAN) << ','
+            << (side < 0 ? "lower" : (side > 0 ? "upper" : "no")) << ',' << note << '\n';
     }
     corr << "parameter";
     for (const std::string& n : r.names)

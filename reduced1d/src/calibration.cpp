@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multifit_nlinear.h>
@@ -68,9 +69,13 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
         }
     }
     const std::size_t nc = classCols.size();
-    std::map<double, std::vector<std::vector<double>>> byTime;   // t -> [layer][0: M1, 1..: phi]
+    // t -> [layer][0: M1, 1: line, 2..: phi]
+    std::map<double, std::vector<std::vector<double>>> byTime;
+    std::vector<std::vector<double>> initial(3);
     double depthSum = 0.0;
     int depthCount = 0;
+    int later = 0;
+    double laterFirst = HUGE_VAL;
     for (std::size_t r = 0; r < table.rows(); ++r)
     {
         const double t = table.number(r, ct);
@@ -90,28 +95,56 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
                << "', expected bottom, middle or top";
             throw seg::InputError(os.str());
         }
+        if (t < 0.0)
+        {
+            std::ostringstream os;
+            os << path << " line " << table.line(r) << ": t_s = " << text(t)
+               << " is negative, expected times >= 0 s (t = 0: the initial state)";
+            throw seg::InputError(os.str());
+        }
         if (cd >= 0)
         {
-            depthSum += table.number(r, cd);
+            const double depth = table.number(r, cd);
+            if (!(depth > 0.0))
+            {
+                std::ostringstream os;
+                os << path << " line " << table.line(r) << ": depth_m = " << text(depth)
+                   << ", expected a bed depth > 0 m (or no depth_m column and --depth)";
+                throw seg::InputError(os.str());
+            }
+            depthSum += depth;
             ++depthCount;
         }
-        if (!(t > 0.0 && t <= tMax))
+        std::vector<double>* rec = nullptr;
+        if (t <= initialTimeTolerance)
         {
+            rec = &initial[layer];
+        }
+        else if (t <= tMax)
+        {
+            std::vector<std::vector<double>>& at = byTime[t];
+            at.resize(3);
+            rec = &at[layer];
+        }
+        else
+        {
+            ++later;
+            laterFirst = std::min(laterFirst, t);
             continue;
         }
-        std::vector<std::vector<double>>& rec = byTime[t];
-        rec.resize(3);
-        if (!rec[layer].empty())
+        if (!rec->empty())
         {
             std::ostringstream os;
             os << path << " line " << table.line(r) << ": a second " << name << " row at t = " << t
-               << " s, expected one row per layer and time";
+               << " s (the first: line " << static_cast<int>((*rec)[1])
+               << "), expected one row per layer and time";
             throw seg::InputError(os.str());
         }
-        rec[layer].push_back(table.number(r, cm));
+        rec->push_back(table.number(r, cm));
+        rec->push_back(table.line(r));
         for (std::size_t c = 0; c < nc; ++c)
         {
-            rec[layer].push_back(table.number(r, classCols[c]));
+            rec->push_back(table.number(r, classCols[c]));
         }
     }
     for (const auto& kv : byTime)
@@ -128,22 +161,57 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
         }
         s.t.push_back(kv.first);
         std::vector<double> m(3);
+        std::vector<int> lines(3);
         std::vector<std::vector<double>> phi(3, std::vector<double>(nc));
         for (int k = 0; k < 3; ++k)
         {
             m[k] = kv.second[k][0];
+            lines[k] = static_cast<int>(kv.second[k][1]);
             for (std::size_t c = 0; c < nc; ++c)
             {
-                phi[k][c] = kv.second[k][1 + c];
+                phi[k][c] = kv.second[k][2 + c];
             }
         }
         s.M1.push_back(m);
+        s.line.push_back(lines);
         s.phi.push_back(phi);
     }
     if (s.t.empty())
     {
         throw seg::InputError(path + ": no layer rows with 0 < t_s <= " + text(tMax)
                               + " s, expected " + what);
+    }
+    int initialLayers = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        initialLayers += initial[k].empty() ? 0 : 1;
+    }
+    if (initialLayers > 0 && initialLayers < 3)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            if (initial[k].empty())
+            {
+                throw seg::InputError(path + ": no " + layerNames[k] + " row at t = 0 s"
+                                      + ", expected the three layers bottom, middle, top at every time");
+            }
+        }
+    }
+    if (initialLayers == 3)
+    {
+        s.hasInitial = true;
+        for (int k = 0; k < 3; ++k)
+        {
+            s.initialM1.push_back(initial[k][0]);
+            s.initialLine.push_back(static_cast<int>(initial[k][1]));
+        }
+    }
+    if (later > 0)
+    {
+        std::ostringstream os;
+        os << path << ": " << later << " rows after --t-max " << text(tMax) << " s (from t = "
+           << text(laterFirst) << " s) not used";
+        s.notes.push_back(os.str());
     }
     s.meanDepth = depthCount > 0 ? depthSum / depthCount : 0.0;
     return s;
@@ -158,23 +226,61 @@ VelocityProfile readVelocityProfile(const std::string& path, double from, double
     double last = -HUGE_VAL;
     for (std::size_t r = 0; r < table.rows(); ++r)
     {
-        last = std::max(last, table.number(r, ct));
+        const double t = table.number(r, ct);
+        if (t < 0.0)
+        {
+            std::ostringstream os;
+            os << path << " line " << table.line(r) << ": t_s = " << text(t)
+               << " is negative, expected times >= 0 s";
+            throw seg::InputError(os.str());
+        }
+        last = std::max(last, t);
     }
     const double start = from >= 0.0 ? from : last;
     std::map<double, std::pair<double, int>> sum;
+    std::map<double, int> times;
+    int outside = 0, missing = 0;
     for (std::size_t r = 0; r < table.rows(); ++r)
     {
         const double t = table.number(r, ct);
         const double z = table.number(r, cz);
         const double u = table.number(r, cu, true);
-        if (t >= start && z > 0.0 && z <= depthMax && !std::isnan(u))
+        if (t < start)
+        {
+            continue;
+        }
+        if (!(z > 0.0 && z <= depthMax))
+        {
+            ++outside;
+        }
+        else if (std::isnan(u))
+        {
+            ++missing;
+        }
+        else
         {
             sum[z].first += u;
             sum[z].second += 1;
+            times[t] += 1;
         }
     }
     VelocityProfile v;
     v.path = path;
+    {
+        std::ostringstream os;
+        os << path << ": the profiles of " << times.size() << " time" << (times.size() == 1 ? "" : "s")
+           << " at t >= " << text(start) << " s averaged per height";
+        if (outside > 0)
+        {
+            os << "; " << outside << " rows at z <= 0 or above the depth " << text(depthMax)
+               << " m not used";
+        }
+        if (missing > 0)
+        {
+            os << "; " << missing << " rows without a velocity (nan) not used";
+        }
+        v.notes.push_back(os.str());
+    }
     for (const auto& kv : sum)
     {
         v.z.push_back(kv.first);
@@ -374,6 +480,7 @@ struct Problem
     std::string lastError;
     std::vector<double> cacheX, cacheF;
     bool cacheOk = false;
+    std::vector<double> chi2History;   // chi^2 at the start and after each iteration
 
     int parameters() const { return static_cast<int>(options.parameters.size()); }
 
@@ -510,6 +617,122 @@ double sumSquares(const std::vector<double>& r)
     return std::inner_product(r.begin(), r.end(), r.begin(), 0.0);
 }
 
+void recordIteration(const std::size_t, void* params, const gsl_multifit_nlinear_workspace* w)
+{
+    Problem& P = *static_cast<Problem*>(params);
+    const double f = gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w));
+    P.chi2History.push_back(f * f);
+}
+
+// "--c, --D": the flags of the fitted parameters
+std::string fitList(const CalibrationOptions& o)
+{
+    std::string s;
+    for (const ParameterSpec& p : o.parameters)
+    {
+        s += (s.empty() ? "" : ", ") + p.flag;
+    }
+    return s;
+}
+
+std::string lineOf(const std::string& path, int line)
+{
+    return line > 0 ? path + " line " + std::to_string(line) : path;
+}
+
+// The layer data against the data set's PSD: the initial (t = 0) M1 of
+// each layer is the PSD's well-mixed M1 within initialM1Tolerance sigmaM1,
+// every layer M1 lies within the PSD's diameters (a mean of them) with the
+// same margin, class fractions within [0, 1] with that margin of sigmaPhi.
+void checkLayerData(const DataSet& ds, const CalibrationOptions& o, std::vector<std::string>& notes)
+{
+    const LayerSeries& L = ds.layers;
+    if (ds.options.psdDiameterMm.empty())
+    {
+        return;
+    }
+    const seg::Psd psd(ds.options.psdDiameterMm, ds.options.psdFraction);
+    const std::vector<double> M = psd.moments(2);
+    const double m1 = M[1] / M[0];
+    double dMin = HUGE_VAL, dMax = -HUGE_VAL;
+    for (std::size_t k = 0; k < psd.size(); ++k)
+    {
+        if (psd.fractions()[k] > 0.0)
+        {
+            dMin = std::min(dMin, psd.diameters()[k]);
+            dMax = std::max(dMax, psd.diameters()[k]);
+        }
+    }
+    const double tol = initialM1Tolerance * o.sigmaM1;
+    const std::string psdName = ds.options.psdSource.empty() ? std::string("the data set's PSD")
+                                                             : ds.options.psdSource;
+    std::ostringstream margin;
+    margin << initialM1Tolerance << " sigma_M1 = " << text(tol) << " mm";
+    if (L.hasInitial)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            const double d = L.initialM1[k] - m1;
+            if (!(std::fabs(d) <= tol))
+            {
+                std::ostringstream os;
+                os << lineOf(L.path, L.initialLine[k]) << ": the initial (t = 0) " << layerNames[k]
+                   << " layer M1 " << text(L.initialM1[k]) << " mm is not the --psd's well-mixed M1 "
+                   << text(m1) << " mm (" << psdName << "): " << text(100.0 * d / m1)
+                   << " %, more than " << margin.str()
+                   << "; expected the data's initial state from this PSD: give the data's --psd"
+                      " (or a larger --sigma-M1 if the data are that noisy)";
+                throw seg::InputError(os.str());
+            }
+        }
+        std::ostringstream os;
+        os << L.path << ": the t = 0 rows checked against the --psd, not fitted: layer M1 "
+           << text(L.initialM1[0]) << " / " << text(L.initialM1[1]) << " / " << text(L.initialM1[2])
+           << " mm, the PSD's " << text(m1) << " mm (within " << margin.str() << ")";
+        notes.push_back(os.str());
+    }
+    else
+    {
+        notes.push_back(L.path + ": no t = 0 rows: the data's initial state not checked against the --psd ("
+                        + text(m1) + " mm)");
+    }
+    for (std::size_t i = 0; i < L.t.size(); ++i)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            const double v = L.M1[i][k];
+            if (!(v >= dMin - tol && v <= dMax + tol))
+            {
+                std::ostringstream os;
+                os << lineOf(L.path, L.line.empty() ? 0 : L.line[i][k]) << ": " << layerNames[k]
+                   << " layer M1_mm = " << text(v) << " at t = " << text(L.t[i])
+                   << " s is outside the --psd's diameters [" << text(dMin) << ", " << text(dMax)
+                   << "] mm (" << psdName << "; margin " << margin.str()
+                   << "), expected a mean diameter of the PSD's grains (M1 in mm, the data's --psd)";
+                throw seg::InputError(os.str());
+            }
+            if (!o.fitFractions)
+            {
+                continue;
+            }
+            for (std::size_t c = 0; c < L.classDiameterMm.size(); ++c)
+            {
+                const double f = L.phi[i][k][c];
+                const double ft = initialM1Tolerance * o.sigmaPhi;
+                if (!(f >= -ft && f <= 1.0 + ft))
+                {
+                    std::ostringstream os;
+                    os << lineOf(L.path, L.line.empty() ? 0 : L.line[i][k]) << ": " << layerNames[k]
+                       << " layer phi_" << text(L.classDiameterMm[c]) << "mm = " << text(f) << " at t = "
+                       << text(L.t[i]) << " s, expected a volume fraction in [0, 1] (margin "
+                       << initialM1Tolerance << " sigma_phi)";
+                    throw seg::InputError(os.str());
+                }
+            }
+        }
+    }
+}
+
 } // namespace
 
 CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions& o)
@@ -554,11 +777,27 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
             }
         }
     }
+    CalibrationResult res;
+    for (const DataSet& ds : data)
+    {
+        if (ds.hasLayers)
+        {
+            res.notes.insert(res.notes.end(), ds.layers.notes.begin(), ds.layers.notes.end());
+        }
+        if (ds.hasVelocity)
+        {
+            res.notes.insert(res.notes.end(), ds.velocity.notes.begin(), ds.velocity.notes.end());
+        }
+        res.notes.insert(res.notes.end(), ds.notes.begin(), ds.notes.end());
+        if (ds.hasLayers)
+        {
+            checkLayerData(ds, o, res.notes);
+        }
+    }
     Problem P;
     P.data = data;
     P.options = o;
     std::vector<double> y0(np);
-    CalibrationResult res;
     for (int k = 0; k < np; ++k)
     {
         const ParameterSpec& s = o.parameters[k];
@@ -596,6 +835,11 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
     }
     res.residuals = n;
     res.chi2Initial = sumSquares(f0);
+    if (!std::isfinite(res.chi2Initial))
+    {
+        throw seg::InputError("chi^2 at the initial values is not finite (" + text(res.chi2Initial)
+                              + "), expected data the model can be compared with (M1 in mm, u in m/s)");
+    }
 
     gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
     fp.trs = gsl_multifit_nlinear_trs_lm;
@@ -616,22 +860,31 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
         gsl_vector_set(x, k, P.xFromY(k, y0[k]));
     }
     gsl_error_handler_t* old = gsl_set_error_handler_off();
-    gsl_multifit_nlinear_init(x, &fdf, w);
+    const int initStatus = gsl_multifit_nlinear_init(x, &fdf, w);
     int info = 0;
-    const int status = gsl_multifit_nlinear_driver(o.maxIterations, o.xtol, o.gtol, o.ftol,
-                                                   nullptr, nullptr, &info, w);
+    int status = initStatus;
+    if (initStatus == GSL_SUCCESS)
+    {
+        status = gsl_multifit_nlinear_driver(o.maxIterations, o.xtol, o.gtol, o.ftol, recordIteration,
+                                             &P, &info, w);
+    }
     const gsl_vector* xb = gsl_multifit_nlinear_position(w);
     std::vector<double> yBest = P.yOf(xb);
     res.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
     gsl_vector_free(x);
     gsl_multifit_nlinear_free(w);
     gsl_set_error_handler(old);
-    if (status == GSL_EDOM)
+    if (initStatus != GSL_SUCCESS)
     {
-        throw seg::InputError("model evaluation failed while differentiating: " + P.lastError);
+        throw seg::InputError("model evaluation failed while differentiating at the initial values: "
+                              + P.lastError);
     }
+    // GSL's driver returns GSL_EMAXITER with info GSL_ENOPROG when no trial
+    // step of the first iteration reduced chi^2
+    const bool noStart = status == GSL_EMAXITER && info == GSL_ENOPROG;
     res.stopReason = status == GSL_SUCCESS ? (info == 1 ? "small step" : (info == 2 ? "small gradient" : "small change of chi^2"))
-                   : (status == GSL_EMAXITER ? "iteration limit" : std::string("no further progress: ") + gsl_strerror(status));
+                   : (noStart ? "no step from the start reduced chi^2"
+                              : (status == GSL_EMAXITER ? "iteration limit" : std::string("no further progress: ") + gsl_strerror(status)));
 
     // statistics at the optimum, in y
     std::vector<double> fBest;
@@ -646,7 +899,10 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
         gsl_matrix_free(J);
         throw seg::InputError("model evaluation failed while differentiating at the optimum: " + P.lastError);
     }
+    res.degreesOfFreedom = n - np;
     const double s2 = res.chi2 / (n - np);
+    res.reducedChi2 = s2;
+    res.pValue = gsl_cdf_chisq_Q(res.chi2, res.degreesOfFreedom);
     std::vector<double> colNorm(np, 0.0);
     double maxNorm = 0.0;
     for (int k = 0; k < np; ++k)
@@ -680,7 +936,8 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
     gsl_vector* work = gsl_vector_alloc(np);
     gsl_linalg_SV_decomp(A, V, S, work);
     const double sMax = gsl_vector_get(S, 0);
-    std::vector<std::vector<double>> cov(np, std::vector<double>(np, 0.0));
+    // cov0 = (J^T J)^-1: the covariance with the given sigmas as the noise
+    std::vector<std::vector<double>> cov0(np, std::vector<double>(np, 0.0));
     for (int a = 0; a < np; ++a)
     {
         for (int b = 0; b < np; ++b)
@@ -693,7 +950,7 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
                                        : (a == b && std::fabs(gsl_matrix_get(V, a, m)) > 1e-3 ? HUGE_VAL : 0.0);
             }
             const double na = colNorm[a] > 0.0 ? colNorm[a] : 0.0, nb = colNorm[b] > 0.0 ? colNorm[b] : 0.0;
-            cov[a][b] = (na > 0.0 && nb > 0.0) ? s2 * c / (na * nb) : (a == b ? HUGE_VAL : 0.0);
+            cov0[a][b] = (na > 0.0 && nb > 0.0) ? c / (na * nb) : (a == b ? HUGE_VAL : 0.0);
         }
     }
     for (int m = 0; m < np; ++m)
@@ -713,19 +970,25 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
         }
     }
     res.correlation.assign(np, std::vector<double>(np, 0.0));
+    // the larger of the two standard errors of y (the conservative one)
+    std::vector<double> sy(np);
     for (int k = 0; k < np; ++k)
     {
         const double y = yBest[k];
         const double p = P.pFromY(k, y);
         res.value.push_back(p);
-        const double sy = std::sqrt(cov[k][k]);
-        res.standardError.push_back(o.parameters[k].logScale ? p * sy : sy);
+        const double sySigma = std::sqrt(cov0[k][k]), syData = std::sqrt(s2 * cov0[k][k]);
+        sy[k] = std::max(sySigma, syData);
+        res.standardError.push_back(o.parameters[k].logScale ? p * syData : syData);
+        res.standardErrorSigma.push_back(o.parameters[k].logScale ? p * sySigma : sySigma);
         for (int l = 0; l < np; ++l)
         {
-            const double d = std::sqrt(cov[k][k] * cov[l][l]);
-            res.correlation[k][l] = k == l ? 1.0 : (std::isfinite(d) && d > 0.0 ? cov[k][l] / d : 0.0);
+            const double d = std::sqrt(cov0[k][k] * cov0[l][l]);
+            res.correlation[k][l] = k == l ? 1.0 : (std::isfinite(d) && d > 0.0 ? cov0[k][l] / d : 0.0);
         }
     }
+    res.atBound.assign(np, 0);
+    std::vector<std::string> boundWhy(np);
     for (int k = 0; k < np; ++k)
     {
         for (int l = 0; l < np; ++l)
@@ -736,19 +999,40 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
                 why[k] = "correlation " + text(res.correlation[k][l]) + " with " + res.names[l];
             }
         }
-        const double sy = std::sqrt(cov[k][k]);
         const double range = o.parameters[k].logScale ? 1.0 : 0.25 * (o.parameters[k].upper - o.parameters[k].lower);
-        if (res.determined[k] && !(sy <= range))
+        if (res.determined[k] && !(sy[k] <= range))
         {
             res.determined[k] = false;
             why[k] = o.parameters[k].logScale ? "relative standard error above 100 %"
                                               : "standard error above a quarter of its range";
         }
-        const double atBound = std::min(yBest[k] - P.yLow[k], P.yHigh[k] - yBest[k]);
-        if (atBound < 1e-6 * (P.yHigh[k] - P.yLow[k]))
+        // at a bound: within boundProximity of it (relative for ln p, of the
+        // range for p), or the bound within boundStandardErrors of the value
+        const double toLow = yBest[k] - P.yLow[k], toHigh = P.yHigh[k] - yBest[k];
+        const double near = boundProximity * (o.parameters[k].logScale ? 1.0 : P.yHigh[k] - P.yLow[k]);
+        const int side = toLow <= toHigh ? -1 : 1;
+        const double dist = std::min(toLow, toHigh);
+        const double bound = side < 0 ? res.lower[k] : res.upper[k];
+        const std::string sideName = side < 0 ? "lower" : "upper";
+        if (dist <= near)
         {
-            res.warnings.push_back(res.names[k] + " is at its bound (" + text(res.value[k])
-                                   + "): the data may want it beyond; widen --bound " + res.names[k]);
+            res.atBound[k] = side;
+            boundWhy[k] = res.names[k] + " is at its " + sideName + " bound " + text(bound) + " (fitted "
+                          + text(res.value[k]) + ")";
+        }
+        else if (dist <= boundStandardErrors * sy[k])
+        {
+            res.atBound[k] = side;
+            std::ostringstream os;
+            os << res.names[k] << " is within " << boundStandardErrors << " standard errors of its "
+               << sideName << " bound " << text(bound) << " (fitted " << text(res.value[k]) << ")";
+            boundWhy[k] = os.str();
+        }
+        if (res.atBound[k] != 0)
+        {
+            res.warnings.push_back(boundWhy[k] + ": its standard error is not meaningful (the bound cuts "
+                                   "the error interval) and the data may want it beyond; widen --bound "
+                                   + res.names[k] + " LO HI or leave it out of --fit");
         }
         if (!res.determined[k])
         {
@@ -760,7 +1044,149 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
     gsl_vector_free(S);
     gsl_matrix_free(V);
     gsl_matrix_free(A);
+
+    // converged? the decrease of chi^2 a Gauss-Newton step from here
+    // promises, over the parameters that are free (not at a bound) and the
+    // directions the data determine: it is |delta|^2 with delta the step in
+    // units of the given-sigma standard errors
+    std::vector<int> free;
+    for (int k = 0; k < np; ++k)
+    {
+        if (res.atBound[k] == 0 && colNorm[k] > 0.0)
+        {
+            free.push_back(k);
+        }
+    }
+    res.remainingDecrease = 0.0;
+    if (!free.empty())
+    {
+        const int nf = static_cast<int>(free.size());
+        gsl_matrix* B = gsl_matrix_alloc(n, nf);
+        for (int j = 0; j < nf; ++j)
+        {
+            for (int i = 0; i < n; ++i)
+            {
+                gsl_matrix_set(B, i, j, gsl_matrix_get(J, i, free[j]) / colNorm[free[j]]);
+            }
+        }
+        gsl_matrix* VB = gsl_matrix_alloc(nf, nf);
+        gsl_vector* SB = gsl_vector_alloc(nf);
+        gsl_vector* wB = gsl_vector_alloc(nf);
+        gsl_linalg_SV_decomp(B, VB, SB, wB);
+        for (int m = 0; m < nf; ++m)
+        {
+            if (gsl_vector_get(SB, m) < 1e-4 * gsl_vector_get(SB, 0))
+            {
+                continue;
+            }
+            double uf = 0.0;
+            for (int i = 0; i < n; ++i)
+            {
+                uf += gsl_matrix_get(B, i, m) * fBest[i];
+            }
+            res.remainingDecrease += uf * uf;
+        }
+        gsl_vector_free(wB);
+        gsl_vector_free(SB);
+        gsl_matrix_free(VB);
+        gsl_matrix_free(B);
+    }
     gsl_matrix_free(J);
+    {
+        std::ostringstream os;
+        os.precision(3);
+        std::ostringstream rcs, pvs;
+        rcs.precision(3);
+        pvs.precision(3);
+        rcs << s2;
+        pvs << res.pValue;
+        const std::string rc = rcs.str(), pv = pvs.str();
+        if (res.pValue < goodnessLevel)
+        {
+            os << "the model does not fit the data to the stated noise (reduced chi^2 " << rc << ", p " << pv
+               << "): use the data-scaled standard errors; check the model (closures, flow) and --sigma-*";
+            res.warnings.push_back(os.str());
+        }
+        else if (res.pValue > 1.0 - goodnessLevel)
+        {
+            os << "consistent with the stated noise, the residuals well below it (reduced chi^2 " << rc
+               << ", p " << pv << "): --sigma-* is larger than the data's scatter; the given-sigma"
+               << " standard errors are the conservative ones";
+        }
+        else
+        {
+            os << "consistent with the stated noise (reduced chi^2 " << rc << ", p " << pv << ")";
+        }
+        res.verdict = os.str();
+    }
+
+    // no result unless the fit converged
+    std::ostringstream chi;
+    chi << "chi^2 " << text(res.chi2Initial) << " -> " << text(res.chi2);
+    const std::string fitted = fitList(o);
+    if (noStart)
+    {
+        throw seg::InputError("the fit did not start: no step from the start values reduced chi^2 ("
+                              + text(res.chi2Initial) + (P.failures > 0 ? ", " + std::to_string(P.failures)
+                              + " trial sets failed: " + P.lastError : std::string())
+                              + "); nothing fitted. Try other start values of " + fitted
+                              + ", fewer parameters in --fit, or check the data against the model"
+                              " (--psd, --depth, --theta)");
+    }
+    if (status == GSL_EMAXITER)
+    {
+        std::ostringstream os;
+        const std::vector<double>& h = P.chi2History;
+        std::string trend;
+        if (h.size() >= 2)
+        {
+            const double last = h[h.size() - 2] - h.back();
+            trend = last > 1e-12 * h.back() ? ", still falling by " + text(last) + " in the last iteration"
+                                            : ", unchanged in the last iteration: no progress";
+        }
+        os << "the fit did not converge: the iteration limit --max-iterations " << o.maxIterations
+           << " was reached (" << res.iterations << " iterations, " << chi.str() << trend << ")"
+           << "; nothing fitted. Try a larger --max-iterations, start values of " << fitted
+           << " closer to the data, or fewer parameters in --fit";
+        throw seg::InputError(os.str());
+    }
+    if (status != GSL_SUCCESS)
+    {
+        throw seg::InputError("the fit did not converge: " + std::string(gsl_strerror(status)) + " after "
+                              + std::to_string(res.iterations) + " iterations (" + chi.str()
+                              + "); nothing fitted. Try other start values of " + fitted
+                              + " or fewer parameters in --fit");
+    }
+    // the data change with none of the parameters: a change of each by a
+    // factor e (ln p) or a quarter of its range (p) alone moves chi^2 by
+    // less than 1: the result would be the start values
+    bool anySensitive = false;
+    std::string list;
+    for (int k = 0; k < np; ++k)
+    {
+        const double scale = o.parameters[k].logScale ? 1.0 : 0.25 * (o.parameters[k].upper - o.parameters[k].lower);
+        const double change = colNorm[k] * scale * colNorm[k] * scale;
+        anySensitive = anySensitive || change >= 1.0;
+        list += (k == 0 ? "" : ", ") + res.names[k] + " " + text(change);
+    }
+    if (!anySensitive)
+    {
+        throw seg::InputError("the data do not change with the fitted parameters (chi^2 changes by " + list
+                              + " for a factor e in each, below 1); nothing fitted (the result would be"
+                                " the start values). Expected data that depend on " + fitted
+                              + ": another angle, depth or PSD, or fit other parameters");
+    }
+    if (res.remainingDecrease > convergenceDecrease * std::max(1.0, s2))
+    {
+        std::ostringstream os;
+        os << "the fit stopped short of the optimum (" << res.stopReason << " after " << res.iterations
+           << " iterations, " << chi.str() << ", but a Gauss-Newton step from there lowers chi^2 by "
+           << text(res.remainingDecrease) << ", more than " << convergenceDecrease
+           << (s2 > 1.0 ? " x the reduced chi^2" : "")
+           << ": the parameters are more than one standard error from the optimum); nothing fitted."
+              " Try start values of " << fitted << " closer to the data, a smaller --dt, or fewer parameters";
+        throw seg::InputError(os.str());
+    }
 
     // the fitted models and their predictions
     for (DataSet& ds : data)

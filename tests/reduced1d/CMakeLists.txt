@@ -97,22 +97,22 @@ r1d_cli(step_longer_than_run ok ARGS --dt 1e9 --t-end 0.5 --cells 40 PATTERN "t 
 # (the calibration's scheme unless --time-scheme is given; the euler data of
 # before gave c 60671, the 1 % of euler's time error at dt 0.02)
 r1d_cli(calibrate_fit ok TOOL reduced1d-calibrate
-        ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv
+        ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
         --out fit --no-plots OUT fit FILES fit.csv correlation.csv fit_layers.csv fit_velocity.csv
         PATTERN "c +60000 .*D +1.2e-05 .*--c 60000 .*dragCoefficient { type constant; c 60000; }.*diffusivityModel { type constant; D 1.2e-05; }")
 r1d_cli(calibrate_no_M1 fail TOOL reduced1d-calibrate ARGS --fit c --data ${R1D_DATA}/layers_no_M1.csv --out fit OUT fit
         PATTERN "layers_no_M1.csv: no column M1_mm")
 r1d_cli(calibrate_too_few_data fail TOOL reduced1d-calibrate
-        ARGS --fit c,D,muS --data ${R1D_DATA}/layers_one_time.csv --out fit OUT fit
+        ARGS --fit c,D,muS --data ${R1D_DATA}/layers_one_time.csv --depth 0.015 --out fit OUT fit
         PATTERN "3 data values for 3 parameters: expected more data than parameters")
 r1d_cli(calibrate_unknown_parameter fail TOOL reduced1d-calibrate
-        ARGS --fit c,Dee --data ${R1D_DATA}/layers_paper_60cells.csv --out fit OUT fit
+        ARGS --fit c,Dee --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015 --out fit OUT fit
         PATTERN "unknown parameter 'Dee' \\(valid parameters: muS")
 r1d_cli(calibrate_unknown_closure fail TOOL reduced1d-calibrate
-        ARGS --segregation-velocity cubic --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --out fit OUT fit
+        ARGS --segregation-velocity cubic --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015 --out fit OUT fit
         PATTERN "unknown segregationVelocity type 'cubic'")
 r1d_cli(calibrate_wrong_family fail TOOL reduced1d-calibrate
-        ARGS --fit betaP --data ${R1D_DATA}/layers_paper_60cells.csv --out fit OUT fit
+        ARGS --fit betaP --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015 --out fit OUT fit
         PATTERN "--fit betaP: not a parameter of this model, expected --drag power")
 r1d_cli(calibrate_bad_kinematics fail TOOL reduced1d-calibrate
         ARGS --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --kinematics ${R1D_DATA}/kinematics_nonmonotone.csv
@@ -166,7 +166,7 @@ r1d_cli(out_failed_run_keeps_earlier fail ARGS --c 1e-300 --t-end 0.1 --out run 
 r1d_cli(out_trailing_slash ok ARGS --cells 30 --t-end 0.1 --out newdir/ --no-plots OUT newdir
         FILES layers.csv profile.csv PATTERN "wrote newdir/layers.csv")
 r1d_cli(calibrate_out_replaces_earlier ok TOOL reduced1d-calibrate
-        ARGS --cells 60 --dt 0.02 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --out fit --no-plots OUT fit
+        ARGS --cells 60 --dt 0.02 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015 --out fit --no-plots OUT fit
         PREPDIRS fit PREPFILES fit/fit.csv fit/fit_layers.png FILES fit.csv correlation.csv ABSENT fit/fit_layers.png)
 # issue 12 item 7 (reduced1d): PSD files and flags a user gets wrong
 # a spreadsheet's UTF-8 byte-order mark is accepted (2 classes 1 and 2 mm, 50/50: M1 1.5 mm)

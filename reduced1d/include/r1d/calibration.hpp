@@ -52,22 +52,37 @@ struct LayerSeries
     std::string path;
     std::vector<double> t;                  // times in (0, tMax], ascending
     std::vector<std::vector<double>> M1;    // [time][layer 0..2] (bottom, middle, top) [mm]
+    std::vector<std::vector<int>> line;     // [time][layer]: the file's line (empty: not from a file)
     std::vector<double> classDiameterMm;    // class-fraction columns phi_<d>mm (may be empty)
     std::vector<std::vector<std::vector<double>>> phi;   // [time][layer][class]
     double meanDepth = 0.0;                 // mean of a depth_m column, 0 if none
+    // The rows at t = 0 (t_s <= initialTimeTolerance): the initial state,
+    // checked against the PSD by calibrate(), not fitted.
+    bool hasInitial = false;
+    std::vector<double> initialM1;          // [layer] [mm]
+    std::vector<int> initialLine;           // [layer]: the file's line (0: not from a file)
+    std::vector<std::string> notes;         // rows not used and why, one line each
 };
+
+// Rows with 0 <= t_s <= this [s] are the initial state (an output time
+// written as 1e-12 instead of 0 is still t = 0).
+constexpr double initialTimeTolerance = 1e-9;
 
 struct VelocityProfile
 {
     std::string path;
     std::vector<double> z, u;               // [m], [m/s]
+    std::vector<std::string> notes;         // what was averaged, rows not used
 };
 
-// Read layers.csv (needs t_s, layer, M1_mm); keeps 0 < t <= tMax. Throws
-// seg::InputError naming the file and the missing columns or bad rows.
+// Read layers.csv (needs t_s, layer, M1_mm); keeps 0 < t <= tMax, the
+// t = 0 rows as the initial state, and notes the rows after tMax. Throws
+// seg::InputError naming the file (and line) for missing columns, a
+// negative t_s, a depth_m that is not > 0, a missing layer or a duplicate.
 LayerSeries readLayerSeries(const std::string& path, double tMax);
 // Read velocity.csv (needs t_s, z_m, u_m_s); averages the profiles at times
-// >= from (default: the last time) per z; keeps 0 < z <= depthMax.
+// >= from (default: the last time) per z; keeps 0 < z <= depthMax (and
+// notes the rows outside). A negative t_s is an InputError naming the line.
 VelocityProfile readVelocityProfile(const std::string& path, double from, double depthMax);
 
 struct DataSet
@@ -81,6 +96,7 @@ struct DataSet
     // the data slip at the base (a DEM's rough base): fit the velocity
     // relative to the lowest height, u(z) - u(z_1), i.e. the shear only
     bool velocityRelative = false;
+    std::vector<std::string> notes;   // inputs replaced or not used (printed with the result)
 };
 
 struct ParameterSpec
@@ -118,17 +134,49 @@ struct LayerFit
     int points = 0;
 };
 
+// The initial layer M1 of the data (t = 0 rows) must match the PSD's well-
+// mixed M1 within this many sigmaM1 (calibrate() throws otherwise).
+constexpr double initialM1Tolerance = 5.0;
+
+// A fitted parameter is at a bound when within boundProximity of it
+// (relative for a log-scale parameter, of the range otherwise) or when the
+// bound lies within boundStandardErrors of its larger standard error.
+constexpr double boundProximity = 0.01;
+constexpr double boundStandardErrors = 2.0;
+// Goodness of fit: p = P(chi^2_dof >= chi^2) below goodnessLevel: the model
+// does not fit the data to the stated noise; above 1 - goodnessLevel: the
+// residuals are well below the stated noise.
+constexpr double goodnessLevel = 1e-3;
+// Converged: a Gauss-Newton step from the result (over the free, determined
+// parameters) lowers chi^2 by at most convergenceDecrease x max(1, reduced
+// chi^2), i.e. the optimum lies within one standard error.
+constexpr double convergenceDecrease = 1.0;
+
 struct CalibrationResult
 {
     std::vector<std::string> names;
-    std::vector<double> initial, value, standardError;
+    std::vector<double> initial, value;
+    // data-scaled: sqrt(s^2 (J^T J)^-1) with s^2 the reduced chi^2 (the
+    // scatter the data show); given-sigma: sqrt((J^T J)^-1), the --sigma-*
+    // values taken as the noise
+    std::vector<double> standardError, standardErrorSigma;
     std::vector<double> lower, upper;
     std::vector<std::vector<double>> correlation;
     std::vector<bool> determined;
+    // -1 at (or near) the lower bound, +1 the upper, 0 neither; its standard
+    // errors are then not meaningful (the bound cuts the error interval)
+    std::vector<int> atBound;
     std::vector<std::string> warnings;     // one line each
+    std::vector<std::string> notes;        // inputs not used or checked, one line each
+    // goodness of fit: chi2 / dof and P(chi^2_dof >= chi2) (gsl_cdf_chisq_Q)
+    int degreesOfFreedom = 0;
+    double reducedChi2 = 0.0;
+    double pValue = 0.0;
+    std::string verdict;                   // one line
     std::vector<LayerFit> layerFits;
     double chi2 = 0.0;                     // sum of squared weighted residuals
     double chi2Initial = 0.0;
+    double remainingDecrease = 0.0;        // of chi^2 by a Gauss-Newton step from the result
     int residuals = 0;
     int iterations = 0;
     long modelEvaluations = 0;             // full forward runs (every data set)
@@ -148,7 +196,12 @@ std::vector<double> residuals(const std::vector<DataSet>& data, const Calibratio
                               std::vector<std::vector<double>>* velocities = nullptr);
 
 // Throws seg::InputError for fewer data than parameters, a parameter that
-// the model does not have, or a failed model evaluation at the initial values.
+// the model does not have, data the model cannot start from (a layer M1 at
+// t = 0 not the PSD's within initialM1Tolerance sigmaM1, a layer M1 outside
+// the PSD's diameter range), a failed model evaluation at the initial
+// values, and for a fit that did not converge (the iteration limit, no
+// step that reduces chi^2, a stop short of the optimum): no result is
+// returned unless the fit converged.
 CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions& o);
 
 // Steady Bagnold velocity of a data set's model at the heights z.
