@@ -66,8 +66,9 @@ def main():
             csv.writer(f, lineterminator="\n").writerows([head] + body)
         best = None
         for _ in range(a.repeat):
+            # reduced1d's layers.csv has no depth_m: the data's depth (the default 0.015 m)
             out = run([cal] + MODEL + ["--c0", "3e4", "--beta-p", "0", "--D", "2.5e-5",
-                                       "--fit", "c0,betaP,D", "--data", data])
+                                       "--fit", "c0,betaP,D", "--data", data, "--depth", "0.015"])
             m = re.search(r"(\d+) iterations, (\d+) model evaluations.*?, ([0-9.]+) s", out)
             seconds = float(m.group(3))
             if best is None or seconds < best[0]:

@@ -16,7 +16,7 @@ set(R1D_CLI_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/runCli.cmake)
 set(R1D_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(R1D_LAYERS_HEADER "t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2")
 function(r1d_cli name expect)
-    cmake_parse_arguments(C "" "PATTERN;OUT;LINES;HEADER;TOOL" "ARGS;FILES;PREPDIRS;PREPFILES;ABSENT" ${ARGN})
+    cmake_parse_arguments(C "" "PATTERN;OUT;LINES;HEADER;TOOL;FILEPATTERN" "ARGS;FILES;PREPDIRS;PREPFILES;ABSENT" ${ARGN})
     if(NOT C_TOOL)
         set(C_TOOL reduced1d)
     endif()
@@ -24,7 +24,7 @@ function(r1d_cli name expect)
     string(REPLACE ";" "|" args "${C_ARGS}")
     set(defs -DEXE=$<TARGET_FILE:${C_TOOL}> "-DARGS=${args}" -DEXPECT=${expect}
         -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name})
-    foreach(k PATTERN OUT LINES HEADER)
+    foreach(k PATTERN OUT LINES HEADER FILEPATTERN)
         if(DEFINED C_${k})
             list(APPEND defs "-D${k}=${C_${k}}")
         endif()
@@ -100,6 +100,55 @@ r1d_cli(calibrate_fit ok TOOL reduced1d-calibrate
         ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
         --out fit --no-plots OUT fit FILES fit.csv correlation.csv fit_layers.csv fit_velocity.csv
         PATTERN "c +60000 .*D +1.2e-05 .*--c 60000 .*dragCoefficient { type constant; c 60000; }.*diffusivityModel { type constant; D 1.2e-05; }")
+# issue: reduced1d-calibrate never reports a fit that is not a fit.
+# The same exact data: both standard errors (data-scaled ~0 on noise-free
+# data; given-sigma: 0.005 mm data fix c to about 1 %), the verdict (p 1:
+# residuals below the stated noise), the t = 0 rows noted, fit.csv's columns
+r1d_cli(calibrate_both_errors ok TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
+        --out fit --no-plots OUT fit
+        PATTERN "note: .*layers_paper_60cells.csv: the t = 0 rows checked against the --psd, not fitted: layer M1 1.2535 / 1.2535 / 1.2535 mm, the PSD's 1.2535 mm \\(within 5 sigma_M1 = 0.025 mm\\).*reduced chi\\^2 [0-9.e-]+ \\(88 degrees of freedom\\), p 1.*goodness of fit: consistent with the stated noise, the residuals well below it.*given-sigma.*c +60000 +[0-9.e-]+ +[0-9.e-]+ % +6[0-9][0-9] +1.1[0-9] %"
+        FILEPATTERN "fit.csv:^parameter,value,standard_error,initial,lower,upper,determined,standard_error_given_sigma,at_bound,note.c,60000[.0-9]*,[0-9.e-]+,30000,10,1000000000,yes,6[0-9][0-9][.0-9]*,no,.D,")
+# --max-iterations 1: not converged: an error, nothing written
+r1d_cli(calibrate_iteration_limit fail TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
+        --max-iterations 1 --out fit OUT fit
+        PATTERN "error: the fit did not converge: the iteration limit --max-iterations 1 was reached \\(1 iterations, chi\\^2 2527.64 -> [0-9.]+, still falling.*nothing fitted. Try a larger --max-iterations")
+# the data do not change with c (one grain size): an error, not the start values
+r1d_cli(calibrate_insensitive fail TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --c 3e4 --fit c --data ${R1D_DATA}/layers_monodisperse.csv --depth 0.015
+        --psd ${R1D_DATA}/monodisperse.csv --out fit OUT fit
+        PATTERN "error: the data do not change with the fitted parameters .*nothing fitted \\(the result would be the start values\\)")
+# the data's c 6e4 beyond the upper bound 3e4: flagged in the report and fit.csv
+r1d_cli(calibrate_at_bound ok TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --c 2e4 --D 3e-5 --fit c,D --bound c 10 3e4
+        --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015 --out fit --no-plots OUT fit
+        PATTERN "c +3[0-9]+ .*AT UPPER BOUND \\(standard errors not meaningful\\).*warning: c is at its upper bound 30000 \\(fitted (29|30)[0-9.]+\\): its standard error is not meaningful"
+        FILEPATTERN "fit.csv:note.c,(29|30)[0-9.e+]+,[^,]+,20000,10,30000,[a-z]+,[^,]+,upper,at its upper bound: standard errors not meaningful.D,")
+# a poor fit: D held at 3e-5, not the data's 1.2e-5: converged, with a warning
+r1d_cli(calibrate_poor_fit ok TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --D 3e-5 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
+        PATTERN "warning: the model does not fit the data to the stated noise \\(reduced chi\\^2 1[0-9.]+, p [0-9.]+e-[0-9]+\\)")
+# the data's initial state (t = 0: 1.2535 mm) is not from the --psd given (0.2 mm)
+r1d_cli(calibrate_wrong_psd fail TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
+        --psd ${R1D_DATA}/bimodal_ratio10.csv --out fit OUT fit
+        PATTERN "layers_paper_60cells.csv line 2: the initial \\(t = 0\\) bottom layer M1 1.2535 mm is not the --psd's well-mixed M1 0.200002 mm \\(.*bimodal_ratio10.csv\\): 526.743 %, more than 5 sigma_M1 = 0.025 mm; expected the data's initial state from this PSD: give the data's --psd")
+r1d_cli(calibrate_negative_M1 fail TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --fit c --data ${R1D_DATA}/layers_negative_M1.csv --depth 0.015 --out fit OUT fit
+        PATTERN "layers_negative_M1.csv line 3: middle layer M1_mm = -1.26875 at t = 0.1 s is outside the --psd's diameters \\[0.5, 1.85\\] mm")
+r1d_cli(calibrate_negative_time fail TOOL reduced1d-calibrate
+        ARGS --fit c --data ${R1D_DATA}/layers_negative_time.csv --depth 0.015 --out fit OUT fit
+        PATTERN "layers_negative_time.csv line 5: t_s = -0.1 is negative, expected times >= 0 s")
+r1d_cli(calibrate_depth_zero fail TOOL reduced1d-calibrate
+        ARGS --fit c --data ${R1D_DATA}/layers_depth_zero.csv --out fit OUT fit
+        PATTERN "layers_depth_zero.csv line 6: depth_m = 0, expected a bed depth > 0 m")
+# no depth_m column and no --depth: an error (was: 0.015 m without a word)
+r1d_cli(calibrate_no_depth fail TOOL reduced1d-calibrate
+        ARGS --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --out fit OUT fit
+        PATTERN "--data .*layers_paper_60cells.csv: no depth for this data set \\(the file has no depth_m column\\), expected --depth M with the data set")
+r1d_cli(calibrate_help ok TOOL reduced1d-calibrate ARGS --help
+        PATTERN "A fit that has not converged is an error.*the t = 0 rows: the initial state, checked against --psd.*given-sigma.*goodness.*at_bound.*a fit not converged")
 r1d_cli(calibrate_no_M1 fail TOOL reduced1d-calibrate ARGS --fit c --data ${R1D_DATA}/layers_no_M1.csv --out fit OUT fit
         PATTERN "layers_no_M1.csv: no column M1_mm")
 r1d_cli(calibrate_too_few_data fail TOOL reduced1d-calibrate

@@ -5,6 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "helpers.hpp"
+#include "r1d/calibrateCommand.hpp"
 #include "r1d/calibration.hpp"
 
 using namespace r1d;
@@ -53,6 +57,13 @@ DataSet synthetic(const ModelParameters& truth, double noise, unsigned long seed
         }
         ds.layers.M1.push_back(m);
         ds.layers.phi.push_back(std::vector<std::vector<double>>(3));
+    }
+    // the t = 0 rows (the well-mixed bed), drawn after the fitted ones
+    ds.layers.hasInitial = true;
+    ds.layers.initialLine.assign(3, 0);
+    for (int L = 0; L < 3; ++L)
+    {
+        ds.layers.initialM1.push_back(p.history[0].layers[L].meanDiameter() + gsl_ran_gaussian(rng, noise));
     }
     gsl_rng_free(rng);
     return ds;
@@ -313,4 +324,286 @@ TEST_CASE("calibration: bad requests are refused with one clear message", "[cali
         three.parameters.push_back(parameterSpec(n));
     }
     CHECK_THROWS_WITH(calibrate({ds}, three), Catch::Contains("3 data values for 3 parameters"));
+}
+
+// --- issue: reduced1d-calibrate never reports a fit that is not a fit ---
+
+namespace
+{
+
+CalibrationOptions fitting(const std::vector<std::string>& names)
+{
+    CalibrationOptions o;
+    for (const std::string& n : names)
+    {
+        o.parameters.push_back(parameterSpec(n));
+    }
+    return o;
+}
+
+bool anyContains(const std::vector<std::string>& lines, const std::string& text)
+{
+    for (const std::string& l : lines)
+    {
+        if (l.find(text) != std::string::npos)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+TEST_CASE("calibration: noise-free data: c and D recovered exactly, both standard errors reported", "[calibration]")
+{
+    // data = the model at c 6e4, D 1.2e-5 (no noise): the least-squares
+    // optimum is the truth itself, so the fit must return it to the
+    // solver's tolerance (xtol 1e-6 on the step; 1e-4 relative is also
+    // below 0.01 given-sigma standard errors); chi^2 ~ 0, so the data-scaled
+    // errors vanish and only the given-sigma ones (--sigma-M1 0.005 mm as
+    // the noise) say how well 0.005 mm data would fix c and D
+    const ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.0, 1UL);
+    ds.options.model.c = 3e4;
+    ds.options.model.diffusivity = 3e-5;
+    const CalibrationResult r = calibrate({ds}, fitting({"c", "D"}));
+    INFO("c " << r.value[0] << " +- " << r.standardError[0] << " (data) +- " << r.standardErrorSigma[0]
+         << " (sigma); D " << r.value[1] << "; " << r.verdict);
+    CHECK(std::fabs(r.value[0] / 6e4 - 1.0) < 1e-4);
+    CHECK(std::fabs(r.value[1] / 1.2e-5 - 1.0) < 1e-4);
+    for (int k = 0; k < 2; ++k)
+    {
+        CHECK(std::fabs(r.value[k] - parameterValue(truth, r.names[k])) < 0.01 * r.standardErrorSigma[k]);
+        // data-scaled = given-sigma x sqrt(reduced chi^2), here ~0
+        CHECK(r.standardError[k] == Approx(r.standardErrorSigma[k] * std::sqrt(r.reducedChi2)).epsilon(1e-9));
+        CHECK(r.standardError[k] < 1e-6 * r.value[k]);
+        // 0.005 mm data fix c and D to about a percent
+        CHECK(r.standardErrorSigma[k] > 1e-3 * r.value[k]);
+        CHECK(r.standardErrorSigma[k] < 0.1 * r.value[k]);
+        CHECK(r.atBound[k] == 0);
+    }
+    CHECK(r.pValue > 0.999);
+    CHECK_THAT(r.verdict, Catch::Contains("residuals well below it") && Catch::Contains("given-sigma"));
+    // the t = 0 rows were checked, not fitted
+    CHECK(r.residuals == 60 * 3);
+    CHECK(anyContains(r.notes, "t = 0 rows checked against the --psd, not fitted"));
+    // the report and fit.csv carry both errors
+    std::ostringstream os;
+    printCalibration(r, {ds}, os);
+    CHECK_THAT(os.str(), Catch::Contains("given-sigma") && Catch::Contains("goodness of fit: consistent with the stated noise"));
+    const std::string fit = calibrationFiles(r, {ds})[0].second;
+    CHECK_THAT(fit, Catch::StartsWith("parameter,value,standard_error,initial,lower,upper,determined,"
+                                      "standard_error_given_sigma,at_bound,note\n"));
+}
+
+TEST_CASE("calibration: the given-sigma standard error is the scatter of fits to noisy data", "[calibration]")
+{
+    // independent answer: c fitted to 16 noisy copies (noise 0.005 mm =
+    // --sigma-M1) of the model at c 6e4 scatter by the given-sigma standard
+    // error of the noise-free fit; with 16 fits the sample standard
+    // deviation is within +-18 % (1 sigma) of the true one: asserted within
+    // a factor 1.6. Each noisy fit is consistent with the stated noise.
+    const ModelParameters truth = paperChute();
+    ModelParameters start = truth;
+    start.c = 4e4;
+    DataSet exact = synthetic(truth, 0.0, 1UL);
+    exact.options.model = start;
+    const CalibrationResult r0 = calibrate({exact}, fitting({"c"}));
+    const double se = r0.standardErrorSigma[0];
+    double sum = 0.0, sum2 = 0.0;
+    const int fits = 16;
+    int consistent = 0;
+    for (int k = 0; k < fits; ++k)
+    {
+        DataSet ds = synthetic(truth, 0.005, 100UL + k);
+        ds.options.model = start;
+        const CalibrationResult r = calibrate({ds}, fitting({"c"}));
+        sum += r.value[0];
+        sum2 += r.value[0] * r.value[0];
+        consistent += r.verdict.compare(0, 36, "consistent with the stated noise (re") == 0 ? 1 : 0;
+        // the two errors differ by sqrt(reduced chi^2) ~ 1
+        CHECK(r.standardError[0] / r.standardErrorSigma[0] == Approx(std::sqrt(r.reducedChi2)).epsilon(1e-9));
+    }
+    const double mean = sum / fits, sd = std::sqrt((sum2 - fits * mean * mean) / (fits - 1));
+    INFO("given-sigma SE " << se << ", scatter of " << fits << " fits " << sd << ", mean " << mean);
+    CHECK(sd > se / 1.6);
+    CHECK(sd < se * 1.6);
+    CHECK(std::fabs(mean - 6e4) < 3.0 * se / std::sqrt(double(fits)) + 1e-3 * 6e4);
+    // p > 1e-3 and < 0.999 for almost every realisation (each fails with p 0.002)
+    CHECK(consistent >= fits - 1);
+}
+
+TEST_CASE("calibration: a fit that does not reach the stated noise gets a warning with its p-value", "[calibration]")
+{
+    // noise 4x --sigma-M1: the reduced chi^2 is about 16 (independent
+    // answer: (0.02 / 0.005)^2), far beyond chance for 178 degrees of freedom
+    const ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.02, 5UL);
+    ds.options.model.c = 4e4;
+    ds.options.model.diffusivity = 2e-5;
+    CalibrationOptions o = fitting({"c", "D"});
+    const CalibrationResult r = calibrate({ds}, o);
+    INFO(r.verdict);
+    CHECK(r.reducedChi2 == Approx(16.0).epsilon(0.25));
+    CHECK(r.pValue < 1e-10);
+    CHECK_THAT(r.verdict, Catch::StartsWith("the model does not fit the data to the stated noise (reduced chi^2 1"));
+    CHECK(anyContains(r.warnings, "does not fit the data to the stated noise"));
+    // the data-scaled errors are then the larger, by sqrt(16)
+    CHECK(r.standardError[0] / r.standardErrorSigma[0] == Approx(4.0).epsilon(0.15));
+    // with the noise stated right the same data are consistent
+    o.sigmaM1 = 0.02;
+    const CalibrationResult q = calibrate({ds}, o);
+    CHECK_THAT(q.verdict, Catch::StartsWith("consistent with the stated noise (reduced chi^2"));
+    CHECK(q.warnings.empty());
+}
+
+TEST_CASE("calibration: an unconverged fit is an error, not a result", "[calibration]")
+{
+    const ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.005, 2UL);
+    ds.options.model.c = 3e4;
+    ds.options.model.diffusivity = 3e-5;
+    CalibrationOptions o = fitting({"c", "D"});
+    o.maxIterations = 1;
+    CHECK_THROWS_WITH(calibrate({ds}, o),
+                      Catch::StartsWith("the fit did not converge: the iteration limit --max-iterations 1 was reached (1 iterations")
+                      && Catch::Contains("still falling") && Catch::Contains("nothing fitted")
+                      && Catch::Contains("Try a larger --max-iterations"));
+    o.maxIterations = 100;
+    CHECK_NOTHROW(calibrate({ds}, o));
+}
+
+TEST_CASE("calibration: data that do not change with the parameters are an error, not the start values", "[calibration]")
+{
+    // one grain size: nothing segregates, M1 = 1.25 mm whatever c is
+    ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.0, 1UL);
+    ds.options.psdDiameterMm = {1.25};
+    ds.options.psdFraction = {1.0};
+    const Prediction p = predict(ds.options);
+    for (std::size_t k = 0; k < ds.layers.t.size(); ++k)
+    {
+        for (int L = 0; L < 3; ++L)
+        {
+            ds.layers.M1[k][L] = p.history[k + 1].layers[L].meanDiameter();
+        }
+    }
+    ds.layers.initialM1.assign(3, 1.25);
+    ds.options.model.c = 3e4;
+    CHECK_THROWS_WITH(calibrate({ds}, fitting({"c"})),
+                      Catch::Contains("the data do not change with the fitted parameters")
+                      && Catch::Contains("nothing fitted") && Catch::Contains("--c"));
+}
+
+TEST_CASE("calibration: a parameter at its bound is flagged in the report and fit.csv", "[calibration]")
+{
+    // the data's c (6e4) lies beyond the upper bound 3e4: the best c in
+    // [10, 3e4] is the bound itself (chi^2 falls towards the truth)
+    const ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.005, 3UL);
+    ds.options.model.c = 2e4;
+    CalibrationOptions o = fitting({"c", "D"});
+    o.parameters[0].upper = 3e4;
+    const CalibrationResult r = calibrate({ds}, o);
+    INFO("c " << r.value[0] << ", D " << r.value[1]);
+    CHECK(r.value[0] == Approx(3e4).epsilon(0.01));
+    CHECK(r.atBound[0] == 1);
+    CHECK(r.atBound[1] == 0);
+    CHECK(anyContains(r.warnings, "c is at its upper bound 30000"));
+    CHECK(anyContains(r.warnings, "its standard error is not meaningful"));
+    std::ostringstream os;
+    printCalibration(r, {ds}, os);
+    CHECK_THAT(os.str(), Catch::Contains("AT UPPER BOUND (standard errors not meaningful)"));
+    const std::string fit = calibrationFiles(r, {ds})[0].second;
+    CHECK_THAT(fit, Catch::Contains(",upper,at its upper bound: standard errors not meaningful\n"));
+    CHECK_THAT(fit, Catch::Contains(",no,\n"));   // D: not at a bound, no note
+    // a wide bound (the default) leaves c free and recovered
+    const CalibrationResult free = calibrate({ds}, fitting({"c", "D"}));
+    CHECK(free.atBound[0] == 0);
+    CHECK(std::fabs(free.value[0] - 6e4) < 3.0 * free.standardError[0]);
+}
+
+TEST_CASE("calibration: the data's initial state is checked against the PSD", "[calibration]")
+{
+    const ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.0, 1UL);
+    ds.layers.path = "layers.csv";
+    ds.layers.initialLine = {2, 3, 4};
+    ds.options.psdSource = "paper.csv";
+    // the paper's PSD: M1 1.2535 mm; a 100:1 PSD (0.1 and 10 mm, half each)
+    // has M1 5.05 mm: the 10-class data are not from it
+    DataSet wrong = ds;
+    wrong.options.psdDiameterMm = {0.1, 10.0};
+    wrong.options.psdFraction = {0.5, 0.5};
+    wrong.options.psdSource = "psd_100to1.csv";
+    CHECK_THROWS_WITH(calibrate({wrong}, fitting({"c"})),
+                      Catch::StartsWith("layers.csv line 2: the initial (t = 0) bottom layer M1 1.2535 mm is not the"
+                                        " --psd's well-mixed M1 5.05 mm (psd_100to1.csv)")
+                      && Catch::Contains("more than 5 sigma_M1 = 0.025 mm") && Catch::Contains("give the data's --psd"));
+    // the tolerance: 5 sigma_M1 (0.025 mm): 6 sigma off is refused, 4 is not
+    DataSet off = ds;
+    off.layers.initialM1[2] += 6.0 * 0.005;
+    CHECK_THROWS_WITH(calibrate({off}, fitting({"c"})),
+                      Catch::StartsWith("layers.csv line 4: the initial (t = 0) top layer M1 1.2835 mm"));
+    off.layers.initialM1[2] -= 2.0 * 0.005;
+    ds.options.model.c = 4e4;
+    off.options.model.c = 4e4;
+    CHECK_NOTHROW(calibrate({off}, fitting({"c"})));
+    // no t = 0 rows: fitted, and said so
+    DataSet none = ds;
+    none.layers.hasInitial = false;
+    const CalibrationResult r = calibrate({none}, fitting({"c"}));
+    CHECK(anyContains(r.notes, "layers.csv: no t = 0 rows: the data's initial state not checked against the --psd"));
+}
+
+TEST_CASE("calibration: layer M1 outside the PSD's diameters (negative, 1e300) is an error naming the line", "[calibration]")
+{
+    const ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.0, 1UL);
+    ds.layers.path = "layers.csv";
+    ds.layers.hasInitial = false;
+    ds.layers.line.assign(ds.layers.t.size(), std::vector<int>{0, 0, 0});
+    ds.layers.line[4] = {14, 15, 16};
+    for (double v : {-1.2, 1e300, 0.4})
+    {
+        DataSet bad = ds;
+        bad.layers.M1[4][1] = v;
+        std::ostringstream want;
+        want << "layers.csv line 15: middle layer M1_mm = " << v << " at t = 0.5 s is outside the --psd's"
+             << " diameters [0.5, 1.85] mm";
+        CHECK_THROWS_WITH(calibrate({bad}, fitting({"c"})), Catch::StartsWith(want.str()));
+    }
+}
+
+TEST_CASE("calibration: layers.csv rows: negative times and depths are errors, t = 0 and late rows noted", "[calibration]")
+{
+    const std::string path = "calibration_layers_rows.csv";
+    auto write = [&](const std::string& rows) {
+        std::ofstream(path) << "t_s,layer,M1_mm,depth_m\n" << rows;
+    };
+    const std::string t0 = "0,bottom,1.25,0.015\n0,middle,1.25,0.015\n0,top,1.25,0.015\n";
+    const std::string t1 = "0.1,bottom,1.2,0.015\n0.1,middle,1.26,0.015\n0.1,top,1.29,0.015\n";
+    const std::string t2 = "0.2,bottom,1.1,0.0149\n0.2,middle,1.27,0.0149\n0.2,top,1.3,0.0149\n";
+    write(t0 + t1 + t2);
+    LayerSeries s = readLayerSeries(path, 0.15);
+    CHECK(s.hasInitial);
+    CHECK(s.initialM1 == std::vector<double>{1.25, 1.25, 1.25});
+    CHECK(s.initialLine == std::vector<int>{2, 3, 4});
+    CHECK(s.t == std::vector<double>{0.1});
+    CHECK(s.line[0] == std::vector<int>{5, 6, 7});
+    CHECK(s.meanDepth == Approx((6 * 0.015 + 3 * 0.0149) / 9));   // every row's depth_m
+    REQUIRE(s.notes.size() == 1);
+    CHECK(s.notes[0] == path + ": 3 rows after --t-max 0.15 s (from t = 0.2 s) not used");
+    write(t0 + "-0.1,bottom,1.2,0.015\n" + t1);
+    CHECK_THROWS_WITH(readLayerSeries(path, HUGE_VAL),
+                      path + " line 5: t_s = -0.1 is negative, expected times >= 0 s (t = 0: the initial state)");
+    for (const char* depth : {"0", "-0.01"})
+    {
+        write(t0 + "0.1,bottom,1.2," + depth + "\n0.1,middle,1.26,0.015\n0.1,top,1.29,0.015\n");
+        CHECK_THROWS_WITH(readLayerSeries(path, HUGE_VAL),
+                          path + " line 5: depth_m = " + depth
+                          + ", expected a bed depth > 0 m (or no depth_m column and --depth)");
+    }
+    std::remove(path.c_str());
 }
