@@ -1180,10 +1180,10 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
     {
         std::ostringstream os;
         os << "the fit stopped short of the optimum (" << res.stopReason << " after " << res.iterations
-           << " iterations, " << chi.str() << ", but a Gauss-Newton step from there lowers chi^2 by "
-           << text(res.remainingDecrease) << ", more than " << convergenceDecrease
-           << (s2 > 1.0 ? " x the reduced chi^2" : "")
-           << ": the parameters are more than one standard error from the optimum); nothing fitted."
+           << " iterations, " << chi.str() << ", but a Gauss-Newton step from there would lower chi^2 by "
+           << text(res.remainingDecrease) << ", more than " << text(convergenceDecrease * std::max(1.0, s2))
+           << (s2 > 1.0 ? " (the reduced chi^2)" : "")
+           << ": the optimum is more than one standard error away); nothing fitted."
               " Try start values of " << fitted << " closer to the data, a smaller --dt, or fewer parameters";
         throw seg::InputError(os.str());
     }

@@ -399,11 +399,13 @@ TEST_CASE("calibration: noise-free data: c and D recovered exactly, both standar
 
 TEST_CASE("calibration: the given-sigma standard error is the scatter of fits to noisy data", "[calibration]")
 {
-    // independent answer: c fitted to 16 noisy copies (noise 0.005 mm =
+    // independent answer: c fitted to 32 noisy copies (noise 0.005 mm =
     // --sigma-M1) of the model at c 6e4 scatter by the given-sigma standard
-    // error of the noise-free fit; with 16 fits the sample standard
-    // deviation is within +-18 % (1 sigma) of the true one: asserted within
-    // a factor 1.6. Each noisy fit is consistent with the stated noise.
+    // error of the noise-free fit; with 32 fits the sample standard
+    // deviation is within +-13 % (1 sigma) of the true one: asserted within
+    // a factor 1.5 (outside it by chance: p 0.003). Measured: SE 468, the
+    // scatter of these 32 fits 565, of 96 fits 483. Each noisy fit is
+    // consistent with the stated noise.
     const ModelParameters truth = paperChute();
     ModelParameters start = truth;
     start.c = 4e4;
@@ -412,7 +414,7 @@ TEST_CASE("calibration: the given-sigma standard error is the scatter of fits to
     const CalibrationResult r0 = calibrate({exact}, fitting({"c"}));
     const double se = r0.standardErrorSigma[0];
     double sum = 0.0, sum2 = 0.0;
-    const int fits = 16;
+    const int fits = 32;
     int consistent = 0;
     for (int k = 0; k < fits; ++k)
     {
@@ -427,11 +429,11 @@ TEST_CASE("calibration: the given-sigma standard error is the scatter of fits to
     }
     const double mean = sum / fits, sd = std::sqrt((sum2 - fits * mean * mean) / (fits - 1));
     INFO("given-sigma SE " << se << ", scatter of " << fits << " fits " << sd << ", mean " << mean);
-    CHECK(sd > se / 1.6);
-    CHECK(sd < se * 1.6);
+    CHECK(sd > se / 1.5);
+    CHECK(sd < se * 1.5);
     CHECK(std::fabs(mean - 6e4) < 3.0 * se / std::sqrt(double(fits)) + 1e-3 * 6e4);
     // p > 1e-3 and < 0.999 for almost every realisation (each fails with p 0.002)
-    CHECK(consistent >= fits - 1);
+    CHECK(consistent >= fits - 2);
 }
 
 TEST_CASE("calibration: a fit that does not reach the stated noise gets a warning with its p-value", "[calibration]")
@@ -606,4 +608,26 @@ TEST_CASE("calibration: layers.csv rows: negative times and depths are errors, t
                           + ", expected a bed depth > 0 m (or no depth_m column and --depth)");
     }
     std::remove(path.c_str());
+}
+
+TEST_CASE("calibration: a stop short of the optimum is an error, not a result", "[calibration]")
+{
+    // a step tolerance of 0.3 (of x, the bounded transform's variable) lets
+    // GSL declare "small step" after a step that still leaves the optimum
+    // many standard errors away: the Gauss-Newton check refuses it
+    const ModelParameters truth = paperChute();
+    DataSet ds = synthetic(truth, 0.005, 4UL);
+    ds.options.model.c = 3e4;
+    ds.options.model.diffusivity = 3e-5;
+    CalibrationOptions o = fitting({"c", "D"});
+    o.xtol = 0.3;
+    CHECK_THROWS_WITH(calibrate({ds}, o),
+                      Catch::StartsWith("the fit stopped short of the optimum (small step after ")
+                      && Catch::Contains("a Gauss-Newton step from there would lower chi^2 by")
+                      && Catch::Contains("nothing fitted"));
+    // GSL's own tolerance: converged, and the check passes (the remaining
+    // decrease is round-off)
+    o.xtol = 1e-6;
+    const CalibrationResult r = calibrate({ds}, o);
+    CHECK(r.remainingDecrease < 1e-3);
 }
