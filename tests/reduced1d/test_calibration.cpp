@@ -4,6 +4,7 @@
 // closure; parameters the data cannot see are flagged.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -209,6 +210,12 @@ TEST_CASE("calibration: parameters the data cannot see are flagged", "[calibrati
         named = named || w.compare(0, 2, "D ") == 0;
     }
     CHECK(named);
+    // D's error bar (about 6e-6) reaches far below its lower bound 1e-12:
+    // flagged at the bound, its standard errors not meaningful
+    CHECK(r.atBound[1] == -1);
+    CHECK(std::find_if(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+              return w.find("D is within 2 standard errors of its lower bound 1e-12 (fitted 1.0") == 0;
+          }) != r.warnings.end());
     // (2) in the steady flow I = I_theta everywhere: betaI only rescales c0
     ModelParameters power = paperChute();
     power.drag = "power";
@@ -524,6 +531,20 @@ TEST_CASE("calibration: a parameter at its bound is flagged in the report and fi
     const CalibrationResult free = calibrate({ds}, fitting({"c", "D"}));
     CHECK(free.atBound[0] == 0);
     CHECK(std::fabs(free.value[0] - 6e4) < 3.0 * free.standardError[0]);
+    // near, not at, the bound: noise-free data from c = 29850, 0.5 % below
+    // the bound 3e4, fit back to it and are flagged (within 1 %; the
+    // earlier criterion, 1e-6 of the range of ln c, did not see c 9.99967e8
+    // at the bound 1e9)
+    ModelParameters near = truth;
+    near.c = 29850.0;
+    DataSet nd = synthetic(near, 0.0, 1UL);
+    nd.options.model.c = 2e4;
+    CalibrationOptions no = fitting({"c"});
+    no.parameters[0].upper = 3e4;
+    const CalibrationResult n = calibrate({nd}, no);
+    CHECK(n.value[0] == Approx(29850.0).epsilon(1e-4));
+    CHECK(n.atBound[0] == 1);
+    CHECK(anyContains(n.warnings, "c is at its upper bound 30000 (fitted 2985"));
 }
 
 TEST_CASE("calibration: the data's initial state is checked against the PSD", "[calibration]")
@@ -630,4 +651,23 @@ TEST_CASE("calibration: a stop short of the optimum is an error, not a result", 
     o.xtol = 1e-6;
     const CalibrationResult r = calibrate({ds}, o);
     CHECK(r.remainingDecrease < 1e-3);
+}
+
+TEST_CASE("calibration: velocity.csv rows not used are noted, a negative time is an error", "[calibration]")
+{
+    const std::string path = "calibration_velocity_rows.csv";
+    // two profiles (t 1, 2 s) of three heights; z 0.02 m is above the 0.015 m bed
+    std::ofstream(path) << "t_s,z_m,u_m_s\n1,0.005,0.5\n1,0.01,0.9\n1,0.02,1.2\n"
+                           "2,0.005,0.7\n2,0.01,1.1\n2,0.02,1.4\n";
+    const VelocityProfile v = readVelocityProfile(path, 0.5, 0.015);
+    CHECK(v.z == std::vector<double>{0.005, 0.01});
+    CHECK(v.u[0] == Approx(0.6));
+    CHECK(v.u[1] == Approx(1.0));
+    REQUIRE(v.notes.size() == 1);
+    CHECK(v.notes[0] == path + ": the profiles of 2 times at t >= 0.5 s averaged per height; 2 rows at z <= 0"
+                              " or above the depth 0.015 m not used");
+    std::ofstream(path) << "t_s,z_m,u_m_s\n1,0.005,0.5\n-1,0.01,0.9\n";
+    CHECK_THROWS_WITH(readVelocityProfile(path, -1.0, 0.015),
+                      path + " line 3: t_s = -1 is negative, expected times >= 0 s");
+    std::remove(path.c_str());
 }

@@ -24,14 +24,23 @@
 // search (e.g. a parameter set without a flowing state) counts as a rejected
 // step (large residuals); at the initial values it is an error.
 //
-// Statistics at the optimum: s^2 = chi^2 / (n - p), covariance
-// C = s^2 (J^T J)^-1 of y (J of the weighted residuals; GSL's covariance with
-// rank detection), standard error of p = sqrt(C_yy) (x p for ln p: the
-// delta method), correlation C_ij / sqrt(C_ii C_jj). A parameter is flagged
+// Only a converged fit is a result: the iteration limit, no step from the
+// start that lowers chi^2 (GSL_ENOPROG in the first iteration), any other
+// GSL stop, a stop where a Gauss-Newton step over the free parameters would
+// still lower chi^2 by more than convergenceDecrease x max(1, s^2), and data
+// that change with none of the parameters throw seg::InputError.
+//
+// Statistics at the optimum: s^2 = chi^2 / (n - p), given-sigma covariance
+// C0 = (J^T J)^-1 of y (J of the weighted residuals, so C0 is the
+// covariance if the sigmas are the noise; via the SVD of the column-scaled
+// J), data-scaled C = s^2 C0; standard error of p = sqrt(C_yy) (x p for
+// ln p: the delta method), correlation C_ij / sqrt(C_ii C_jj); goodness of
+// fit p = gsl_cdf_chisq_Q(chi^2, n - p). A parameter is flagged
 // undetermined when the column-scaled Jacobian is near singular
-// (smallest singular value < 1e-6 of the largest: the parameters with a
+// (smallest singular value < 1e-4 of the largest: the parameters with a
 // weight > 0.3 in its singular vector), when it correlates above 0.99 with
-// another, or when its relative standard error exceeds 100 %.
+// another, or when its relative standard error (the larger) exceeds 100 %;
+// at a bound as boundProximity and boundStandardErrors say.
 //
 // Reference: James, F., Roos, M. (1975). Minuit - a system for function
 // minimization and analysis of the parameter errors and correlations.
