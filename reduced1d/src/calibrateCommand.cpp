@@ -425,7 +425,15 @@ void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& da
         os << "  note: " << n << "\n";
     }
     os << "  chi^2 " << std::setprecision(4) << r.chi2Initial << " -> " << r.chi2 << ", reduced chi^2 "
-       << r.reducedChi2 << " (" << r.degreesOfFreedom << " degrees of freedom), p " << r.pValue << "\n";
+       << r.reducedChi2 << " (" << r.degreesOfFreedom << " degrees of freedom), p ";
+    if (r.pValue < 1e-300)
+    {
+        os << "< 1e-300\n";
+    }
+    else
+    {
+        os << r.pValue << "\n";
+    }
     os << "  goodness of fit: " << r.verdict << "\n";
     os << "  parameter       value   std.error       rel.  given-sigma       rel.      initial   bounds\n";
     for (std::size_t k = 0; k < r.names.size(); ++k)

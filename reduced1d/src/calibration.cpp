@@ -1099,7 +1099,14 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
         rcs.precision(3);
         pvs.precision(3);
         rcs << s2;
-        pvs << res.pValue;
+        if (res.pValue < 1e-300)
+        {
+            pvs << "< 1e-300";   // gsl_cdf_chisq_Q's underflow
+        }
+        else
+        {
+            pvs << res.pValue;
+        }
         const std::string rc = rcs.str(), pv = pvs.str();
         if (res.pValue < goodnessLevel)
         {

@@ -128,7 +128,7 @@ r1d_cli(calibrate_at_bound ok TOOL reduced1d-calibrate
 # a poor fit: D held at 3e-5, not the data's 1.2e-5: converged, with a warning
 r1d_cli(calibrate_poor_fit ok TOOL reduced1d-calibrate
         ARGS --cells 60 --dt 0.02 --D 3e-5 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
-        PATTERN "warning: the model does not fit the data to the stated noise \\(reduced chi\\^2 1[0-9.]+, p [0-9.]+e-[0-9]+\\)")
+        PATTERN "warning: the model does not fit the data to the stated noise \\(reduced chi\\^2 1[0-9.]+, p ([0-9.]+e-[0-9]+|< 1e-300)\\)")
 # the data's initial state (t = 0: 1.2535 mm) is not from the --psd given (0.2 mm)
 r1d_cli(calibrate_wrong_psd fail TOOL reduced1d-calibrate
         ARGS --cells 60 --dt 0.02 --fit c --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015

@@ -190,6 +190,10 @@ TEST_CASE("calibration: c and D from layer M1 and class fractions (--fractions)"
     }
     // the chi^2 per residual is about 1 when both noise levels are right
     CHECK(r.chi2 / (r.residuals - 2) == Approx(1.0).epsilon(0.15));
+    // a fraction beyond [0, 1] (by more than 5 sigma_phi) is an error naming the column
+    ds.layers.phi[3][1][2] = 1.5;
+    CHECK_THROWS_WITH(calibrate({ds}, o), Catch::Contains("middle layer phi_")
+                                              && Catch::Contains("mm = 1.5 at t = 0.4 s, expected a volume fraction in [0, 1]"));
 }
 
 TEST_CASE("calibration: parameters the data cannot see are flagged", "[calibration]")
