@@ -54,6 +54,7 @@ std::string calibrateHelpText()
         "Fits reduced1d parameters to layer time series (layers.csv) and steady velocity\n"
         "profiles (velocity.csv) by nonlinear least squares (GSL trust region), with\n"
         "standard errors, correlations and a warning for parameters the data do not fix.\n"
+        "A fit that has not converged is an error, never a result (see Exit status).\n"
         "\n"
         "Parameters (--fit, names of the function object's dictionary):\n"
         "  muS mu2 I0            mu(I) rheology (--mu-s --mu-2 --I0)\n"
@@ -66,7 +67,10 @@ std::string calibrateHelpText()
         "\n"
         "Data sets (flags after one belong to it, up to the next --data):\n"
         "  --data FILE           layers.csv: t_s,layer,M1_mm[,phi_<d>mm...][,depth_m] (reduced1d's\n"
-        "                        or the DEM case's); fitted: layer M1 at every 0 < t <= --t-max\n"
+        "                        or the DEM case's); fitted: layer M1 at every 0 < t <= --t-max;\n"
+        "                        the t = 0 rows: the initial state, checked against --psd (M1\n"
+        "                        within 5 sigma_M1), not fitted; t < 0, a depth_m <= 0, an M1\n"
+        "                        outside the PSD's diameters: errors naming the line\n"
         "  --velocity FILE       velocity.csv: t_s,z_m,u_m_s: the steady profile (times >=\n"
         "                        --velocity-from, default the last) against the Bagnold profile\n"
         "  --t-max S             last layer time used                           (all)\n"
@@ -75,7 +79,7 @@ std::string calibrateHelpText()
         "  --theta, --depth, --psd, --kinematics, ... any reduced1d model flag for this set\n"
         "                        (--time-scheme: bdf2 here unless given, equal steps of --dt)\n"
         "                        (depth: --depth, else the mean depth_m of the layers file,\n"
-        "                        else the kinematics file's)\n"
+        "                        else the kinematics file's; none of them: an error)\n"
         "\n"
         "Options:\n"
         "  --sigma-M1 MM         noise of layer M1 [mm] (weights)               (0.005)\n"
@@ -88,7 +92,20 @@ std::string calibrateHelpText()
         "                        reduced1d-calibrate result is replaced, a folder holding\n"
         "                        anything else or the data is refused)\n"
         "  --no-plots            no figures\n"
-        "Exit status 0 on success, 1 with one line on stderr on any error.\n";
+        "\n"
+        "Output: per parameter the value, its data-scaled standard error (the covariance\n"
+        "times the reduced chi^2) and its given-sigma one (--sigma-* as the noise); goodness\n"
+        "of fit: reduced chi^2 and p = P(chi^2 >= observed) for n - p degrees of freedom,\n"
+        "'consistent with the stated noise' or, for p < 0.001, a warning that the model does\n"
+        "not fit the data to the stated noise; a parameter at (within 1 % of) a bound, or\n"
+        "with the bound within 2 standard errors, is flagged AT LOWER/UPPER BOUND (its\n"
+        "standard errors not meaningful); notes name every input row not used.\n"
+        "fit.csv: parameter,value,standard_error,initial,lower,upper,determined,\n"
+        "standard_error_given_sigma,at_bound,note (standard_error: data-scaled).\n"
+        "Exit status 0 on success (a converged fit), 1 with one line on stderr on any error,\n"
+        "among them a fit not converged (the iteration limit, no step from the start that\n"
+        "reduces chi^2, a stop short of the optimum) or data that do not change with the\n"
+        "parameters: nothing fitted, nothing written.\n";
 }
 
 CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& args,
@@ -259,10 +276,31 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
         {
             ds.layers = readLayerSeries(ps.layers, ps.tMax);
             ds.hasLayers = true;
-            if (!has(a, "--depth") && ds.layers.meanDepth > 0.0)
+            if (!has(a, "--depth"))
             {
-                a.push_back("--depth");
-                a.push_back(g(ds.layers.meanDepth));
+                if (ds.layers.meanDepth > 0.0)
+                {
+                    a.push_back("--depth");
+                    a.push_back(g(ds.layers.meanDepth));
+                    ds.notes.push_back(ps.layers + ": depth " + g(ds.layers.meanDepth)
+                                       + " m, the mean of its depth_m column (no --depth given)");
+                }
+                else if (!has(a, "--kinematics"))
+                {
+                    throw seg::InputError("--data " + ps.layers + ": no depth for this data set (the file has"
+                                          " no depth_m column), expected --depth M with the data set"
+                                          " (or a depth_m column, or --kinematics)");
+                }
+                else
+                {
+                    ds.notes.push_back(ps.layers + ": depth from the --kinematics file (its largest z;"
+                                       " no --depth, no depth_m column)");
+                }
+            }
+            else if (ds.layers.meanDepth > 0.0)
+            {
+                ds.notes.push_back(ps.layers + ": --depth given; the file's mean depth_m "
+                                   + g(ds.layers.meanDepth) + " m not used");
             }
         }
         if (!ps.velocity.empty() && !has(a, "--depth") && !has(a, "--kinematics"))
@@ -365,6 +403,23 @@ std::string dictionaryEntries(const ModelParameters& m)
     return os.str();
 }
 
+namespace
+{
+
+std::string boundFlag(int side)
+{
+    return side < 0 ? "AT LOWER BOUND" : (side > 0 ? "AT UPPER BOUND" : "");
+}
+
+std::string relative(double se, double v)
+{
+    std::ostringstream os;
+    os << std::setprecision(3) << (v != 0.0 ? 100.0 * se / std::fabs(v) : HUGE_VAL) << " %";
+    return os.str();
+}
+
+} // namespace
+
 void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& data, std::ostream& os)
 {
     os << "reduced1d-calibrate: " << r.names.size() << " parameters, " << data.size() << " data set"
@@ -376,18 +431,36 @@ void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& da
     }
     os << ", " << std::fixed << std::setprecision(2) << r.seconds << " s (stop: " << r.stopReason << ")\n";
     os << std::defaultfloat;
+    for (const std::string& n : r.notes)
+    {
+        os << "  note: " << n << "\n";
+    }
     os << "  chi^2 " << std::setprecision(4) << r.chi2Initial << " -> " << r.chi2 << ", reduced chi^2 "
-       << r.chi2 / (r.residuals - static_cast<double>(r.names.size())) << "\n";
-    os << "  parameter       value   std.error       rel.      initial   bounds\n";
+       << r.reducedChi2 << " (" << r.degreesOfFreedom << " degrees of freedom), p ";
+    if (r.pValue < 1e-300)
+    {
+        os << "< 1e-300\n";
+    }
+    else
+    {
+        os << r.pValue << "\n";
+    }
+    os << "  goodness of fit: " << r.verdict << "\n";
+    os << "  parameter       value   std.error       rel.  given-sigma       rel.      initial   bounds\n";
     for (std::size_t k = 0; k < r.names.size(); ++k)
     {
-        const double rel = r.value[k] != 0.0 ? 100.0 * r.standardError[k] / std::fabs(r.value[k]) : HUGE_VAL;
+        const int side = k < r.atBound.size() ? r.atBound[k] : 0;
+        const double seSigma = k < r.standardErrorSigma.size() ? r.standardErrorSigma[k] : NAN;
         os << "  " << std::left << std::setw(10) << r.names[k] << std::right << std::setw(12)
            << std::setprecision(5) << r.value[k] << std::setw(12) << std::setprecision(3)
-           << r.standardError[k] << std::setw(10) << std::setprecision(3) << rel << " %" << std::setw(11)
-           << std::setprecision(4) << r.initial[k] << "   [" << std::setprecision(3) << r.lower[k] << ", "
-           << r.upper[k] << "]" << (r.determined[k] ? "" : "  NOT DETERMINED") << "\n";
+           << r.standardError[k] << std::setw(11) << relative(r.standardError[k], r.value[k])
+           << std::setw(13) << std::setprecision(3) << seSigma << std::setw(11) << relative(seSigma, r.value[k])
+           << std::setw(13) << std::setprecision(4) << r.initial[k] << "   [" << std::setprecision(3)
+           << r.lower[k] << ", " << r.upper[k] << "]" << (r.determined[k] ? "" : "  NOT DETERMINED")
+           << (side != 0 ? "  " + boundFlag(side) + " (standard errors not meaningful)" : "") << "\n";
     }
+    os << "  (std.error: data-scaled, the covariance times the reduced chi^2; given-sigma: the covariance\n"
+          "   with --sigma-M1, --sigma-phi, --sigma-u as the noise)\n";
     if (r.names.size() > 1)
     {
         os << "  correlation:\n  " << std::setw(10) << "";
@@ -448,12 +521,27 @@ std::vector<std::pair<std::string, std::string>> calibrationFiles(const Calibrat
                                                                   const std::vector<DataSet>& data)
 {
     std::ostringstream fit, layers, velocity, corr;
-    fit << "parameter,value,standard_error,initial,lower,upper,determined\n";
+    // standard_error: data-scaled; standard_error_given_sigma: --sigma-* as the noise
+    fit << "parameter,value,standard_error,initial,lower,upper,determined,standard_error_given_sigma,"
+           "at_bound,note\n";
     for (std::size_t k = 0; k < r.names.size(); ++k)
     {
+        const int side = k < r.atBound.size() ? r.atBound[k] : 0;
+        std::string note;
+        if (side != 0)
+        {
+            note = std::string("at its ") + (side < 0 ? "lower" : "upper")
+                   + " bound: standard errors not meaningful";
+        }
+        if (!r.determined[k])
+        {
+            note += (note.empty() ? "" : "; ") + std::string("not determined by the data");
+        }
         fit << r.names[k] << ',' << csvNumber(r.value[k]) << ',' << csvNumber(r.standardError[k]) << ','
             << csvNumber(r.initial[k]) << ',' << csvNumber(r.lower[k]) << ',' << csvNumber(r.upper[k]) << ','
-            << (r.determined[k] ? "yes" : "no") << '\n';
+            << (r.determined[k] ? "yes" : "no") << ','
+            << csvNumber(k < r.standardErrorSigma.size() ? r.standardErrorSigma[k] : NAN) << ','
+            << (side < 0 ? "lower" : (side > 0 ? "upper" : "no")) << ',' << note << '\n';
     }
     corr << "parameter";
     for (const std::string& n : r.names)

@@ -34,7 +34,7 @@ PSD = os.path.join(TOP, "data", "seed_psd_10class.csv")
 LAYERS = os.path.join(TOP, "tests", "reduced1d", "data", "layers_paper_60cells.csv")
 EXE = {}
 QUICK = ["--cells", "30", "--t-end", "0.1", "--no-plots"]
-FIT = ["--cells", "60", "--dt", "0.02", "--fit", "c", "--no-plots"]
+FIT = ["--cells", "60", "--dt", "0.02", "--depth", "0.015", "--fit", "c", "--no-plots"]
 
 
 def snapshot(top):
