@@ -20,7 +20,6 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(TOP, "python"))
 from granseg import foamcase, runcase  # noqa: E402
 
 SHIPPED = [os.path.join(TOP, "cases", c) for c in ("chute", "periodicChute", "inclinedPlane")]

@@ -6,7 +6,8 @@ foreach(name geometry layers surface quadrature psdSample tiny bad)
     add_test(NAME dem.${name}
         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/dem_test.py"
             --top "${SEG_TOP}" --work "${dem_work}" ${name})
-    set_tests_properties(dem.${name} PROPERTIES TIMEOUT 120 LABELS dem)
+    set_tests_properties(dem.${name} PROPERTIES TIMEOUT 120 LABELS dem
+        ENVIRONMENT "PYTHONPATH=${SEG_TOP}/python")
 endforeach()
 # the tiny DEM: 200 grains settled (about 0.2 s) and 0.05 s of flow
 set_tests_properties(dem.tiny PROPERTIES TIMEOUT 600)

@@ -243,7 +243,6 @@ def test_quadrature(dem, args):
         got = dem.two_node_quadrature(M)
         for g, e, what in zip(got, (xi[0], w[0], xi[1], w[1]), ("xi1", "w1", "xi2", "w2")):
             close(g, e, tol, "two-point distribution %s %s" % (xi, what))
-    sys.path.insert(0, os.path.join(args.top, "python"))
     from granseg import dem_psd
     d, phi = dem_psd.read_psd(os.path.join(args.top, "data", "seed_psd_10class.csv"))
     M = dem_psd.moments(d, phi)
@@ -271,7 +270,6 @@ def ensure_liggghts(args):
 
 def test_psdSample(dem, args):
     case = ensure_liggghts(args)
-    sys.path.insert(0, os.path.join(args.top, "python"))
     from granseg import dem_psd
     work = os.path.join(args.work, "psdSample")
     shutil.rmtree(work, ignore_errors=True)
@@ -310,7 +308,6 @@ def test_tiny(dem, args):
                        capture_output=True, text=True)
     print(p.stdout)
     check(p.returncode == 0, "Allrun failed (%d): %s" % (p.returncode, p.stderr.strip()))
-    sys.path.insert(0, os.path.join(args.top, "python"))
     with open(os.path.join(out, "run.json")) as f:
         info = json.load(f)
     check(info["status"] == "finished" and info["wall_time_s"] > 0, "run.json: %s" % info)
@@ -430,7 +427,6 @@ def main():
     args = p.parse_args()
     args.top = os.path.abspath(args.top)
     os.makedirs(args.work, exist_ok=True)
-    sys.path.insert(0, os.path.join(args.top, "python"))
     from granseg import dem
     try:
         TESTS[args.test](dem, args)

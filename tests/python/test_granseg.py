@@ -36,7 +36,6 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(TOP, "python"))
 from granseg import bagnold, bench, foamcase, foamdict, layers, quadrature, runcase  # noqa: E402
 
 # reduced1d to test as a writer of layers.csv: --reduced1d EXE or $REDUCED1D
@@ -186,8 +185,8 @@ class FoamDict(unittest.TestCase):
         path = os.path.join(TOP, "cases", "chute", "constant", "chuteParameters")
         env = dict(os.environ)
         fallback = subprocess.check_output(
-            [sys.executable, "-c", "import sys; sys.path.insert(0, %r); from granseg import "
-             "foamdict; print(repr(foamdict.read(%r)))" % (os.path.join(TOP, "python"), path)],
+            [sys.executable, "-c", "from granseg import foamdict; "
+             "print(repr(foamdict.read(%r)))" % path],
             env=dict(env, WM_PROJECT_DIR=""), universal_newlines=True)
         self.assertEqual(foamdict.read(path), eval(fallback))
 
