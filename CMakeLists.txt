@@ -1,7 +1,14 @@
 # CMake build of the OpenFOAM-free parts: the physics core, reduced1d and
 # the Catch2 tests. lib/ (the OpenFOAM library) is built by wmake (Make/).
 cmake_minimum_required(VERSION 3.13)
-project(granularSegregation CXX)
+# The release, in one place: the top-level VERSION file (CHANGELOG.md),
+# printed by reduced1d --version and reduced1d-calibrate --version.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" SEG_VERSION LIMIT_COUNT 1)
+if(NOT SEG_VERSION MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$")
+    message(FATAL_ERROR "VERSION: '${SEG_VERSION}', expected MAJOR.MINOR.PATCH")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS VERSION)
+project(granularSegregation VERSION ${SEG_VERSION} LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 11)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

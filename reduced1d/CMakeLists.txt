@@ -39,9 +39,11 @@ if(SEG_STATIC_LINK_OK)
     target_link_options(reduced1d PRIVATE -static)
 endif()
 target_compile_definitions(reduced1d PRIVATE
-    R1D_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_reduced1d.py")
+    R1D_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_reduced1d.py"
+    SEG_VERSION="${SEG_VERSION}")
 
 add_executable(reduced1d-calibrate src/calibrateMain.cpp)
 target_link_libraries(reduced1d-calibrate PRIVATE reduced1dlib reduced1dfigures)
 target_compile_definitions(reduced1d-calibrate PRIVATE
-    R1D_CALIBRATION_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/python/granseg/calibration_plots.py")
+    R1D_CALIBRATION_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/python/granseg/calibration_plots.py"
+    SEG_VERSION="${SEG_VERSION}")

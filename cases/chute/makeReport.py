@@ -33,6 +33,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import numpy as np  # noqa: E402
 
+import granseg  # noqa: E402
 from granseg import chute, layers, outdir, quadrature, reduced1d  # noqa: E402
 from granseg.report import Report, fmt  # noqa: E402
 
@@ -110,8 +111,9 @@ def section_header(rep, run):
     if run.mono:
         title += ": monodisperse check, d = %.3g mm" % (1e3 * p["d"])
     rep.paragraph("# " + title)
-    rep.paragraph("Written by `cases/chute/makeReport.py` from `%s` (Debian's stock "
-                  "`interFoam`, ESI v1912, with `libgranularSegregation.so`)." % run.case)
+    rep.paragraph("Written by `cases/chute/makeReport.py` of granularSegregation %s from `%s` "
+                  "(Debian's stock `interFoam`, ESI v1912, with `libgranularSegregation.so`)."
+                  % (granseg.version(commit=True), run.case))
     grains = ("monodisperse, d = %g mm" % (1e3 * p["d"]) if run.mono else
               "PSD `constant/psd.csv` (%d classes, M1 = %.4f mm), c = %g s^-2, D = %g m^2/s"
               % (len(run.d_psd), run.M1_psd, p["c"], p["D"]))
@@ -573,7 +575,8 @@ def main():
         rep.write()
     for note in folder.notes:
         print("makeReport: note: %s" % note)
-    print("makeReport: wrote %s" % os.path.join(args.out, "README.md"))
+    print("makeReport: granularSegregation %s: wrote %s"
+          % (granseg.version(), os.path.join(args.out, "README.md")))
     return 0
 
 

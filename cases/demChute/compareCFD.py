@@ -50,7 +50,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 sys.path.insert(0, os.path.join(HERE, "calibration"))
-from granseg import bench, foamcase, foamdict, layers, outdir, runcase  # noqa: E402
+import granseg  # noqa: E402
+from granseg import foamcase, foamdict, layers, outdir, runcase  # noqa: E402
 import calibrate  # noqa: E402  (its loading, rheology fit and tables)
 
 PAPER_MU = {"muS": 0.176, "mu2": 0.643, "I0": 0.279}
@@ -350,7 +351,7 @@ def main(argv):
         time_name, *profiles = end_profiles(case, t_end, r1d_out, dem)
         info = {
             "command": "cases/demChute/compareCFD.py " + " ".join(argv),
-            "version": bench.version(), "dem_run": dem["name"], "set": args.set,
+            "version": granseg.version(commit=True), "dem_run": dem["name"], "set": args.set,
             "theta_deg": dem["theta"], "depth_m": dem["depth"], "solid_fraction": dem["phi"],
             "cells_across_bed": args.cells, "t_end_s": t_end, "end_time_written": time_name,
             "model": args.model if args.set != "paper" else "paper's values",

@@ -51,6 +51,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 
+import granseg  # noqa: E402
 from granseg import outdir, dem, dem_psd  # noqa: E402
 
 LAYERS = ("bottom", "middle", "top")
@@ -620,7 +621,8 @@ def main(argv=None):
         write_report(tmp_out, results, main_run, models, runs, target, sensitivity)
     for note in folder.notes:
         print("makeReport.py: note: %s" % note)
-    print("makeReport.py: wrote %s" % os.path.join(out, "README.md"))
+    print("makeReport.py: granularSegregation %s: wrote %s"
+          % (granseg.version(), os.path.join(out, "README.md")))
     return 0
 
 
@@ -635,7 +637,8 @@ def write_report(tmp_out, results, main_run, models, runs, target, sensitivity):
     T = main_run["t_end"]
     w("# DEM chute (LIGGGHTS) against the models")
     w("")
-    w("Written by `cases/demChute/makeReport.py` from the committed DEM results in "
+    w("Written by `cases/demChute/makeReport.py` of granularSegregation %s from the "
+      "committed DEM results in " % granseg.version(commit=True) +
       "`cases/demChute/results/` (nothing of the DEM rerun). Main run: `%s` "
       "(theta %g deg, %d grains, %g s of flow)."
       % (main_run["name"], main_run["theta"], main_run["info"]["particles"], T))

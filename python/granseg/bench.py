@@ -11,10 +11,10 @@ import csv
 import io
 import os
 import shlex
-import subprocess
 import sys
 import time
 
+import granseg
 from granseg import REPOSITORY
 
 
@@ -45,19 +45,6 @@ def command(argv=None):
     if script.startswith(top + os.sep):
         argv[0] = os.path.relpath(script, top)
     return " ".join(shlex.quote(a) for a in argv)
-
-
-def version():
-    """The repository's commit (git describe --always --dirty), or
-    'unknown' outside a git checkout."""
-    top = REPOSITORY
-    try:
-        out = subprocess.run(["git", "-C", top, "describe", "--always", "--dirty"],
-                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                             universal_newlines=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-    return out or "unknown"
 
 
 def write_atomic(path, text):
@@ -94,7 +81,8 @@ def write_result(out, title, header, rows, csv_rows=None, notes=(), load_before=
           "Command: `%s`" % command(), "",
           "Run %s UTC on %s%s; version %s." % (
               time.strftime("%Y-%m-%d %H:%M", time.gmtime()), machine(load_before),
-              "; %.0f s of wall time" % wall if wall is not None else "", version()),
+              "; %.0f s of wall time" % wall if wall is not None else "",
+              granseg.version(commit=True)),
           ""] + list(notes) + ([""] if notes else []) + [markdown_table(header, rows), ""]
     text = "\n".join(md)
     write_atomic(os.path.join(out, "result.md"), text)

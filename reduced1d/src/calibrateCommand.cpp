@@ -57,6 +57,7 @@ std::string calibrateHelpText()
         "A fit that has not converged is an error, never a result (see Exit status).\n"
         "\n"
         "Parameters (--fit, names of the function object's dictionary):\n"
+        "  --fit P1,P2,...       the parameters to fit, comma-separated (required):\n"
         "  muS mu2 I0            mu(I) rheology (--mu-s --mu-2 --I0)\n"
         "  c                     constant drag (--drag constant --c)\n"
         "  c0 betaP betaI        power drag (--drag power --c0 --beta-p --beta-I)\n"
@@ -92,6 +93,8 @@ std::string calibrateHelpText()
         "                        reduced1d-calibrate result is replaced, a folder holding\n"
         "                        anything else or the data is refused)\n"
         "  --no-plots            no figures\n"
+        "  --version             print the release (the repository's VERSION file) and exit\n"
+        "  --help                this text\n"
         "\n"
         "Output: per parameter the value, its data-scaled standard error (the covariance\n"
         "times the reduced chi^2) and its given-sigma one (--sigma-* as the noise); goodness\n"
@@ -196,6 +199,10 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
             }
             cl.options.maxIterations = static_cast<int>(v);
         }
+        else if (f == "--version")
+        {
+            cl.version = true;
+        }
         else if (f == "--fractions")
         {
             cl.options.fitFractions = true;
@@ -228,7 +235,7 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
             }
         }
     }
-    if (cl.help)
+    if (cl.help || cl.version)
     {
         return cl;
     }

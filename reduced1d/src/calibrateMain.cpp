@@ -21,6 +21,11 @@ int main(int argc, char** argv)
             std::cout << r1d::calibrateHelpText();
             return 0;
         }
+        if (cl.version)
+        {
+            std::cout << "reduced1d-calibrate " << SEG_VERSION << "\n";
+            return 0;
+        }
         std::unique_ptr<r1d::StagedOutput> out;
         if (!cl.outDir.empty())
         {

@@ -120,7 +120,7 @@ std::string helpText(const std::string& defaultPsd)
           "  --I-r X          power: reference inertial number Ir, > 0          (1)\n"
           "  --beta-I X       power: inertial-number exponent betaI             (0)\n"
           "  --diffusivity TYPE  [diffusivityModel] constant: D; shearScaled:\n"
-          "                   D = a gammaDot dbar^2 + D0 (Utter & Behringer 2004) (constant)\n"
+          "                   D = a gammaDot dbar^2 + D0 (Utter & Behringer 2004)  (constant)\n"
           "  --D M2_S         constant diffusivity D [m^2/s], >= 0              (1.2e-5)\n"
           "  --D-a A          shearScaled: a [-], >= 0                          (0)\n"
           "  --D0 M2_S        shearScaled: floor D0 [m^2/s], >= 0               (0)\n"
@@ -142,7 +142,7 @@ std::string helpText(const std::string& defaultPsd)
           "                   instead of the local mean diameter M1/M0      (local M1/M0)\n"
           "\n"
           "Method:\n"
-          "  --method M       dqmom (quadrature nodes, paper Eqs. 15-18) or classes (every\n"
+          "  --method NAME    dqmom (quadrature nodes, paper Eqs. 15-18) or classes (every\n"
           "                   sieve class transported: the exact PBE of the PSD)  (dqmom)\n"
           "  --nodes N        DQMOM nodes, 1..5, at most the PSD's distinct classes  (2)\n"
           "  --cells N        finite-volume cells in depth, >= 2                 (200)\n"
@@ -150,7 +150,7 @@ std::string helpText(const std::string& defaultPsd)
           "  --t-end S        transient from well mixed to S seconds, > 0        (6)\n"
           "  --dt S           largest implicit time step [s], > 0; the step of euler and\n"
           "                   bdf2; adaptive: no limit unless given             (0.01)\n"
-          "  --time-scheme S  euler: backward Euler, equal steps, first order in time;\n"
+          "  --time-scheme NAME  euler: backward Euler, equal steps, first order in time;\n"
           "                   bdf2: BDF2, equal steps, second order; adaptive: BDF2 with\n"
           "                   steps chosen by its local error estimate. All positive and\n"
           "                   conservative (a BDF2 step that would turn a weight\n"
@@ -177,6 +177,7 @@ std::string helpText(const std::string& defaultPsd)
           "                   diffusivity) as the dqmomSegregation function object's\n"
           "                   dictionary entries, and exit without solving: the same model\n"
           "                   in the CFD\n"
+          "  --version        print the release (the repository's VERSION file) and exit\n"
           "  --help           this text\n"
           "\n"
           "layers.csv: t_s,layer,M0,M1_mm,M2_mm2,M3_mm3,xi1_mm,w1,xi2_mm,w2 (every 0.1 s, or\n"
@@ -424,12 +425,16 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             cl.printEntries = true;
         }
+        else if (f == "--version")
+        {
+            cl.version = true;
+        }
         else
         {
             throw seg::InputError("unknown option " + f + " (see reduced1d --help)");
         }
     }
-    if (cl.help)
+    if (cl.help || cl.version)
     {
         return cl;
     }

@@ -22,6 +22,11 @@ int main(int argc, char** argv)
             std::cout << r1d::helpText(R1D_DEFAULT_PSD);
             return 0;
         }
+        if (cl.version)
+        {
+            std::cout << "reduced1d " << SEG_VERSION << "\n";
+            return 0;
+        }
         if (cl.printEntries)
         {
             std::cout << r1d::dictionaryEntries(cl.options.model);

@@ -39,6 +39,15 @@ License
 #include "profiling.H"
 #include "addToRunTimeSelectionTable.H"
 
+// SEG_VERSION: the release as a bare token (Make/options -DSEG_VERSION=...
+// from the VERSION file), as a string
+#ifndef SEG_VERSION
+#define SEG_VERSION unknown
+#endif
+#define SEG_STRINGIFY2(x) #x
+#define SEG_STRINGIFY(x) SEG_STRINGIFY2(x)
+#define SEG_VERSION_STRING SEG_STRINGIFY(SEG_VERSION)
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -351,7 +360,9 @@ bool Foam::functionObjects::dqmomSegregation::read
     fvMeshFunctionObject::read(functionDict);
     writeFile::read(functionDict);
 
-    Info<< type() << ' ' << name() << ':' << nl;
+    // The release (VERSION, through Make/options) in the start-up banner
+    Info<< type() << ' ' << name() << ": granularSegregation "
+        << SEG_VERSION_STRING << nl;
 
     // Every entry is read through this view: the keywords it records are
     // the known entries of checkKnownEntries

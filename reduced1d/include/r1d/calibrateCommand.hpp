@@ -27,6 +27,7 @@ struct CalibrateCommandLine
     std::vector<RunInput> inputs;   // every data file and every data set's --psd/--kinematics
     bool plots = true;
     bool help = false;
+    bool version = false;   // --version: print the release (VERSION) and exit
 };
 
 // Throws seg::InputError with one line naming the flag or file.

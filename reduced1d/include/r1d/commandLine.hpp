@@ -19,6 +19,7 @@ struct CommandLine
     std::vector<RunInput> inputs;   // the files the run reads (--psd, --kinematics, the default PSD)
     bool plots = true;
     bool help = false;
+    bool version = false;           // --version: print the release (VERSION) and exit
     bool printEntries = false;      // --print-entries: the closures as dictionary entries
     bool timeSchemeGiven = false;   // --time-scheme on the command line
 };
