@@ -1,5 +1,5 @@
 # Test suites run by ctest (./Alltest). Each folder registers its own tests.
-set(suites unit python style robustness)
+set(suites unit python style robustness docs)
 if(SEG_BUILD_REDUCED1D)
     list(APPEND suites reduced1d)
 endif()
