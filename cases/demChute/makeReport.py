@@ -37,7 +37,6 @@ Nothing of the DEM is rerun: the committed CSVs reproduce the report.
 """
 
 import argparse
-import json
 import math
 import os
 import shutil
@@ -51,7 +50,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 
-from granseg import outdir, dem, dem_psd  # noqa: E402
+from granseg import outdir, dem, dem_psd, textfile  # noqa: E402
 
 LAYERS = ("bottom", "middle", "top")
 COLOURS = {"bottom": "tab:green", "middle": "tab:orange", "top": "tab:blue"}
@@ -80,8 +79,18 @@ def load_run(folder):
     missing = [n for n in need if not os.path.isfile(os.path.join(folder, n))]
     if missing:
         raise ReportError("%s: missing %s" % (folder, ", ".join(missing)))
-    with open(os.path.join(folder, "run.json")) as f:
-        info = json.load(f)
+    try:
+        return _load_run(folder)
+    except (KeyError, ValueError, TypeError, AttributeError) as e:
+        if isinstance(e, (dem.DemError, dem_psd.PsdError)):
+            raise
+        raise ReportError("%s: %s %s in run.json, layers.csv, velocity.csv or bed.csv, expected "
+                          "a DEM result folder of cases/demChute/postProcess.py"
+                          % (folder, "no column or key" if isinstance(e, KeyError) else "bad value", e))
+
+
+def _load_run(folder):
+    info = textfile.read_json(os.path.join(folder, "run.json"), "run file", ReportError)
     run = {"name": os.path.basename(os.path.normpath(folder)), "folder": folder, "info": info,
            "theta": float(info["theta_deg"]),
            "layers": dem.read_csv(os.path.join(folder, "layers.csv")),
@@ -446,7 +455,7 @@ def load_cfd(results):
         path = os.path.join(folder, name)
         if not os.path.isfile(os.path.join(path, "run.json")):
             continue
-        info = json.load(open(os.path.join(path, "run.json")))
+        info = textfile.read_json(os.path.join(path, "run.json"), "run file", dem.DemError)
         # text columns (layer, source) as arrays too: compared element-wise
         tables = [{k: np.asarray(v) for k, v in dem.read_csv(os.path.join(path, f)).items()}
                   for f in ("layers.csv", "velocity.csv")]
@@ -605,8 +614,8 @@ def main(argv=None):
         if os.path.isfile(cfd_paper):
             models[CFD_MODEL] = {
                 "layers": dem.read_csv(cfd_paper), "profile": None,
-                "command": json.load(open(os.path.join(os.path.dirname(cfd_paper),
-                                                       "run.json")))["command"]}
+                "command": textfile.read_json(os.path.join(os.path.dirname(cfd_paper), "run.json"),
+                                              "run file", dem.DemError).get("command", "")}
     except (ReportError, dem.DemError, dem_psd.PsdError) as e:
         sys.stderr.write("makeReport.py: %s\n" % e)
         return 1

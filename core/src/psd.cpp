@@ -139,29 +139,8 @@ Psd::Psd(const std::vector<double>& diameters,
 
 Psd Psd::readCsv(const std::string& path, double sumTolerance)
 {
-    struct stat st;
-    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    {
-        throw InputError("PSD file " + path + ": is a folder, expected a CSV file");
-    }
-    std::ifstream file(path.c_str());
-    if (!file)
-    {
-        throw InputError("PSD file " + path + ": cannot open it for reading");
-    }
-    std::ostringstream whole;
-    whole << file.rdbuf();
-    if (file.bad())
-    {
-        throw InputError("PSD file " + path + ": read error");
-    }
-    const std::string content = whole.str();
-    const std::size_t nul = content.find('\0');
-    if (nul != std::string::npos)
-    {
-        throw InputError("PSD file " + path + ": binary content (a NUL byte at byte " + std::to_string(nul)
-                         + "), expected a text CSV file");
-    }
+    // bounded: /dev/zero is binary at byte 0, an endless stream stops at 64 MiB
+    const std::string content = readTextFile(path, "PSD file");
     std::istringstream in(content);
 
     const std::string expectedHeader = "diameter_mm,volume_fraction";

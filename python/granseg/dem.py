@@ -49,7 +49,7 @@ import re
 
 import numpy as np
 
-from granseg import dem_psd
+from granseg import dem_psd, textfile
 
 LAYER_THICKNESS = 4e-3
 LAYER_NAMES = ("bottom", "middle", "top")
@@ -195,8 +195,7 @@ def read_dump(path):
     """One LIGGGHTS custom dump: {'step', 'box' (3x2), column arrays, 'path'}."""
     if not os.path.isfile(path):
         raise DemError("dump file '%s' not found" % path)
-    with open(path) as f:
-        text = f.read()
+    text = textfile.read_text(path, "dump file", DemError, max_bytes=1 << 30)
     lines = text.split("\n")
     try:
         i = lines.index("ITEM: TIMESTEP")
@@ -251,8 +250,7 @@ def read_run(run_dir):
     if not os.path.isfile(path):
         raise DemError("'%s' not found: not a run folder of cases/demChute/Allrun" % path)
     try:
-        with open(path) as f:
-            info = json.load(f)
+        info = textfile.read_json(path, "run file", DemError)
         float(info["dt_s"]), float(info["dump_every_s"])
     except (ValueError, KeyError, TypeError):
         raise DemError("'%s' lacks dt_s or dump_every_s" % path)
@@ -440,9 +438,13 @@ def process_run(run_dir, psd_path, out_dir=None, dz=0.5e-3, window=0.5,
 
 def read_csv(path):
     """A CSV written here (or by reduced1d) as {column: array or list of str}."""
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-        rows = [line.strip().split(",") for line in f if line.strip()]
+    lines = textfile.read_text(path, "CSV file", DemError).splitlines()
+    header = lines[0].strip().split(",")
+    rows = [line.strip().split(",") for line in lines[1:] if line.strip()]
+    for n, r in enumerate(rows):
+        if len(r) != len(header):
+            raise DemError("CSV file '%s': a row of %d fields after a header of %d (%s), "
+                           "expected the same count" % (path, len(r), len(header), ",".join(header)))
     out = {}
     for k, name in enumerate(header):
         col = [r[k] for r in rows]

@@ -33,26 +33,28 @@ def read_psd(path):
     if not os.path.isfile(path):
         raise PsdError("PSD file '%s' not found (expected a CSV diameter_mm,volume_fraction)"
                        % path)
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-        if header[:2] != ["diameter_mm", "volume_fraction"]:
-            raise PsdError("PSD file '%s': header '%s', expected 'diameter_mm,volume_fraction'"
-                           % (path, ",".join(header)))
-        rows = []
-        for n, line in enumerate(f, start=2):
-            line = line.strip()
-            if not line:
-                continue
-            parts = line.split(",")
-            try:
-                rows.append((float(parts[0]), float(parts[1])))
-            except (ValueError, IndexError):
-                raise PsdError("PSD file '%s' line %d: '%s' is not two numbers" % (path, n, line))
+    from granseg import textfile
+    lines = textfile.read_text(path, "PSD file", PsdError).splitlines()
+    header = lines[0].strip().split(",")
+    if header[:2] != ["diameter_mm", "volume_fraction"]:
+        raise PsdError("PSD file '%s': header '%s', expected 'diameter_mm,volume_fraction'"
+                       % (path, ",".join(header)[:80]))
+    rows = []
+    for n, line in enumerate(lines[1:], start=2):
+        line = line.strip()
+        if not line:
+            continue
+        parts = line.split(",")
+        try:
+            rows.append((float(parts[0]), float(parts[1])))
+        except (ValueError, IndexError):
+            raise PsdError("PSD file '%s' line %d: '%s' is not two numbers" % (path, n, line))
     if not rows:
         raise PsdError("PSD file '%s' has no classes" % path)
     d = np.array([r[0] for r in rows])
     phi = np.array([r[1] for r in rows])
-    if np.any(d <= 0) or np.any(phi < 0) or phi.sum() <= 0:
+    if not (np.all(np.isfinite(d)) and np.all(np.isfinite(phi))) \
+            or np.any(d <= 0) or np.any(phi < 0) or phi.sum() <= 0:
         raise PsdError("PSD file '%s': diameters must be positive and fractions non-negative"
                        % path)
     if np.any(np.diff(d) <= 0):

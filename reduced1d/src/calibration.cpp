@@ -17,6 +17,7 @@
 #include "seg/bagnold.hpp"
 #include "seg/errors.hpp"
 #include "seg/psd.hpp"
+#include "seg/ranges.hpp"
 
 namespace r1d
 {
@@ -309,7 +310,7 @@ ParameterSpec parameterSpec(const std::string& name)
     if (name == "betaP") return {name, "--beta-p", false, -3.0, 3.0};
     if (name == "betaI") return {name, "--beta-I", false, -3.0, 3.0};
     if (name == "D") return {name, "--D", true, 1e-12, 1e-1};
-    if (name == "a") return {name, "--D-a", true, 1e-6, 1e3};
+    if (name == "a") return {name, "--D-a", true, 1e-6, 1e2};
     if (name == "D0") return {name, "--D0", true, 1e-12, 1e-1};
     std::string valid;
     for (const std::string& n : parameterNames())
@@ -806,6 +807,18 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
         {
             throw seg::InputError("--bound " + s.name + " " + text(s.lower) + " " + text(s.upper)
                                   + ": expected lower < upper" + (s.logScale ? ", lower > 0" : ""));
+        }
+        // the fit stays where the model means something: inside the
+        // parameter's range (seg/ranges.hpp, the table reduced1d and the
+        // function object check)
+        for (double b : {s.lower, s.upper})
+        {
+            const std::string why = seg::rangeViolation(s.name, b);
+            if (!why.empty())
+            {
+                throw seg::InputError("--bound " + s.name + " " + text(s.lower) + " " + text(s.upper) + ": bound "
+                                      + text(b) + " outside the range of " + s.name + ", " + why);
+            }
         }
         if (!(p > s.lower && p < s.upper))
         {

@@ -8,7 +8,9 @@
 
 #include "seg/errors.hpp"
 #include "r1d/kinematics.hpp"
+#include "seg/numberText.hpp"
 #include "seg/psd.hpp"
+#include "seg/ranges.hpp"
 #include "seg/segregationVelocity.hpp"
 
 namespace r1d
@@ -30,6 +32,7 @@ namespace
 {
 
 const double degree = M_PI / 180.0;
+const double maxEndTime = 1e6;   // s: 11 days of flow
 
 class Arguments
 {
@@ -84,6 +87,58 @@ void require(bool ok, const std::string& flag, double v, const char* expected)
         std::ostringstream os;
         os << flag << " " << v << ": expected " << expected;
         throw seg::InputError(os.str());
+    }
+}
+
+// The core's range of the closure parameter `key` (seg/ranges.hpp: the
+// function object's adapters check the same table), named by our flag.
+double ranged(const std::string& flag, const std::string& key, double v)
+{
+    seg::checkRange(key, v, flag);
+    return v;
+}
+
+// The lengths against the grains: every class a grain diameter of the
+// core's range, the bed deeper than its largest grain (a continuum of
+// grains needs grains across the depth), the layers no thinner than the
+// largest grain (a thinner layer holds no grain) and no thicker than the
+// bed (the help text's promise).
+void checkGrainScales(const PredictionOptions& o, const seg::Psd& psd, const std::string& path,
+                      bool layerGiven)
+{
+    for (double dMm : {psd.minDiameter(), psd.maxDiameter()})
+    {
+        const std::string why = seg::rangeViolation("d", 1e-3 * dMm);
+        if (!why.empty())
+        {
+            throw seg::InputError("--psd " + path + ": diameter " + seg::numberText(dMm) + " mm: " + why);
+        }
+    }
+    const bool fixed = o.model.shear == ShearModel::bagnoldFixedDiameter;
+    const double grainMm = fixed ? std::max(psd.maxDiameter(), o.model.fixedDiameterMm) : psd.maxDiameter();
+    const std::string grain = seg::numberText(grainMm) + " mm ("
+                              + (fixed && o.model.fixedDiameterMm >= psd.maxDiameter()
+                                     ? std::string("--fixed-d")
+                                     : "the largest class of " + path)
+                              + ")";
+    const double H = o.model.chute.depth;
+    if (!(H > 1e-3 * grainMm))
+    {
+        throw seg::InputError("--depth " + seg::numberText(H) + ": a bed thinner than one grain of "
+                              + grain + ", expected a depth of many grain diameters (a continuum of "
+                              "grains across the depth)");
+    }
+    const std::string layer = "--layer-thickness " + seg::numberText(o.layerThickness)
+                              + (layerGiven ? "" : " (the default)");
+    if (o.layerThickness < 1e-3 * grainMm)
+    {
+        throw seg::InputError(layer + ": a layer thinner than one grain of " + grain
+                              + " holds no grain, expected a thickness of at least one grain diameter");
+    }
+    if (o.layerThickness > H)
+    {
+        throw seg::InputError(layer + ": thicker than the bed (depth " + seg::numberText(H)
+                              + " m), expected 0 < thickness <= depth (the whole bed at most)");
     }
 }
 
@@ -193,7 +248,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     PredictionOptions& o = cl.options;
     double thetaDeg = 30.0;
     bool steadyGiven = false, tEndGiven = false, depthGiven = false, flowGiven = false;
-    bool toleranceGiven = false;
+    bool toleranceGiven = false, layerGiven = false;
     std::string cGiven, powerGiven, dGiven, shearGiven, kinematicsPath;
     Arguments a(args);
     while (!a.done())
@@ -206,6 +261,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--psd")
         {
             cl.psdPath = a.value(f, "a CSV file with header diameter_mm,volume_fraction");
+            if (cl.psdPath.empty())
+            {
+                // (was: the default PSD without a word)
+                throw seg::InputError("--psd: empty file name, expected a CSV file with header "
+                                      "diameter_mm,volume_fraction (or no --psd for the default)");
+            }
         }
         else if (f == "--theta")
         {
@@ -221,8 +282,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         else if (f == "--c" || f == "--c0")
         {
-            o.model.c = a.number(f, "a drag coefficient in s^-2");
-            require(o.model.c > 0.0, f, o.model.c, "a drag coefficient > 0 s^-2");
+            o.model.c = ranged(f, f == "--c" ? "c" : "c0", a.number(f, "a drag coefficient in s^-2"));
             (f == "--c" ? cGiven : powerGiven) = f;
         }
         else if (f == "--segregation-velocity")
@@ -240,24 +300,22 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         else if (f == "--p0")
         {
-            o.model.p0 = a.number(f, "a pressure in Pa");
-            require(o.model.p0 > 0.0, f, o.model.p0, "a reference pressure > 0 Pa");
+            o.model.p0 = ranged(f, "p0", a.number(f, "a pressure in Pa"));
             powerGiven = f;
         }
         else if (f == "--beta-p")
         {
-            o.model.betaP = a.number(f, "an exponent");
+            o.model.betaP = ranged(f, "betaP", a.number(f, "an exponent"));
             powerGiven = f;
         }
         else if (f == "--I-r")
         {
-            o.model.Ir = a.number(f, "an inertial number");
-            require(o.model.Ir > 0.0, f, o.model.Ir, "a reference inertial number > 0");
+            o.model.Ir = ranged(f, "Ir", a.number(f, "an inertial number"));
             powerGiven = f;
         }
         else if (f == "--beta-I")
         {
-            o.model.betaI = a.number(f, "an exponent");
+            o.model.betaI = ranged(f, "betaI", a.number(f, "an exponent"));
             powerGiven = f;
         }
         else if (f == "--diffusivity")
@@ -271,21 +329,17 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         else if (f == "--D")
         {
-            o.model.diffusivity = a.number(f, "a diffusivity in m^2/s");
-            require(o.model.diffusivity >= 0.0, f, o.model.diffusivity, "a diffusivity >= 0 m^2/s");
+            o.model.diffusivity = ranged(f, "D", a.number(f, "a diffusivity in m^2/s"));
             dGiven = f;
         }
         else if (f == "--D-a")
         {
-            o.model.diffusivityA = a.number(f, "a dimensionless coefficient");
-            require(o.model.diffusivityA >= 0.0, f, o.model.diffusivityA, "a coefficient >= 0");
+            o.model.diffusivityA = ranged(f, "a", a.number(f, "a dimensionless coefficient"));
             shearGiven = f;
         }
         else if (f == "--D0")
         {
-            o.model.diffusivityFloor = a.number(f, "a diffusivity in m^2/s");
-            require(o.model.diffusivityFloor >= 0.0, f, o.model.diffusivityFloor,
-                    "a diffusivity floor >= 0 m^2/s");
+            o.model.diffusivityFloor = ranged(f, "D0", a.number(f, "a diffusivity in m^2/s"));
             shearGiven = f;
         }
         else if (f == "--flow")
@@ -309,42 +363,51 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--kinematics")
         {
             kinematicsPath = a.value(f, "a CSV file with columns t_s,z_m,u_m_s");
+            if (kinematicsPath.empty())
+            {
+                throw seg::InputError("--kinematics: empty file name, expected a CSV file with columns "
+                                      "t_s,z_m,u_m_s");
+            }
         }
         else if (f == "--mu-s")
         {
-            o.model.muI.muS = a.number(f, "a friction coefficient");
-            require(o.model.muI.muS > 0.0, f, o.model.muI.muS, "a friction coefficient > 0");
+            o.model.muI.muS = ranged(f, "muS", a.number(f, "a friction coefficient"));
         }
         else if (f == "--mu-2")
         {
-            o.model.muI.mu2 = a.number(f, "a friction coefficient");
-            require(o.model.muI.mu2 > 0.0, f, o.model.muI.mu2, "a friction coefficient > 0");
+            o.model.muI.mu2 = ranged(f, "mu2", a.number(f, "a friction coefficient"));
         }
         else if (f == "--I0")
         {
-            o.model.muI.I0 = a.number(f, "a positive number");
-            require(o.model.muI.I0 > 0.0, f, o.model.muI.I0, "a value > 0");
+            o.model.muI.I0 = ranged(f, "I0", a.number(f, "a positive number"));
         }
         else if (f == "--rho-p")
         {
-            o.model.chute.rhoP = a.number(f, "a density in kg/m^3");
-            require(o.model.chute.rhoP > 0.0, f, o.model.chute.rhoP, "a density > 0 kg/m^3");
+            o.model.chute.rhoP = ranged(f, "rhoP", a.number(f, "a density in kg/m^3"));
         }
         else if (f == "--phi")
         {
             o.model.chute.phi = a.number(f, "a solid fraction");
-            require(o.model.chute.phi > 0.0 && o.model.chute.phi <= 1.0, f, o.model.chute.phi,
-                    "a solid fraction in (0, 1]");
+            // a granular gas below 0.2 (no enduring contacts: no mu(I)
+            // friction); no packing fills more than all of the space
+            require(o.model.chute.phi >= 0.2 && o.model.chute.phi <= 1.0, f, o.model.chute.phi,
+                    "a solid fraction in [0.2, 1]: below 0.2 the grains are a granular gas, not a "
+                    "dense mu(I) flow");
         }
         else if (f == "--g")
         {
             o.model.chute.g = a.number(f, "gravity in m/s^2");
-            require(o.model.chute.g > 0.0, f, o.model.chute.g, "gravity > 0 m/s^2");
+            require(o.model.chute.g >= 0.01 && o.model.chute.g <= 1000.0, f, o.model.chute.g,
+                    "gravity in [0.01, 1000] m/s^2: from a small asteroid's to a 100 g centrifuge's");
         }
         else if (f == "--fixed-d")
         {
             o.model.fixedDiameterMm = a.number(f, "a diameter in mm");
-            require(o.model.fixedDiameterMm > 0.0, f, o.model.fixedDiameterMm, "a diameter > 0 mm");
+            const std::string why = seg::rangeViolation("d", 1e-3 * o.model.fixedDiameterMm);
+            if (!why.empty())
+            {
+                throw seg::InputError(f + " " + seg::numberText(o.model.fixedDiameterMm) + " mm: " + why);
+            }
             o.model.shear = ShearModel::bagnoldFixedDiameter;
         }
         else if (f == "--method")
@@ -382,7 +445,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--t-end")
         {
             o.tEnd = a.number(f, "an end time in s");
-            require(o.tEnd > 0.0, f, o.tEnd, "an end time > 0 s");
+            require(o.tEnd > 0.0 && o.tEnd <= maxEndTime, f, o.tEnd,
+                    "an end time in (0, 1e6] s: a chute bed segregates in seconds to minutes "
+                    "(--steady gives the state after any time)");
             tEndGiven = true;
         }
         else if (f == "--dt")
@@ -407,6 +472,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             o.layerThickness = a.number(f, "a layer thickness in m");
             require(o.layerThickness > 0.0, f, o.layerThickness, "a layer thickness > 0 m");
+            layerGiven = true;
         }
         else if (f == "--out")
         {
@@ -436,6 +502,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     if (steadyGiven && tEndGiven)
     {
         throw seg::InputError("--steady and --t-end exclude each other: expected one of them");
+    }
+    if (o.nodesGiven && o.method == Method::classes)
+    {
+        // (was: ignored) classes transports every sieve class, no nodes
+        throw seg::InputError("--nodes: a parameter of --method dqmom (--method classes transports "
+                              "every sieve class), expected --method dqmom or no --nodes");
     }
     if (toleranceGiven && o.timeScheme != TimeScheme::adaptive)
     {
@@ -482,6 +554,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             o.model.chute.depth = o.model.kinematics->depth();
         }
+        else
+        {
+            o.model.kinematics->requireDepth(o.model.chute.depth, "--depth");
+        }
     }
     if (o.model.flow != FlowModel::bagnold)
     {
@@ -526,6 +602,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     o.psdFraction = psd.fractions();
     o.psdSource = cl.psdPath.empty() ? path + " (default)" : path;
     cl.inputs.push_back({cl.psdPath.empty() ? "the default PSD" : "--psd", path});
+    checkGrainScales(o, psd, path, layerGiven);
     return cl;
 }
 

@@ -38,16 +38,8 @@ std::vector<std::string> split(const std::string& line)
 
 CsvTable CsvTable::read(const std::string& path)
 {
-    struct stat st;
-    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    {
-        throw seg::InputError(path + ": is a folder, expected a CSV file");
-    }
-    std::ifstream in(path);
-    if (!in)
-    {
-        throw seg::InputError(path + ": cannot open the file, expected a readable CSV file");
-    }
+    // bounded: /dev/zero is binary at byte 0, an endless stream stops at 64 MiB
+    std::istringstream in(seg::readTextFile(path, ""));
     CsvTable t;
     t.path_ = path;
     std::string line;

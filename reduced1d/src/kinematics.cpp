@@ -103,7 +103,7 @@ Kinematics::Kinematics(const std::vector<double>& times,
                        const std::vector<std::vector<double>>& z,
                        const std::vector<std::vector<double>>& u,
                        const std::string& source)
-    : source_(source), t_(times), z_(z), u_(u), depth_(0.0)
+    : source_(source), t_(times), z_(z), u_(u), depth_(0.0), zMin_(0.0)
 {
     if (t_.empty() || z_.size() != t_.size() || u_.size() != t_.size())
     {
@@ -133,6 +133,19 @@ Kinematics::Kinematics(const std::vector<double>& times,
         zMid_.push_back(mid);
         slope_.push_back(slope);
         depth_ = std::max(depth_, z_[k].back());
+        zMin_ = k == 0 ? z_[k].front() : std::min(zMin_, z_[k].front());
+    }
+}
+
+void Kinematics::requireDepth(double depth, const std::string& flag) const
+{
+    if (depth > depth_ || !(depth > zMin_))
+    {
+        std::ostringstream os;
+        os << flag << " " << depth << ": " << (depth > depth_ ? "above" : "below") << " the data of "
+           << source_ << " (z from " << zMin_ << " to " << depth_ << " m), expected a depth in (" << zMin_
+           << ", " << depth_ << "] m (or no " << flag << ": the file's largest z, " << depth_ << " m)";
+        throw seg::InputError(os.str());
     }
 }
 

@@ -127,6 +127,12 @@ bool initialQuadrature(const seg::Psd& psd, int n,
 namespace
 {
 
+// The work bound of a transient run (cells x steps) and the time one
+// cell-step takes on one core here (the 1.2e10 cell-steps in 40
+// minutes; a default run, 600 euler steps of 200 cells, agrees)
+const double maxCellSteps = 1e9;
+const double secondsPerCellStep = 2e-7;
+
 std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
                                      const Population& s, const FlowField* flow,
                                      Prediction& out)
@@ -244,6 +250,25 @@ Prediction predict(const PredictionOptions& o)
            << " implicit steps, expected at most " << TransientSolver::maxSteps + 0.0
            << " (a larger --dt or a shorter --t-end)";
         throw seg::InputError(os.str());
+    }
+    // The work: at least t_end / dt steps of every cell. 6e7 steps of 200
+    // cells (--dt 1e-7) took 40 minutes without a word; above the bound
+    // (a few minutes on one core) refuse with the estimate instead.
+    if (!o.steady && std::isfinite(maxStep))
+    {
+        const double steps = std::ceil(o.tEnd / maxStep);
+        const double work = steps * o.cells;
+        if (work > maxCellSteps)
+        {
+            std::ostringstream os;
+            os.precision(3);
+            os << "--dt " << o.maxStep << " with --t-end " << o.tEnd << " and --cells " << o.cells << ": "
+               << steps << " steps x " << o.cells << " cells = " << work << " cell-steps, about "
+               << work * secondsPerCellStep / 60.0 << " minutes; expected at most " << maxCellSteps
+               << " cell-steps (about " << maxCellSteps * secondsPerCellStep / 60.0
+               << " minutes): a larger --dt, fewer --cells or a shorter --t-end";
+            throw seg::InputError(os.str());
+        }
     }
     if (!(o.layerThickness > 0.0 && std::isfinite(o.layerThickness)))
     {

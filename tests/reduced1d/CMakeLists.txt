@@ -169,14 +169,14 @@ r1d_cli(calibrate_bad_kinematics fail TOOL reduced1d-calibrate
 # issue 12 item 4/6: clear errors naming the input instead of minutes of work
 # or an internal function's name
 # (fixed steps only: the adaptive default takes 0.4 million steps for 1e9 s)
-r1d_cli(t_end_huge fail ARGS --time-scheme euler --t-end 1e9 PATTERN "--t-end 1e\\+09 with --dt 0.01: 1e\\+11 implicit steps")
+r1d_cli(t_end_huge fail ARGS --time-scheme euler --t-end 1e6 --dt 1e-3 PATTERN "--t-end 1e\\+06 with --dt 0.001: 1e\\+09 implicit steps")
 r1d_cli(dt_tiny fail ARGS --dt 1e-12 PATTERN "--t-end 6 with --dt 1e-12")
 r1d_cli(depth_huge fail ARGS --depth 1e300 PATTERN "--depth 1e\\+300: expected a bed depth in \\(0, 10\\] m")
-r1d_cli(c_tiny fail ARGS --c 1e-300 --t-end 0.1 PATTERN "too stiff.*--c")
+r1d_cli(c_tiny fail ARGS --c 1e-300 --t-end 0.1 PATTERN "--c 1e-300: expected a drag coefficient in \\[1, 1e\\+12\\] s\\^-2: the segregation velocity")
 # issue 12 defect 4: inputs that halved the step without end (minutes, no
 # word) are refused after a bounded number of halvings, naming the inputs
 r1d_cli(theta_at_mu2_edge fail ARGS --theta 32.74101 PATTERN "step halvings.*--theta at the edge")
-r1d_cli(D_huge fail ARGS --D 1e20 --time-scheme euler PATTERN "step halvings.*a huge --D")
+r1d_cli(D_huge fail ARGS --D 1e20 --time-scheme euler PATTERN "--D 1e\\+20: expected a diffusivity in \\[0, 1\\] m\\^2/s")
 # --print-entries: the closures given as the function object's entries,
 # the values as given, and no solve (no summary line)
 r1d_cli(print_entries_power ok ARGS --drag power --c0 53813 --p0 80 --beta-p 1.48901 --I-r 0.1
@@ -186,10 +186,15 @@ r1d_cli(print_entries_power ok ARGS --drag power --c0 53813 --p0 80 --beta-p 1.4
         ABSENT run)
 r1d_cli(print_entries_constant ok ARGS --c 3e4 --D 2e-5 --print-entries
         PATTERN "dragCoefficient { type constant; c 30000; }.*diffusivityModel { type constant; D 2e-05; }")
-r1d_cli(print_entries_bad fail ARGS --c -1 --print-entries PATTERN "--c -1: expected a drag coefficient > 0")
+r1d_cli(print_entries_bad fail ARGS --c -1 --print-entries PATTERN "--c -1: expected a drag coefficient in \\[1, 1e\\+12\\] s\\^-2")
 # issue 13 section 3: layers of a CFD's or an experiment's thickness
-r1d_cli(layer_thickness_too_thick ok ARGS --layer-thickness 0.02 --cells 30 --t-end 0.1
-        PATTERN "layers \\(20 mm\\) are thicker than the bed \\(15 mm\\)")
+# the help's and the README's promise 0 < M <= depth (was: a note, and
+# three layers of the whole bed)
+r1d_cli(layer_thickness_too_thick fail ARGS --layer-thickness 0.02 --cells 30 --t-end 0.1 --out run OUT run
+        PATTERN "--layer-thickness 0.02: thicker than the bed \\(depth 0.015 m\\), expected 0 < thickness <= depth")
+r1d_cli(layer_thickness_default_too_thick fail ARGS --depth 0.003 --out run OUT run
+        PATTERN "--layer-thickness 0.004 \\(the default\\): thicker than the bed \\(depth 0.003 m\\)")
+r1d_cli(layer_thickness_whole_bed ok ARGS --layer-thickness 0.015 --cells 30 --t-end 0.1 PATTERN "15 mm layers")
 r1d_cli(layer_thickness_bad fail ARGS --layer-thickness -1 PATTERN "--layer-thickness -1: expected a layer thickness > 0 m")
 # issue 13 section 3: the summary echoes the case and gives the flow; with a
 # fixed d in I the Bagnold profile is closed-form: I_theta = I0 (tan 30 -
@@ -228,4 +233,56 @@ r1d_cli(time_scheme_startup_default ok ARGS --flow startup --cells 30 --t-end 0.
 # small steps from rest: Newton's fallback to the sign-regularised stress
 # (before it: "the momentum balance did not converge down to a step of ...")
 r1d_cli(flow_startup_small_steps ok ARGS --flow startup --cells 50 --dt 1e-4 --t-end 0.01 --no-plots
+        PATTERN "bottom")
+
+# The reliability issue's section 6: physically meaningless inputs refused
+# (before: exit 0), each message naming the flag, the range and the reason;
+# nothing written. The ranges of the closures are the core's table
+# (core/src/ranges.cpp), which the function object's adapters check too.
+r1d_cli(depth_below_grain fail ARGS --depth 0.001 --out run OUT run
+        PATTERN "--depth 0.001: a bed thinner than one grain of 1.85 mm \\(the largest class of .*seed_psd_10class.csv\\)")
+r1d_cli(depth_below_fixed_d fail ARGS --depth 0.005 --layer-thickness 0.001 --fixed-d 6 --out run OUT run
+        PATTERN "--depth 0.005: a bed thinner than one grain of 6 mm \\(--fixed-d\\)")
+r1d_cli(phi_tiny fail ARGS --phi 1e-300 --out run OUT run
+        PATTERN "--phi 1e-300: expected a solid fraction in \\[0.2, 1\\]: below 0.2 the grains are a granular gas")
+r1d_cli(mu2_huge fail ARGS --mu-2 1e300 --out run OUT run
+        PATTERN "--mu-2 1e\\+300: expected a limiting friction coefficient in \\[0.001, 10\\]: friction angles")
+r1d_cli(I0_tiny fail ARGS --I0 1e-300 --out run OUT run
+        PATTERN "--I0 1e-300: expected an inertial number scale in \\[0.0001, 100\\]")
+r1d_cli(rho_p_huge fail ARGS --rho-p 1e300 --out run OUT run
+        PATTERN "--rho-p 1e\\+300: expected a grain density in \\[1, 30000\\] kg/m\\^3: grains lighter than air")
+r1d_cli(fixed_d_huge fail ARGS --fixed-d 1e300 --out run OUT run
+        PATTERN "--fixed-d 1e\\+300 mm: expected a grain diameter in \\[1e-06, 1\\] m: below a micrometre")
+r1d_cli(beta_p_huge fail ARGS --drag power --beta-p 1e300 --out run OUT run
+        PATTERN "--beta-p 1e\\+300: expected a pressure exponent in \\[-10, 10\\]")
+r1d_cli(I_r_huge fail ARGS --drag power --I-r 1e300 --out run OUT run
+        PATTERN "--I-r 1e\\+300: expected a reference inertial number in \\[1e-06, 10\\]")
+r1d_cli(t_end_1e300 fail ARGS --t-end 1e300 --out run OUT run
+        PATTERN "--t-end 1e\\+300: expected an end time in .0, 1e6. s: a chute bed segregates")
+r1d_cli(layer_thickness_tiny fail ARGS --layer-thickness 1e-300 --out run OUT run
+        PATTERN "--layer-thickness 1e-300: a layer thinner than one grain of 1.85 mm .* holds no grain")
+r1d_cli(psd_diameter_huge fail ARGS --psd ${R1D_DATA}/psd_boulders.csv --depth 10 --layer-thickness 1 --out run OUT run
+        PATTERN "--psd .*psd_boulders.csv: diameter 2000 mm: expected a grain diameter in \\[1e-06, 1\\] m")
+# ignored flags (before: --nodes ignored, --psd "" the default PSD)
+r1d_cli(nodes_with_classes fail ARGS --method classes --nodes 3 --out run OUT run
+        PATTERN "--nodes: a parameter of --method dqmom \\(--method classes transports every sieve class\\)")
+# (--psd "" and --kinematics "": tests/robustness/test_reduced1d_battery.py,
+# CMake's lists drop an empty argument)
+# unbounded reads (before: 2 GB of /dev/zero after 8 s)
+r1d_cli(psd_dev_zero fail ARGS --psd /dev/zero --out run OUT run
+        PATTERN "PSD file /dev/zero: binary content \\(a NUL byte at byte 0\\), expected a text CSV file")
+r1d_cli(kinematics_dev_zero fail ARGS --kinematics /dev/zero --out run OUT run
+        PATTERN "/dev/zero: binary content \\(a NUL byte at byte 0\\)")
+# the work bound (before: 6e7 steps, 40 minutes without a word)
+r1d_cli(dt_long_run fail ARGS --dt 1e-7 --out run OUT run
+        PATTERN "--dt 1e-07 with --t-end 6 and --cells 200: 6e\\+07 steps x 200 cells = 1.2e\\+10 cell-steps, about 40 minutes; expected at most 1e\\+09 cell-steps \\(about 3.33 minutes\\): a larger --dt, fewer --cells or a shorter --t-end")
+r1d_cli(cells_long_run fail ARGS --cells 1000000 --t-end 60 --time-scheme euler --out run OUT run
+        PATTERN "--dt 0.01 with --t-end 60 and --cells 1000000: 6000 steps x 1000000 cells = 6e\\+09 cell-steps")
+# the kinematics' depth: within the file's data (before: made-up shear)
+r1d_cli(kinematics_depth_above fail ARGS --kinematics ${R1D_DATA}/kinematics_short.csv --depth 0.03 --out run OUT run
+        PATTERN "--depth 0.03: above the data of .*kinematics_short.csv \\(z from 0.001 to 0.015 m\\), expected a depth in .0.001, 0.015. m")
+r1d_cli(kinematics_depth_below fail ARGS --kinematics ${R1D_DATA}/kinematics_short.csv --depth 0.0005
+        --layer-thickness 0.0004 --psd ${R1D_DATA}/psd_fine.csv --out run OUT run
+        PATTERN "--depth 0.0005: below the data of .*kinematics_short.csv \\(z from 0.001 to 0.015 m\\)")
+r1d_cli(kinematics_depth_inside ok ARGS --kinematics ${R1D_DATA}/kinematics_short.csv --depth 0.012 --cells 30 --t-end 0.2
         PATTERN "bottom")

@@ -10,10 +10,12 @@ add_executable(segUnitTests
     test_closures.cpp
     test_bagnold.cpp
     test_bad_input.cpp
+    test_ranges.cpp
 )
 target_link_libraries(segUnitTests PRIVATE segcore Catch2::Catch2)
 target_compile_definitions(segUnitTests PRIVATE
     SEG_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    SEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SEG_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 if(EXISTS "${Catch2_DIR}/Catch.cmake")

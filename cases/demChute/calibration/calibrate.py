@@ -29,7 +29,6 @@ Usage: /usr/bin/python3 cases/demChute/calibration/calibrate.py [--data DIR] [--
 """
 import argparse
 import csv
-import json
 import math
 import os
 import re
@@ -39,6 +38,8 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+sys.path.insert(0, os.path.join(TOP, "python"))
+from granseg import textfile  # noqa: E402
 PAPER = ["--c", "6e4", "--D", "1.2e-5", "--mu-s", "0.176", "--mu-2", "0.643", "--I0", "0.279"]
 NUMERICS = ["--method", "classes", "--cells", "100", "--dt", "0.02"]
 # closure name, model flags (start values), fitted parameters
@@ -67,10 +68,14 @@ class Failure(Exception):
 
 
 def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
+    """Rows of a CSV file as dicts; Failure naming the file for a binary,
+    empty, unreadable or ragged one (granseg.textfile)."""
+    text = textfile.read_text(path, "CSV file", Failure)
+    rows = list(csv.DictReader(text.splitlines()))
     if not rows:
         raise Failure("%s: no data rows" % path)
+    if any(None in r or None in r.values() for r in rows):
+        raise Failure("%s: rows with more or fewer fields than the header" % path)
     return rows
 
 
@@ -79,8 +84,19 @@ def load_run(folder, t_end):
     missing = [n for n in need if not os.path.isfile(os.path.join(folder, n))]
     if missing:
         raise Failure("%s: missing %s" % (folder, ", ".join(missing)))
-    info = json.load(open(os.path.join(folder, "run.json")))
+    try:
+        return _load_run(folder, t_end)
+    except (KeyError, ValueError) as e:
+        raise Failure("%s: %s %s in run.json, bed.csv or layers.csv, expected a DEM result "
+                      "folder of cases/demChute/postProcess.py"
+                      % (folder, "no column or key" if isinstance(e, KeyError) else "bad value", e))
+
+
+def _load_run(folder, t_end):
+    info = textfile.read_json(os.path.join(folder, "run.json"), "run file", Failure)
     bed = [r for r in read_csv(os.path.join(folder, "bed.csv")) if float(r["t_s"]) > 0]
+    if not bed:
+        raise Failure("%s: no bed.csv rows after t = 0" % folder)
     layers = read_csv(os.path.join(folder, "layers.csv"))
     t_last = max(float(r["t_s"]) for r in layers)
     psd = os.path.join(folder, "psd_realised.csv")
@@ -229,6 +245,11 @@ def main():
     ap.add_argument("--t-end", type=float, default=6.0)
     ap.add_argument("--quick", action="store_true", help="marks2012 c, D only")
     a = ap.parse_args()
+    if not (math.isfinite(a.t_end) and a.t_end > 1.0):
+        # (was: "--velocity-from nan" from reduced1d-calibrate, a flag not given)
+        sys.stderr.write("calibrate.py: --t-end %s: expected a finite end time > 1 s (the "
+                         "velocity is fitted over the last 1 s)\n" % a.t_end)
+        return 2
     r1d = os.path.join(a.build, "reduced1d", "reduced1d")
     cal = os.path.join(a.build, "reduced1d", "reduced1d-calibrate")
     try:

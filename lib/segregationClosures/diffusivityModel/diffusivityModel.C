@@ -47,30 +47,6 @@ Foam::diffusivityModel::diffusivityModel(const seg::Diffusivity& model)
 {}
 
 
-// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
-
-Foam::scalar Foam::diffusivityModel::readNonNegative
-(
-    const trackedDictionary& dict,
-    const word& key,
-    const char* what,
-    const scalar deflt
-)
-{
-    const scalar v =
-        deflt < 0
-      ? dict.get<scalar>(key)
-      : dict.getOrDefault<scalar>(key, deflt);
-    if (!(v >= 0) || !std::isfinite(v))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' " << v << ": " << what
-            << exit(FatalIOError);
-    }
-    return v;
-}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::volScalarField> Foam::diffusivityModel::field

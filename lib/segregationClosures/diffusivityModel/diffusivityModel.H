@@ -129,17 +129,6 @@ public:
 
     // Static Member Functions
 
-        //- A coefficient of dict that must be finite and >= 0 (what: the
-        //  error's explanation); deflt < 0: required
-        static scalar readNonNegative
-        (
-            const trackedDictionary& dict,
-            const word& key,
-            const char* what,
-            const scalar deflt = -1
-        );
-
-
     // Constructors
 
         //- Construct from the closure of the core

@@ -31,6 +31,7 @@ License
 #include "surfaceFields.H"
 #include "Enum.H"
 
+#include "rangedEntry.H"
 #include "seg/errors.hpp"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -130,9 +131,9 @@ void Foam::viscosityModels::muI::readCoeffs
     const seg::FrictionLaw law = frictionLawNames[lawName];
 
     seg::MuIParameters params;
-    params.muS = readPositive(coeffs, "muS", dimless);
-    params.mu2 = readPositive(coeffs, "mu2", dimless);
-    params.I0 = readPositive(coeffs, "I0", dimless);
+    params.muS = checkRanged(coeffs, "muS", readPositive(coeffs, "muS", dimless));
+    params.mu2 = checkRanged(coeffs, "mu2", readPositive(coeffs, "mu2", dimless));
+    params.I0 = checkRanged(coeffs, "I0", readPositive(coeffs, "I0", dimless));
 
     if (!(params.mu2 > params.muS))
     {
@@ -143,8 +144,8 @@ void Foam::viscosityModels::muI::readCoeffs
             << exit(FatalIOError);
     }
 
-    rhoP_ = readPositive(coeffs, "rhoP", dimDensity);
-    d_ = readPositive(coeffs, "d", dimLength);
+    rhoP_ = checkRanged(coeffs, "rhoP", readPositive(coeffs, "rhoP", dimDensity));
+    d_ = checkRanged(coeffs, "d", readPositive(coeffs, "d", dimLength));
     pRef_ = dimensionedScalar("pRef", dimPressure, coeffs).value();
 
     meanDiameterFieldName_ =

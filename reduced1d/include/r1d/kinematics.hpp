@@ -8,7 +8,8 @@
 // solid_fraction, are ignored), rows grouped by time: times >= 0 and
 // non-decreasing, z [m] from the base strictly increasing within a time, at
 // least two points per time. Rows whose u is nan (empty DEM bins) are
-// skipped. Depth: the largest z of the file unless given (--depth).
+// skipped. Depth: the largest z of the file unless given (--depth); a
+// --depth beyond the largest z or not above the smallest is an error.
 //
 // Interpolation: at each stored time the shear rate is the slope of the
 // piecewise-linear u(z) between neighbouring points, placed at their
@@ -44,6 +45,13 @@ public:
 
     const std::string& source() const { return source_; }
     double depth() const { return depth_; }      // the largest z [m]
+    double lowestPoint() const { return zMin_; }  // the smallest z [m]
+
+    // Throws seg::InputError naming `flag` and the file's range of z when a
+    // bed of this depth is not covered by the data: deeper than the largest
+    // z (the shear above it would be the last slope held, made up) or not
+    // above the smallest z (the whole bed extrapolated below the data).
+    void requireDepth(double depth, const std::string& flag) const;
     double firstTime() const { return t_.front(); }
     double lastTime() const { return t_.back(); }
     std::size_t times() const { return t_.size(); }
@@ -59,6 +67,7 @@ private:
     std::vector<double> t_;
     std::vector<std::vector<double>> z_, u_, zMid_, slope_;
     double depth_;
+    double zMin_;
 };
 
 } // namespace r1d

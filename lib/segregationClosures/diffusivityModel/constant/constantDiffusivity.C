@@ -28,6 +28,7 @@ License
 
 #include "constantDiffusivity.H"
 #include "addToRunTimeSelectionTable.H"
+#include "rangedEntry.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -49,10 +50,7 @@ Foam::diffusivityModels::constant::constant(const trackedDictionary& dict)
     (
         seg::Diffusivity::constant
         (
-            readNonNegative
-            (
-                dict, "D", "the diffusivity must be >= 0 [m^2/s]"
-            )
+            readRanged(dict, "D")
         )
     )
 {

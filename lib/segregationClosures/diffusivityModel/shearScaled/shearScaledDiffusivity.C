@@ -28,6 +28,7 @@ License
 
 #include "shearScaledDiffusivity.H"
 #include "addToRunTimeSelectionTable.H"
+#include "rangedEntry.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -49,11 +50,8 @@ Foam::diffusivityModels::shearScaled::shearScaled(const trackedDictionary& dict)
     (
         seg::Diffusivity::shearScaled
         (
-            readNonNegative(dict, "a", "the coefficient must be >= 0"),
-            readNonNegative
-            (
-                dict, "D0", "the floor must be >= 0 [m^2/s]", 0
-            )
+            readRanged(dict, "a"),
+            readRanged(dict, "D0", 0)
         )
     )
 {

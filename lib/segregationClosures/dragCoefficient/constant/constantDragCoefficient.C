@@ -28,9 +28,8 @@ License
 
 #include "constantDragCoefficient.H"
 #include "addToRunTimeSelectionTable.H"
+#include "rangedEntry.H"
 
-#include "seg/dragCoefficient.hpp"
-#include "seg/errors.hpp"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -53,18 +52,8 @@ Foam::dragCoefficients::constant::constant
 )
 :
     dragCoefficient(mesh),
-    c_(dict.get<scalar>("c"))
+    c_(readRanged(dict, "c"))
 {
-    try
-    {
-        c_ = seg::ConstantDragCoefficient(c_).c0();
-    }
-    catch (const seg::InputError&)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'c' " << c_ << ": the drag coefficient must be > 0"
-            << " [s^-2]" << exit(FatalIOError);
-    }
     Info<< "    drag coefficient constant c = " << c_ << " s^-2" << endl;
 }
 

@@ -29,6 +29,7 @@ License
 #include "powerDragCoefficient.H"
 #include "muIReferencePressure.H"
 #include "addToRunTimeSelectionTable.H"
+#include "rangedEntry.H"
 #include "linear.H"
 
 #include "seg/muI.hpp"
@@ -90,11 +91,11 @@ Foam::dragCoefficients::power::power
     const seg::PowerDragParameters defaults(1, 1, 0, 1, 0);
     const seg::PowerDragParameters parameters
     (
-        dict.get<scalar>("c0"),
-        dict.get<scalar>("p0"),
-        dict.getOrDefault<scalar>("betaP", 0),
-        dict.get<scalar>("Ir"),
-        dict.getOrDefault<scalar>("betaI", 0),
+        readRanged(dict, "c0"),
+        readRanged(dict, "p0"),
+        readRanged(dict, "betaP", 0),
+        readRanged(dict, "Ir"),
+        readRanged(dict, "betaI", 0),
         dict.getOrDefault<scalar>("pMin", defaults.pMin),
         dict.getOrDefault<scalar>("IMin", defaults.IMin)
     );
@@ -110,13 +111,7 @@ Foam::dragCoefficients::power::power
 
     if (parameters.betaI != 0)
     {
-        rhoP_ = dict.get<scalar>("rhoP");
-        if (!(rhoP_ > 0))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'rhoP' " << rhoP_ << ": the grain density must be"
-                << " > 0 [kg/m^3]" << exit(FatalIOError);
-        }
+        rhoP_ = readRanged(dict, "rhoP");
     }
 
     Info<< "    drag coefficient power c = " << parameters.c0 << " (p/"
