@@ -288,7 +288,14 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--segregation-velocity")
         {
             o.model.segregationVelocity = a.value(f, "marks2012, harmonic or logRatio");
-            seg::SegregationVelocityModel::New(o.model.segregationVelocity);   // names the valid types
+            try
+            {
+                seg::SegregationVelocityModel::New(o.model.segregationVelocity);   // names the valid types
+            }
+            catch (const seg::InputError& e)
+            {
+                throw seg::InputError(f + " " + o.model.segregationVelocity + ": " + e.what());
+            }
         }
         else if (f == "--drag")
         {

@@ -98,6 +98,7 @@ def _load_run(folder, t_end):
     if not bed:
         raise Failure("%s: no bed.csv rows after t = 0" % folder)
     layers = read_csv(os.path.join(folder, "layers.csv"))
+    read_csv(os.path.join(folder, "velocity.csv"))   # a text CSV, before the fits read it
     t_last = max(float(r["t_s"]) for r in layers)
     psd = os.path.join(folder, "psd_realised.csv")
     return {"name": os.path.basename(os.path.normpath(folder)), "folder": folder,
@@ -117,8 +118,12 @@ def set_flags(run):
 
 
 def run_tool(cmd):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True)
+    except OSError as e:
+        raise Failure("%s: cannot run it (%s): build it with ./Allwmake, or give --build"
+                      % (cmd[0], e.strerror or e))
     if p.returncode != 0:
         raise Failure(p.stderr.strip() or p.stdout.strip())
     return p.stdout

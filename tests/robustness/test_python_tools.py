@@ -1,0 +1,246 @@
+#!/usr/bin/python3
+"""The Python tools on binary, empty and endless input files and bad
+numbers: one line naming the file or the flag and a non-zero exit status,
+never a traceback (the reliability issue's section 6).
+
+The tools: cases/demChute/postProcess.py, compareCFD.py, makeReport.py,
+calibration/calibrate.py and python3 -m granseg.dem_psd; the readers they
+share (granseg.textfile, granseg.dem.read_csv, granseg.dem_psd.read_psd).
+
+Usage: test_python_tools.py [unittest options] (granseg on PYTHONPATH)
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+from granseg import dem, dem_psd, textfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+DEMCHUTE = os.path.join(TOP, "cases", "demChute")
+TOOLS = {
+    "postProcess.py": os.path.join(DEMCHUTE, "postProcess.py"),
+    "compareCFD.py": os.path.join(DEMCHUTE, "compareCFD.py"),
+    "makeReport.py": os.path.join(DEMCHUTE, "makeReport.py"),
+    "calibrate.py": os.path.join(DEMCHUTE, "calibration", "calibrate.py"),
+}
+RESULT_FILES = ("layers.csv", "velocity.csv", "bed.csv", "psd_realised.csv", "run.json")
+# the bad contents every reader must refuse in one line
+BAD = {
+    "binary": b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR",
+    "empty": b"",
+    "blank": b"\n\n  \n",
+    "latin1": b"diam\xe8tre_mm,volume_fraction\n1,1\n",
+}
+
+
+def write(path, data):
+    with open(path, "wb") as f:
+        f.write(data)
+
+
+class ToolRun(unittest.TestCase):
+    def setUp(self):
+        self._tmp = tempfile.TemporaryDirectory()
+        self.work = self._tmp.name
+
+    def tearDown(self):
+        self._tmp.cleanup()
+
+    def run_tool(self, tool, args, env=None):
+        cmd = [sys.executable, TOOLS[tool]] if tool in TOOLS else [sys.executable, "-m", tool]
+        e = dict(os.environ)
+        e.update(env or {})
+        return subprocess.run(cmd + args, cwd=self.work, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, universal_newlines=True, timeout=120, env=e)
+
+    def assert_one_line(self, p, *words):
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        self.assertNotIn("Traceback", p.stderr)
+        self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
+        for w in words:
+            self.assertIn(w, p.stderr)
+
+    def result_folder(self, name, bad_file, content):
+        """A DEM result folder with good files but one bad."""
+        folder = os.path.join(self.work, name)
+        os.makedirs(folder)
+        good = {
+            "layers.csv": b"t_s,layer,M1_mm\n0,bottom,1.25\n1,bottom,1.1\n",
+            "velocity.csv": b"t_s,z_m,u_m_s,solid_fraction\n1,0.001,0.1,0.6\n1,0.01,0.5,0.6\n",
+            "bed.csv": b"t_s,depth_m,solid_fraction\n0,0.015,0.6\n1,0.015,0.6\n",
+            "psd_realised.csv": b"diameter_mm,volume_fraction\n1,0.5\n1.5,0.5\n",
+            "run.json": b'{"theta_deg": 30, "dt_s": 1e-5, "dump_every_s": 0.1, "command": "x"}',
+        }
+        for n, data in good.items():
+            write(os.path.join(folder, n), content if n == bad_file else data)
+        return folder
+
+
+class Readers(ToolRun):
+    """The shared readers: an error naming the file, never another exception."""
+
+    def test_read_text_refuses_bad_files(self):
+        n = 0
+        for kind, data in BAD.items():
+            if kind == "latin1":
+                continue
+            path = os.path.join(self.work, kind + ".csv")
+            write(path, data)
+            for reader in (lambda p: textfile.read_text(p, "CSV file"), dem.read_csv,
+                           dem_psd.read_psd, lambda p: textfile.read_json(p, "run file")):
+                with self.subTest(kind=kind, reader=reader):
+                    with self.assertRaises(ValueError) as e:
+                        reader(path)
+                    self.assertIn(path, str(e.exception))
+                    n += 1
+        for path in ("/dev/zero", self.work, os.path.join(self.work, "missing.csv")):
+            with self.subTest(path=path):
+                with self.assertRaises(ValueError) as e:
+                    textfile.read_text(path, "CSV file")
+                self.assertIn(path, str(e.exception))
+                n += 1
+        self.assertGreaterEqual(n, 15)
+
+    def test_read_text_is_bounded(self):
+        path = os.path.join(self.work, "big.csv")
+        write(path, b"a,b\n" + b"1,2\n" * 300)
+        with self.assertRaises(textfile.InputFileError) as e:
+            textfile.read_text(path, "CSV file", max_bytes=1000)
+        self.assertIn("more than", str(e.exception))
+        self.assertIn("a,b", textfile.read_text(path, "CSV file"))
+
+    def test_read_json_refuses_non_objects(self):
+        for text in (b"[1, 2]", b"{nope", b"3"):
+            path = os.path.join(self.work, "run.json")
+            write(path, text)
+            with self.subTest(text=text):
+                with self.assertRaises(textfile.InputFileError):
+                    textfile.read_json(path, "run file")
+
+    def test_dem_read_csv_refuses_ragged_rows(self):
+        path = os.path.join(self.work, "ragged.csv")
+        write(path, b"a,b\n1,2\n3\n")
+        with self.assertRaises(dem.DemError) as e:
+            dem.read_csv(path)
+        self.assertIn("expected the same count", str(e.exception))
+
+
+class DemPsd(ToolRun):
+    def test_dem_psd_bad_files(self):
+        for kind, data in BAD.items():
+            path = os.path.join(self.work, kind + ".csv")
+            write(path, data)
+            with self.subTest(kind=kind):
+                p = self.run_tool("granseg.dem_psd", [path, os.path.join(self.work, "out.txt")])
+                self.assert_one_line(p, path)
+                self.assertFalse(os.path.exists(os.path.join(self.work, "out.txt")))
+
+    def test_dem_psd_nan_diameter(self):
+        path = os.path.join(self.work, "nan.csv")
+        write(path, b"diameter_mm,volume_fraction\nnan,0.5\n1,0.5\n")
+        p = self.run_tool("granseg.dem_psd", [path, os.path.join(self.work, "out.txt")])
+        self.assert_one_line(p, path)
+
+
+class PostProcess(ToolRun):
+    def test_bad_numbers(self):
+        # --dz nan: fixed before, checked here; the others alike
+        for flag in ("--dz", "--thickness", "--window", "--upto"):
+            for v in ("nan", "inf", "-1", "0" if flag != "--window" else "-0.5"):
+                with self.subTest(flag=flag, v=v):
+                    p = self.run_tool("postProcess.py", [self.work, flag, v])
+                    self.assert_one_line(p, flag)
+
+    def test_binary_and_empty_run_json(self):
+        for kind, data in BAD.items():
+            with self.subTest(kind=kind):
+                run = os.path.join(self.work, "run_" + kind)
+                os.makedirs(os.path.join(run, "dumps"))
+                write(os.path.join(run, "run.json"), data)
+                p = self.run_tool("postProcess.py", [run, "--out", os.path.join(self.work, "o")])
+                self.assert_one_line(p, "run.json")
+
+    def test_binary_and_empty_psd(self):
+        run = os.path.join(self.work, "run")
+        os.makedirs(os.path.join(run, "dumps"))
+        write(os.path.join(run, "run.json"), b'{"dt_s": 1e-5, "dump_every_s": 0.1}')
+        for kind, data in BAD.items():
+            with self.subTest(kind=kind):
+                psd = os.path.join(self.work, kind + ".csv")
+                write(psd, data)
+                p = self.run_tool("postProcess.py", [run, "--psd", psd])
+                self.assert_one_line(p)
+
+    def test_binary_dump(self):
+        run = os.path.join(self.work, "run")
+        os.makedirs(os.path.join(run, "dumps"))
+        write(os.path.join(run, "run.json"), b'{"dt_s": 1e-5, "dump_every_s": 0.1}')
+        write(os.path.join(run, "dumps", "dump.0.txt"), BAD["binary"])
+        p = self.run_tool("postProcess.py", [run])
+        self.assert_one_line(p, "dump.0.txt")
+
+
+class Calibrate(ToolRun):
+    def test_t_end_nan(self):
+        # (was: "--velocity-from nan" from reduced1d-calibrate)
+        for v in ("nan", "inf", "-1", "0", "0.5"):
+            with self.subTest(v=v):
+                p = self.run_tool("calibrate.py", ["--t-end", v, "--data", self.work])
+                self.assert_one_line(p, "--t-end")
+                self.assertNotIn("--velocity-from", p.stderr)
+
+    def test_bad_result_files(self):
+        for bad in RESULT_FILES[:3] + ("run.json",):
+            for kind, data in BAD.items():
+                with self.subTest(file=bad, kind=kind):
+                    data_dir = os.path.join(self.work, "data_%s_%s" % (bad, kind))
+                    self.result_folder(os.path.join(data_dir, "theta30"), bad, data)
+                    p = self.run_tool("calibrate.py", ["--data", data_dir, "--build", self.work])
+                    self.assert_one_line(p, bad)
+
+    def test_missing_column(self):
+        data_dir = os.path.join(self.work, "data")
+        self.result_folder(os.path.join(data_dir, "theta30"), "bed.csv", b"t_s,depth\n1,0.015\n")
+        p = self.run_tool("calibrate.py", ["--data", data_dir, "--build", self.work])
+        self.assert_one_line(p, "depth_m")
+
+
+class MakeReport(ToolRun):
+    def test_bad_result_files(self):
+        for bad in RESULT_FILES[:3] + ("run.json",):
+            for kind, data in BAD.items():
+                with self.subTest(file=bad, kind=kind):
+                    run = self.result_folder(os.path.join("r_%s_%s" % (bad, kind), "run"), bad, data)
+                    p = self.run_tool("makeReport.py", ["--run", run, "--results", os.path.dirname(run),
+                                                        "--out", os.path.join(self.work, "rep")])
+                    self.assert_one_line(p, bad)
+                    self.assertFalse(os.path.exists(os.path.join(self.work, "rep")))
+
+
+class CompareCFD(ToolRun):
+    def test_end_zero(self):
+        # --end 0 ran the full 6 s before (fixed: checked here)
+        for v in ("0", "-1", "nan", "inf"):
+            with self.subTest(v=v):
+                p = self.run_tool("compareCFD.py", ["--end", v, "--top", TOP],
+                                  env={"WM_PROJECT_DIR": self.work})
+                self.assert_one_line(p, "--end")
+
+    def test_bad_result_files(self):
+        for bad in RESULT_FILES:
+            for kind, data in BAD.items():
+                with self.subTest(file=bad, kind=kind):
+                    self.result_folder(os.path.join("top", "r_%s_%s" % (bad, kind)), bad, data)
+                    p = self.run_tool("compareCFD.py",
+                                      ["--run", os.path.join(self.work, "top", "r_%s_%s" % (bad, kind)),
+                                       "--top", TOP, "--out", os.path.join(self.work, "o")],
+                                      env={"WM_PROJECT_DIR": self.work})
+                    self.assert_one_line(p, bad)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
