@@ -263,7 +263,7 @@ Prediction predict(const PredictionOptions& o)
             std::ostringstream os;
             os.precision(3);
             os << "--dt " << o.maxStep << " with --t-end " << o.tEnd << " and --cells " << o.cells << ": "
-               << steps << " steps x " << o.cells << " cells = " << work << " cell-steps, about "
+               << static_cast<long long>(steps) << " steps x " << o.cells << " cells = " << work << " cell-steps, about "
                << work * secondsPerCellStep / 60.0 << " minutes; expected at most " << maxCellSteps
                << " cell-steps (about " << maxCellSteps * secondsPerCellStep / 60.0
                << " minutes): a larger --dt, fewer --cells or a shorter --t-end";

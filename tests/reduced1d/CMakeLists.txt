@@ -275,7 +275,7 @@ r1d_cli(kinematics_dev_zero fail ARGS --kinematics /dev/zero --out run OUT run
         PATTERN "/dev/zero: binary content \\(a NUL byte at byte 0\\)")
 # the work bound (before: 6e7 steps, 40 minutes without a word)
 r1d_cli(dt_long_run fail ARGS --dt 1e-7 --out run OUT run
-        PATTERN "--dt 1e-07 with --t-end 6 and --cells 200: 6e\\+07 steps x 200 cells = 1.2e\\+10 cell-steps, about 40 minutes; expected at most 1e\\+09 cell-steps \\(about 3.33 minutes\\): a larger --dt, fewer --cells or a shorter --t-end")
+        PATTERN "--dt 1e-07 with --t-end 6 and --cells 200: 60000000 steps x 200 cells = 1.2e\\+10 cell-steps, about 40 minutes; expected at most 1e\\+09 cell-steps \\(about 3.33 minutes\\): a larger --dt, fewer --cells or a shorter --t-end")
 r1d_cli(cells_long_run fail ARGS --cells 1000000 --t-end 60 --time-scheme euler --out run OUT run
         PATTERN "--dt 0.01 with --t-end 60 and --cells 1000000: 6000 steps x 1000000 cells = 6e\\+09 cell-steps")
 # the kinematics' depth: within the file's data (before: made-up shear)

@@ -11,9 +11,11 @@ bad start or a bad input stops with a message naming the cause:
                   with 'initialiseMissing true;' runs (a warning names the
                   fields); the first-time start (no fields in 0) runs and
                   initialises from the PSD.
-  tinyC           c 1e-3 and c 1e-200: a FatalError naming the Courant
-                  number, maxSegregationCo, maxSegregationSubCycles and c,
-                  non-zero exit, within 60 s (1e-3 took 1.4 million
+  tinyC           c 1e-3 and c 1e-200: refused at start-up by the core's
+                  range of c (core/src/ranges.cpp, as reduced1d refuses
+                  them); c 1, the range's bound: a FatalError naming the
+                  Courant number, maxSegregationCo, maxSegregationSubCycles
+                  and c, non-zero exit, within 60 s (1e-3 took 1.4 million
                   sub-cycles per step, 1e-200 a SIGFPE before the bound).
   wrongPRef       cases/inclinedPlane with muI pRef 100 Pa above an
                   atmosphere at 0 Pa: FatalError naming pRef, the open
@@ -131,6 +133,15 @@ def test_restart_missing(args):
 
 def test_tiny_c(args):
     for c in ("1e-3", "1e-200"):
+        case = dq.prepare(args, "tinyC_" + c, 0.01, {"c": c})
+        rc = interfoam(case, allow_failure=True)
+        log = log_text(case)
+        check(rc != 0 and "FOAM FATAL IO ERROR" in log, "c %s: not refused at start-up" % c)
+        error = log.split("FOAM FATAL IO ERROR", 1)[1]
+        for text in ("Entry 'c'", "expected a drag coefficient in [1, 1e+12] s^-2"):
+            check(text in error, "c %s: the error does not name '%s'" % (c, text))
+        print("  c %s: refused by the range of c" % c)
+    for c in ("1",):
         case = dq.prepare(args, "tinyC_" + c, 0.01, {"c": c})
         start = time.time()
         rc = interfoam(case, allow_failure=True)
