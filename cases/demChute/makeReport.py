@@ -86,7 +86,8 @@ def load_run(folder):
             raise
         raise ReportError("%s: %s %s in run.json, layers.csv, velocity.csv or bed.csv, expected "
                           "a DEM result folder of cases/demChute/postProcess.py"
-                          % (folder, "no column or key" if isinstance(e, KeyError) else "bad value", e))
+                          % (folder, "no column or key" if isinstance(e, KeyError)
+                             else "bad value", e))
 
 
 def _load_run(folder):

@@ -444,7 +444,8 @@ def read_csv(path):
     for n, r in enumerate(rows):
         if len(r) != len(header):
             raise DemError("CSV file '%s': a row of %d fields after a header of %d (%s), "
-                           "expected the same count" % (path, len(r), len(header), ",".join(header)))
+                           "expected the same count"
+                           % (path, len(r), len(header), ",".join(header)))
     out = {}
     for k, name in enumerate(header):
         col = [r[k] for r in rows]

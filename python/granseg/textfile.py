@@ -21,18 +21,26 @@ def read_text(path, what="file", error=InputFileError, max_bytes=MAX_BYTES):
     where = "%s '%s'" % (what, path)
     if os.path.isdir(path):
         raise error("%s: is a folder, expected a file" % where)
+    chunks, size = [], 0
     try:
         with open(path, "rb") as f:
-            data = f.read(max_bytes + 1)
+            while True:
+                # in chunks: /dev/zero is binary at its first, not after 64 MiB
+                chunk = f.read(1 << 16)
+                if not chunk:
+                    break
+                nul = chunk.find(b"\0")
+                if nul >= 0:
+                    raise error("%s: binary content (a NUL byte at byte %d), expected a text file"
+                                % (where, size + nul))
+                chunks.append(chunk)
+                size += len(chunk)
+                if size > max_bytes:
+                    raise error("%s: more than %d MiB, expected a text file (not a device or "
+                                "a stream)" % (where, max_bytes >> 20))
     except OSError as e:
         raise error("%s: cannot read it (%s)" % (where, e.strerror or e))
-    if len(data) > max_bytes:
-        raise error("%s: more than %d MiB, expected a text file (not a device or a stream)"
-                    % (where, max_bytes >> 20))
-    nul = data.find(b"\0")
-    if nul >= 0:
-        raise error("%s: binary content (a NUL byte at byte %d), expected a text file"
-                    % (where, nul))
+    data = b"".join(chunks)
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as e:

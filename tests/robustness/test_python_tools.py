@@ -105,6 +105,18 @@ class Readers(ToolRun):
                 n += 1
         self.assertGreaterEqual(n, 15)
 
+    def test_read_text_names_a_nul_byte(self):
+        # text with a NUL byte: valid UTF-8, refused as binary (and /dev/zero
+        # at its first byte, not after 64 MiB)
+        path = os.path.join(self.work, "nul.csv")
+        write(path, b"diameter_mm,volume_fraction\n1,\x000.5\n")
+        for p in (path, "/dev/zero"):
+            with self.subTest(path=p):
+                with self.assertRaises(textfile.InputFileError) as e:
+                    textfile.read_text(p, "CSV file")
+                self.assertIn("binary content (a NUL byte at byte %d)"
+                              % (30 if p == path else 0), str(e.exception))
+
     def test_read_text_is_bounded(self):
         path = os.path.join(self.work, "big.csv")
         write(path, b"a,b\n" + b"1,2\n" * 300)
@@ -214,8 +226,10 @@ class MakeReport(ToolRun):
         for bad in RESULT_FILES[:3] + ("run.json",):
             for kind, data in BAD.items():
                 with self.subTest(file=bad, kind=kind):
-                    run = self.result_folder(os.path.join("r_%s_%s" % (bad, kind), "run"), bad, data)
-                    p = self.run_tool("makeReport.py", ["--run", run, "--results", os.path.dirname(run),
+                    run = self.result_folder(os.path.join("r_%s_%s" % (bad, kind), "run"),
+                                             bad, data)
+                    p = self.run_tool("makeReport.py", ["--run", run,
+                                                        "--results", os.path.dirname(run),
                                                         "--out", os.path.join(self.work, "rep")])
                     self.assert_one_line(p, bad)
                     self.assertFalse(os.path.exists(os.path.join(self.work, "rep")))
@@ -234,9 +248,10 @@ class CompareCFD(ToolRun):
         for bad in RESULT_FILES:
             for kind, data in BAD.items():
                 with self.subTest(file=bad, kind=kind):
-                    self.result_folder(os.path.join("top", "r_%s_%s" % (bad, kind)), bad, data)
+                    name = os.path.join("top", "r_%s_%s" % (bad, kind))
+                    self.result_folder(name, bad, data)
                     p = self.run_tool("compareCFD.py",
-                                      ["--run", os.path.join(self.work, "top", "r_%s_%s" % (bad, kind)),
+                                      ["--run", os.path.join(self.work, name),
                                        "--top", TOP, "--out", os.path.join(self.work, "o")],
                                       env={"WM_PROJECT_DIR": self.work})
                     self.assert_one_line(p, bad)
