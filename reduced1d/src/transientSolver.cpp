@@ -56,6 +56,22 @@ TimeScheme timeSchemeFromName(const std::string& name, const std::string& flag)
     throw seg::InputError(flag + " " + name + ": expected euler, bdf2 or adaptive");
 }
 
+// The power drag's flags when they can make c tiny somewhere: c = c0
+// (p/p0)^betaP (I/Ir)^betaI spans orders of magnitude over the bed
+std::string TransientSolver::powerDragHint() const
+{
+    const ModelParameters& p = model_.parameters();
+    if (p.drag != "power" || (p.betaP == 0.0 && p.betaI == 0.0))
+    {
+        return "";
+    }
+    std::ostringstream os;
+    os << "; or the power drag c = c0 (p/p0)^betaP (I/Ir)^betaI tiny where p or I is far from "
+          "--p0 "
+       << p.p0 << ", --I-r " << p.Ir << " with --beta-p " << p.betaP << ", --beta-I " << p.betaI;
+    return os.str();
+}
+
 TransientSolver::TransientSolver(const ChuteModel& model, const Grid& grid,
                                  const Population& initial, Closure closure, TimeScheme scheme)
     : model_(model), grid_(grid), closure_(closure), scheme_(scheme), n_(initial.members), N_(grid.cells()),
@@ -641,8 +657,8 @@ void TransientSolver::stepWithin(double dt, int depth)
         os << "transient solver: " << maxHalvings << " step halvings by t = " << time_
            << " s (steps down to " << 0.5 * dt << " s): the segregation is too fast to "
               "resolve (a tiny --c, a huge --D, --g, --I0 or --fixed-d, or --theta at the "
-              "edge of mu(I)'s range, tan(theta) near mu_2, where the shear rate diverges), "
-              "expected physically sized inputs";
+              "edge of mu(I)'s range, tan(theta) near mu_2, where the shear rate diverges"
+           << powerDragHint() << "), expected physically sized inputs";
         throw seg::InputError(os.str());
     }
     if (ok || depth >= 40)
@@ -653,7 +669,7 @@ void TransientSolver::stepWithin(double dt, int depth)
             os << "transient solver: no acceptable step down to dt = " << dt
                << " s (M0 defect " << lastDefect_ << "): the inputs make the segregation "
                   "too stiff to resolve (a tiny --c or a huge --D, --g, --I0 or --fixed-d "
-                  "far off the PSD), expected physically sized inputs";
+                  "far off the PSD" << powerDragHint() << "), expected physically sized inputs";
             throw seg::InputError(os.str());
         }
         ++substeps_;

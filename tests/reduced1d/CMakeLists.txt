@@ -286,3 +286,7 @@ r1d_cli(kinematics_depth_below fail ARGS --kinematics ${R1D_DATA}/kinematics_sho
         PATTERN "--depth 0.0005: below the data of .*kinematics_short.csv \\(z from 0.001 to 0.015 m\\)")
 r1d_cli(kinematics_depth_inside ok ARGS --kinematics ${R1D_DATA}/kinematics_short.csv --depth 0.012 --cells 30 --t-end 0.2
         PATTERN "bottom")
+# the stiffness message names the power drag's flags when they vary c
+# (before: "a tiny --c or a huge --D, ..." for --beta-p 1e300, naming none)
+r1d_cli(power_drag_stiff fail ARGS --drag power --beta-I -10 --I-r 1e-6 --t-end 0.2 --cells 30 --out run OUT run
+        PATTERN "too stiff to resolve .*the power drag c = c0 \\(p/p0\\)\\^betaP \\(I/Ir\\)\\^betaI tiny .*--I-r 1e-06 with --beta-p 0, --beta-I -10")

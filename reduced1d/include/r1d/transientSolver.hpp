@@ -178,6 +178,7 @@ public:
     static constexpr double defaultTolerance = 1e-5;
 
 private:
+    std::string powerDragHint() const;   // the power drag's flags for a stiffness error
     bool takeStep(double dt, bool control);
     double localError(double dt) const;
     void advanceAdaptive(double duration, double maxStep);
