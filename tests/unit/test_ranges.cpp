@@ -131,6 +131,9 @@ TEST_CASE("ranges: the lib adapters check every parameter against the table", "[
     CHECK(helper.find("seg::checkRange(") != std::string::npos);
     CHECK(helper.find("catch (const seg::InputError& err)") != std::string::npos);
     CHECK(helper.find("FatalIOError") != std::string::npos);
+    // the function object's PSD classes: grain diameters of the table
+    CHECK(readSource("lib/functionObjects/dqmomSegregation/sizeDistribution/inflowDistribution.C")
+              .find("seg::checkRange(\"d\", dMax_") != std::string::npos);
     // the old private bounds are gone
     CHECK(all.find("must be > 0 [s^-2]") == std::string::npos);
     CHECK(all.find("readNonNegative") == std::string::npos);

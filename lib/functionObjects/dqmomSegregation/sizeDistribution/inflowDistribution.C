@@ -27,6 +27,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "inflowDistribution.H"
+#include "seg/ranges.hpp"
 #include "Tuple2.H"
 
 #include "seg/psd.hpp"
@@ -88,6 +89,10 @@ void Foam::inflowDistribution::readPsd(const trackedDictionary& dict)
         fractions_ = scalarList(psd.fractions().begin(), psd.fractions().end());
         dMin_ = psd.minDiameter();
         dMax_ = psd.maxDiameter();
+        // every class a grain diameter of the core's range (as reduced1d
+        // checks its --psd)
+        seg::checkRange("d", dMin_, "class diameter");
+        seg::checkRange("d", dMax_, "class diameter");
     }
     catch (const seg::InputError& err)
     {
