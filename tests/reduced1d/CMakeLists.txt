@@ -290,3 +290,8 @@ r1d_cli(kinematics_depth_inside ok ARGS --kinematics ${R1D_DATA}/kinematics_shor
 # (before: "a tiny --c or a huge --D, ..." for --beta-p 1e300, naming none)
 r1d_cli(power_drag_stiff fail ARGS --drag power --beta-I -10 --I-r 1e-6 --t-end 0.2 --cells 30 --out run OUT run
         PATTERN "too stiff to resolve .*the power drag c = c0 \\(p/p0\\)\\^betaP \\(I/Ir\\)\\^betaI tiny .*--I-r 1e-06 with --beta-p 0, --beta-I -10")
+# a fit's bounds inside the parameter's range (the core's table)
+r1d_cli(calibrate_bound_outside_range fail TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --fit c --bound c 0.1 1e9 --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
+        --out fit OUT fit
+        PATTERN "--bound c 0.1 1e\\+09: bound 0.1 outside the range of c, expected a drag coefficient in \\[1, 1e\\+12\\] s\\^-2")
