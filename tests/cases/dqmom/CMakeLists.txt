@@ -42,7 +42,7 @@ dqmom_case_test(fused fused)          # fusedGaussSeidel = PBiCGStab per field
 dqmom_case_test(deferred deferred)    # vanLeer / limitedLinear bulk schemes run bounded
 
 foreach(variant missingC negativeC tooManyNodes zeroNodes unknownPhase
-        unknownMethod negativeD missingPsdFile nodesAboveClasses
+        unknownMethod negativeD hugeD tinyCRange missingPsdFile nodesAboveClasses
         nonRealizablePsd badHalfWidth badMaxCo badSegregationScheme
         badTransportInterval wordTransportInterval negativeIntervalCo)
     dqmom_case_test(bad.${variant} bad --variant ${variant})

@@ -861,6 +861,9 @@ BAD = {
     "unknownPhase": ({"alpha": "alpha.sand"}, "Entry 'alpha'"),
     "unknownMethod": ({"method": "qmom"}, "Entry 'method'"),
     "negativeD": ({"D": "-1e-5"}, "Entry 'D'"),
+    # the core's ranges (core/src/ranges.cpp), the values reduced1d refuses
+    "hugeD": ({"D": "1e20"}, "Entry 'D' 1e+20: expected a diffusivity in [0, 1] m^2/s"),
+    "tinyCRange": ({"c": "1e-200"}, "Entry 'c' 1e-200: expected a drag coefficient in [1, 1e+12]"),
     "missingPsdFile": ({"psdFile": '"<constant>/none.csv"'}, "Entry 'psdFile'"),
     "nodesAboveClasses": ({"psdFile": None, "nodes": "3"}, "Entry 'nodes'"),
     "nonRealizablePsd": ({"psdFile": None}, "Entry 'psd'"),
