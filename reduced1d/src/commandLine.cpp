@@ -8,7 +8,9 @@
 
 #include "seg/errors.hpp"
 #include "r1d/kinematics.hpp"
+#include "seg/numberText.hpp"
 #include "seg/psd.hpp"
+#include "seg/ranges.hpp"
 #include "seg/segregationVelocity.hpp"
 
 namespace r1d
@@ -30,6 +32,7 @@ namespace
 {
 
 const double degree = M_PI / 180.0;
+const double maxEndTime = 1e6;   // s: 11 days of flow
 
 class Arguments
 {
@@ -87,6 +90,58 @@ void require(bool ok, const std::string& flag, double v, const char* expected)
     }
 }
 
+// The core's range of the closure parameter `key` (seg/ranges.hpp: the
+// function object's adapters check the same table), named by our flag.
+double ranged(const std::string& flag, const std::string& key, double v)
+{
+    seg::checkRange(key, v, flag);
+    return v;
+}
+
+// The lengths against the grains: every class a grain diameter of the
+// core's range, the bed deeper than its largest grain (a continuum of
+// grains needs grains across the depth), the layers no thinner than the
+// largest grain (a thinner layer holds no grain) and no thicker than the
+// bed (the help text's promise).
+void checkGrainScales(const PredictionOptions& o, const seg::Psd& psd, const std::string& path,
+                      bool layerGiven)
+{
+    for (double dMm : {psd.minDiameter(), psd.maxDiameter()})
+    {
+        const std::string why = seg::rangeViolation("d", 1e-3 * dMm);
+        if (!why.empty())
+        {
+            throw seg::InputError("--psd " + path + ": diameter " + seg::numberText(dMm) + " mm: " + why);
+        }
+    }
+    const bool fixed = o.model.shear == ShearModel::bagnoldFixedDiameter;
+    const double grainMm = fixed ? std::max(psd.maxDiameter(), o.model.fixedDiameterMm) : psd.maxDiameter();
+    const std::string grain = seg::numberText(grainMm) + " mm ("
+                              + (fixed && o.model.fixedDiameterMm >= psd.maxDiameter()
+                                     ? std::string("--fixed-d")
+                                     : "the largest class of " + path)
+                              + ")";
+    const double H = o.model.chute.depth;
+    if (!(H > 1e-3 * grainMm))
+    {
+        throw seg::InputError("--depth " + seg::numberText(H) + ": a bed thinner than one grain of "
+                              + grain + ", expected a depth of many grain diameters (a continuum of "
+                              "grains across the depth)");
+    }
+    const std::string layer = "--layer-thickness " + seg::numberText(o.layerThickness)
+                              + (layerGiven ? "" : " (the default)");
+    if (o.layerThickness < 1e-3 * grainMm)
+    {
+        throw seg::InputError(layer + ": a layer thinner than one grain of " + grain
+                              + " holds no grain, expected a thickness of at least one grain diameter");
+    }
+    if (o.layerThickness > H)
+    {
+        throw seg::InputError(layer + ": thicker than the bed (depth " + seg::numberText(H)
+                              + " m), expected 0 < thickness <= depth (the whole bed at most)");
+    }
+}
+
 } // namespace
 
 std::string helpText(const std::string& defaultPsd)
@@ -103,7 +158,7 @@ std::string helpText(const std::string& defaultPsd)
           "  --psd FILE       PSD as CSV with header diameter_mm,volume_fraction\n"
           "                   (default " << defaultPsd << ")\n"
           "  --theta DEG      inclination [degrees], atan(mu_s) < theta < atan(mu_2)  (30)\n"
-          "  --depth M        flow depth H [m], > 0                             (0.015)\n"
+          "  --depth M        flow depth H [m], above the largest grain, <= 10  (0.015)\n"
           "\n"
           "Closures (the function object's dictionary names in brackets):\n"
           "  --segregation-velocity NAME  [segregationVelocity]                (marks2012)\n"
@@ -113,17 +168,17 @@ std::string helpText(const std::string& defaultPsd)
           "                   (Schlick et al. 2016); G = gammaDot g cos(theta) / c\n"
           "  --drag TYPE      [dragCoefficient] constant: c; power:\n"
           "                   c = c0 (p/p0)^betaP (I/Ir)^betaI                  (constant)\n"
-          "  --c S-2          constant drag coefficient c [s^-2], > 0           (6e4)\n"
-          "  --c0 S-2         power: c0 [s^-2], > 0                             (6e4)\n"
-          "  --p0 PA          power: reference pressure p0 [Pa], > 0            (100)\n"
-          "  --beta-p X       power: pressure exponent betaP                    (0)\n"
-          "  --I-r X          power: reference inertial number Ir, > 0          (1)\n"
-          "  --beta-I X       power: inertial-number exponent betaI             (0)\n"
+          "  --c S-2          constant drag coefficient c [s^-2], 1..1e12       (6e4)\n"
+          "  --c0 S-2         power: c0 [s^-2], 1..1e12                         (6e4)\n"
+          "  --p0 PA          power: reference pressure p0 [Pa], 1e-3..1e9      (100)\n"
+          "  --beta-p X       power: pressure exponent betaP, -10..10           (0)\n"
+          "  --I-r X          power: reference inertial number Ir, 1e-6..10     (1)\n"
+          "  --beta-I X       power: inertial-number exponent betaI, -10..10    (0)\n"
           "  --diffusivity TYPE  [diffusivityModel] constant: D; shearScaled:\n"
           "                   D = a gammaDot dbar^2 + D0 (Utter & Behringer 2004)  (constant)\n"
-          "  --D M2_S         constant diffusivity D [m^2/s], >= 0              (1.2e-5)\n"
-          "  --D-a A          shearScaled: a [-], >= 0                          (0)\n"
-          "  --D0 M2_S        shearScaled: floor D0 [m^2/s], >= 0               (0)\n"
+          "  --D M2_S         constant diffusivity D [m^2/s], 0..1              (1.2e-5)\n"
+          "  --D-a A          shearScaled: a [-], 0..100                        (0)\n"
+          "  --D0 M2_S        shearScaled: floor D0 [m^2/s], 0..1               (0)\n"
           "\n"
           "Flow (where the shear rate comes from):\n"
           "  --flow TYPE      bagnold: the steady mu(I) (Bagnold) shear from t = 0;\n"
@@ -132,22 +187,22 @@ std::string helpText(const std::string& defaultPsd)
           "  --kinematics FILE  measured u(z, t): CSV t_s,z_m,u_m_s (e.g. the DEM's\n"
           "                   velocity.csv), shear rate |du/dz| interpolated in z and t;\n"
           "                   depth from the file (largest z) unless --depth\n"
-          "  --mu-s X         static friction coefficient mu_s [-], > 0          (0.176)\n"
-          "  --mu-2 X         limiting friction coefficient mu_2 [-], > mu_s     (0.643)\n"
-          "  --I0 X           inertial number scale I_0 [-], > 0                 (0.279)\n"
-          "  --rho-p KG_M3    grain (intrinsic) density [kg/m^3], > 0            (2000)\n"
-          "  --phi X          solid volume fraction [-], 0 < phi <= 1            (0.63)\n"
-          "  --g M_S2         gravity [m/s^2], > 0                               (9.81)\n"
+          "  --mu-s X         static friction coefficient mu_s [-], 1e-3..10     (0.176)\n"
+          "  --mu-2 X         limiting friction coefficient mu_2 [-], > mu_s, <= 10 (0.643)\n"
+          "  --I0 X           inertial number scale I_0 [-], 1e-4..100           (0.279)\n"
+          "  --rho-p KG_M3    grain (intrinsic) density [kg/m^3], 1..30000       (2000)\n"
+          "  --phi X          solid volume fraction [-], 0.2..1                  (0.63)\n"
+          "  --g M_S2         gravity [m/s^2], 0.01..1000                        (9.81)\n"
           "  --fixed-d MM     use this fixed diameter [mm] in the inertial number\n"
           "                   instead of the local mean diameter M1/M0      (local M1/M0)\n"
           "\n"
           "Method:\n"
           "  --method NAME    dqmom (quadrature nodes, paper Eqs. 15-18) or classes (every\n"
           "                   sieve class transported: the exact PBE of the PSD)  (dqmom)\n"
-          "  --nodes N        DQMOM nodes, 1..5, at most the PSD's distinct classes  (2)\n"
+          "  --nodes N        DQMOM nodes (dqmom only), 1..5, at most the PSD's classes (2)\n"
           "  --cells N        finite-volume cells in depth, >= 2                 (200)\n"
           "  --steady         solve the t -> infinity state directly (Newton)\n"
-          "  --t-end S        transient from well mixed to S seconds, > 0        (6)\n"
+          "  --t-end S        transient from well mixed to S seconds, <= 1e6     (6)\n"
           "  --dt S           largest implicit time step [s], > 0; the step of euler and\n"
           "                   bdf2; adaptive: no limit unless given             (0.01)\n"
           "  --time-scheme NAME  euler: backward Euler, equal steps, first order in time;\n"
@@ -165,7 +220,7 @@ std::string helpText(const std::string& defaultPsd)
           "Output:\n"
           "  --layer-thickness M  thickness of the bottom (from the base), middle (centred at\n"
           "                   mid-depth) and top (down from the surface) layers [m],\n"
-          "                   0 < M <= depth; match a CFD's or an experiment's    (0.004)\n"
+          "                   largest grain <= M <= depth; match a CFD's or an experiment's (0.004)\n"
           "  --out DIR        write layers.csv, profile.csv, case.csv, input_psd.csv and\n"
           "                   figures into DIR, built in DIR.tmp-PID-N and swapped in whole:\n"
           "                   an earlier reduced1d result (its .granseg-output manifest\n"
@@ -184,6 +239,8 @@ std::string helpText(const std::string& defaultPsd)
           "t_s = inf for --steady). profile.csv: z_m,u_m_s,gammaDot_1_s,p_Pa,I,M0,M1_mm,\n"
           "M2_mm2,M3_mm3 and per class phi_<d>mm or per node w<a>,xi<a>_mm, at the end.\n"
           "case.csv: key,value of the inputs and the flow (u_s, q, I_theta); input_psd.csv.\n"
+          "Ranges: the closures' are the core's (the function object checks the same);\n"
+          "a transient run of more than 1e9 cells x steps is refused (reduced1d/README.md).\n"
           "Exit status 0 on success, 1 with one line on stderr on any error.\n";
     return os.str();
 }
@@ -194,7 +251,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     PredictionOptions& o = cl.options;
     double thetaDeg = 30.0;
     bool steadyGiven = false, tEndGiven = false, depthGiven = false, flowGiven = false;
-    bool toleranceGiven = false;
+    bool toleranceGiven = false, layerGiven = false;
     std::string cGiven, powerGiven, dGiven, shearGiven, kinematicsPath;
     Arguments a(args);
     while (!a.done())
@@ -207,6 +264,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--psd")
         {
             cl.psdPath = a.value(f, "a CSV file with header diameter_mm,volume_fraction");
+            if (cl.psdPath.empty())
+            {
+                // (was: the default PSD without a word)
+                throw seg::InputError("--psd: empty file name, expected a CSV file with header "
+                                      "diameter_mm,volume_fraction (or no --psd for the default)");
+            }
         }
         else if (f == "--theta")
         {
@@ -222,14 +285,20 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         else if (f == "--c" || f == "--c0")
         {
-            o.model.c = a.number(f, "a drag coefficient in s^-2");
-            require(o.model.c > 0.0, f, o.model.c, "a drag coefficient > 0 s^-2");
+            o.model.c = ranged(f, f == "--c" ? "c" : "c0", a.number(f, "a drag coefficient in s^-2"));
             (f == "--c" ? cGiven : powerGiven) = f;
         }
         else if (f == "--segregation-velocity")
         {
             o.model.segregationVelocity = a.value(f, "marks2012, harmonic or logRatio");
-            seg::SegregationVelocityModel::New(o.model.segregationVelocity);   // names the valid types
+            try
+            {
+                seg::SegregationVelocityModel::New(o.model.segregationVelocity);   // names the valid types
+            }
+            catch (const seg::InputError& e)
+            {
+                throw seg::InputError(f + " " + o.model.segregationVelocity + ": " + e.what());
+            }
         }
         else if (f == "--drag")
         {
@@ -241,24 +310,22 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         else if (f == "--p0")
         {
-            o.model.p0 = a.number(f, "a pressure in Pa");
-            require(o.model.p0 > 0.0, f, o.model.p0, "a reference pressure > 0 Pa");
+            o.model.p0 = ranged(f, "p0", a.number(f, "a pressure in Pa"));
             powerGiven = f;
         }
         else if (f == "--beta-p")
         {
-            o.model.betaP = a.number(f, "an exponent");
+            o.model.betaP = ranged(f, "betaP", a.number(f, "an exponent"));
             powerGiven = f;
         }
         else if (f == "--I-r")
         {
-            o.model.Ir = a.number(f, "an inertial number");
-            require(o.model.Ir > 0.0, f, o.model.Ir, "a reference inertial number > 0");
+            o.model.Ir = ranged(f, "Ir", a.number(f, "an inertial number"));
             powerGiven = f;
         }
         else if (f == "--beta-I")
         {
-            o.model.betaI = a.number(f, "an exponent");
+            o.model.betaI = ranged(f, "betaI", a.number(f, "an exponent"));
             powerGiven = f;
         }
         else if (f == "--diffusivity")
@@ -272,21 +339,17 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         else if (f == "--D")
         {
-            o.model.diffusivity = a.number(f, "a diffusivity in m^2/s");
-            require(o.model.diffusivity >= 0.0, f, o.model.diffusivity, "a diffusivity >= 0 m^2/s");
+            o.model.diffusivity = ranged(f, "D", a.number(f, "a diffusivity in m^2/s"));
             dGiven = f;
         }
         else if (f == "--D-a")
         {
-            o.model.diffusivityA = a.number(f, "a dimensionless coefficient");
-            require(o.model.diffusivityA >= 0.0, f, o.model.diffusivityA, "a coefficient >= 0");
+            o.model.diffusivityA = ranged(f, "a", a.number(f, "a dimensionless coefficient"));
             shearGiven = f;
         }
         else if (f == "--D0")
         {
-            o.model.diffusivityFloor = a.number(f, "a diffusivity in m^2/s");
-            require(o.model.diffusivityFloor >= 0.0, f, o.model.diffusivityFloor,
-                    "a diffusivity floor >= 0 m^2/s");
+            o.model.diffusivityFloor = ranged(f, "D0", a.number(f, "a diffusivity in m^2/s"));
             shearGiven = f;
         }
         else if (f == "--flow")
@@ -310,42 +373,51 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--kinematics")
         {
             kinematicsPath = a.value(f, "a CSV file with columns t_s,z_m,u_m_s");
+            if (kinematicsPath.empty())
+            {
+                throw seg::InputError("--kinematics: empty file name, expected a CSV file with columns "
+                                      "t_s,z_m,u_m_s");
+            }
         }
         else if (f == "--mu-s")
         {
-            o.model.muI.muS = a.number(f, "a friction coefficient");
-            require(o.model.muI.muS > 0.0, f, o.model.muI.muS, "a friction coefficient > 0");
+            o.model.muI.muS = ranged(f, "muS", a.number(f, "a friction coefficient"));
         }
         else if (f == "--mu-2")
         {
-            o.model.muI.mu2 = a.number(f, "a friction coefficient");
-            require(o.model.muI.mu2 > 0.0, f, o.model.muI.mu2, "a friction coefficient > 0");
+            o.model.muI.mu2 = ranged(f, "mu2", a.number(f, "a friction coefficient"));
         }
         else if (f == "--I0")
         {
-            o.model.muI.I0 = a.number(f, "a positive number");
-            require(o.model.muI.I0 > 0.0, f, o.model.muI.I0, "a value > 0");
+            o.model.muI.I0 = ranged(f, "I0", a.number(f, "a positive number"));
         }
         else if (f == "--rho-p")
         {
-            o.model.chute.rhoP = a.number(f, "a density in kg/m^3");
-            require(o.model.chute.rhoP > 0.0, f, o.model.chute.rhoP, "a density > 0 kg/m^3");
+            o.model.chute.rhoP = ranged(f, "rhoP", a.number(f, "a density in kg/m^3"));
         }
         else if (f == "--phi")
         {
             o.model.chute.phi = a.number(f, "a solid fraction");
-            require(o.model.chute.phi > 0.0 && o.model.chute.phi <= 1.0, f, o.model.chute.phi,
-                    "a solid fraction in (0, 1]");
+            // a granular gas below 0.2 (no enduring contacts: no mu(I)
+            // friction); no packing fills more than all of the space
+            require(o.model.chute.phi >= 0.2 && o.model.chute.phi <= 1.0, f, o.model.chute.phi,
+                    "a solid fraction in [0.2, 1]: below 0.2 the grains are a granular gas, not a "
+                    "dense mu(I) flow");
         }
         else if (f == "--g")
         {
             o.model.chute.g = a.number(f, "gravity in m/s^2");
-            require(o.model.chute.g > 0.0, f, o.model.chute.g, "gravity > 0 m/s^2");
+            require(o.model.chute.g >= 0.01 && o.model.chute.g <= 1000.0, f, o.model.chute.g,
+                    "gravity in [0.01, 1000] m/s^2: from a small asteroid's to a 100 g centrifuge's");
         }
         else if (f == "--fixed-d")
         {
             o.model.fixedDiameterMm = a.number(f, "a diameter in mm");
-            require(o.model.fixedDiameterMm > 0.0, f, o.model.fixedDiameterMm, "a diameter > 0 mm");
+            const std::string why = seg::rangeViolation("d", 1e-3 * o.model.fixedDiameterMm);
+            if (!why.empty())
+            {
+                throw seg::InputError(f + " " + seg::numberText(o.model.fixedDiameterMm) + " mm: " + why);
+            }
             o.model.shear = ShearModel::bagnoldFixedDiameter;
         }
         else if (f == "--method")
@@ -383,7 +455,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--t-end")
         {
             o.tEnd = a.number(f, "an end time in s");
-            require(o.tEnd > 0.0, f, o.tEnd, "an end time > 0 s");
+            require(o.tEnd > 0.0 && o.tEnd <= maxEndTime, f, o.tEnd,
+                    "an end time in (0, 1e6] s: a chute bed segregates in seconds to minutes "
+                    "(--steady gives the state after any time)");
             tEndGiven = true;
         }
         else if (f == "--dt")
@@ -408,6 +482,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             o.layerThickness = a.number(f, "a layer thickness in m");
             require(o.layerThickness > 0.0, f, o.layerThickness, "a layer thickness > 0 m");
+            layerGiven = true;
         }
         else if (f == "--out")
         {
@@ -441,6 +516,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     if (steadyGiven && tEndGiven)
     {
         throw seg::InputError("--steady and --t-end exclude each other: expected one of them");
+    }
+    if (o.nodesGiven && o.method == Method::classes)
+    {
+        // (was: ignored) classes transports every sieve class, no nodes
+        throw seg::InputError("--nodes: a parameter of --method dqmom (--method classes transports "
+                              "every sieve class), expected --method dqmom or no --nodes");
     }
     if (toleranceGiven && o.timeScheme != TimeScheme::adaptive)
     {
@@ -487,6 +568,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             o.model.chute.depth = o.model.kinematics->depth();
         }
+        else
+        {
+            o.model.kinematics->requireDepth(o.model.chute.depth, "--depth");
+        }
     }
     if (o.model.flow != FlowModel::bagnold)
     {
@@ -531,6 +616,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     o.psdFraction = psd.fractions();
     o.psdSource = cl.psdPath.empty() ? path + " (default)" : path;
     cl.inputs.push_back({cl.psdPath.empty() ? "the default PSD" : "--psd", path});
+    checkGrainScales(o, psd, path, layerGiven);
     return cl;
 }
 
