@@ -69,26 +69,7 @@ _NUMBER = r"[-+0-9.eEnaif]+"
 def read_internal_field(path):
     """internalField of an ascii field file as a numpy array: shape (n,)
     for scalars, (n, 3) for vectors; a uniform value gives one row."""
-    text = read_text(path)
-    m = re.search(r"internalField\s+uniform\s+(\([^)]*\)|%s)\s*;" % _NUMBER, text)
-    if m:
-        value = m.group(1).strip()
-        if value.startswith("("):
-            return np.array([[float(v) for v in value.strip("()").split()]])
-        return np.array([float(value)])
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
-    if not m:
-        raise ValueError("%s: no ascii internalField found" % path)
-    n = int(m.group(2))
-    body = text[m.end():]
-    if m.group(1) == "vector":
-        triples = re.findall(r"\(\s*(%s)\s+(%s)\s+(%s)\s*\)" % ((_NUMBER,) * 3), body)[:n]
-        values = np.array([[float(v) for v in t] for t in triples]).reshape(-1, 3)
-    else:
-        values = np.array([float(v) for v in body.split(")")[0].split()[:n]])
-    if len(values) != n:
-        raise ValueError("%s: expected %d values, read %d" % (path, n, len(values)))
-    return values
+    return read_internal_field_text(read_text(path), path)
 
 
 def read_field(case, time, name):
@@ -110,4 +91,76 @@ def write_internal_field(path, kind, values):
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
         f.write(new)
+    os.replace(tmp, path)
+
+
+def _patch_block(text, patch):
+    """(start, end) of the patch's dictionary inside boundaryField, braces
+    included."""
+    m = re.search(r"boundaryField\s*\{", text)
+    if not m:
+        raise ValueError("no boundaryField")
+    p = re.compile(r"\b%s\s*\{" % re.escape(patch)).search(text, m.end())
+    if not p:
+        raise ValueError("no patch '%s' in boundaryField" % patch)
+    depth, i = 0, p.end() - 1
+    while i < len(text):
+        if text[i] == "{":
+            depth += 1
+        elif text[i] == "}":
+            depth -= 1
+            if depth == 0:
+                return p.start(), i + 1
+        i += 1
+    raise ValueError("patch '%s': unbalanced braces" % patch)
+
+
+def read_patch_value(path, patch):
+    """The 'value' entry of a patch of an ascii field file as a numpy array
+    (as read_internal_field: (n,) or (n, 3); uniform: one row)."""
+    text = read_text(path)
+    start, end = _patch_block(text, patch)
+    block = text[start:end].replace("value", "internalField", 1)
+    return read_internal_field_text(block, "%s patch %s" % (path, patch))
+
+
+def read_internal_field_text(text, name):
+    """read_internal_field of text instead of a file (name for errors)."""
+    m = re.search(r"internalField\s+uniform\s+(\([^)]*\)|%s)\s*;" % _NUMBER, text)
+    if m:
+        value = m.group(1).strip()
+        if value.startswith("("):
+            return np.array([[float(v) for v in value.strip("()").split()]])
+        return np.array([float(value)])
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
+    if not m:
+        raise ValueError("%s: no ascii internalField found" % name)
+    n = int(m.group(2))
+    body = text[m.end():]
+    if m.group(1) == "vector":
+        triples = re.findall(r"\(\s*(%s)\s+(%s)\s+(%s)\s*\)" % ((_NUMBER,) * 3), body)[:n]
+        values = np.array([[float(v) for v in t] for t in triples]).reshape(-1, 3)
+    else:
+        values = np.array([float(v) for v in body.split(")")[0].split()[:n]])
+    if len(values) != n:
+        raise ValueError("%s: expected %d values, read %d" % (name, n, len(values)))
+    return values
+
+
+def write_patch_value(path, patch, kind, values):
+    """Replace the 'value' entry of a patch of an ascii field file by the
+    nonuniform list of values (kind scalar or vector, 10 digits)."""
+    text = read_text(path)
+    start, end = _patch_block(text, patch)
+    if kind == "vector":
+        items = "\n".join("(%.10g %.10g %.10g)" % tuple(v) for v in values)
+    else:
+        items = "\n".join("%.10g" % v for v in values)
+    entry = "value           nonuniform List<%s>\n%d\n(\n%s\n);" % (kind, len(values), items)
+    block, count = re.subn(r"\bvalue\s[^;]*;", lambda m: entry, text[start:end], count=1)
+    if count != 1:
+        raise ValueError("%s: patch %s has no value entry to replace" % (path, patch))
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text[:start] + block + text[end:])
     os.replace(tmp, path)
