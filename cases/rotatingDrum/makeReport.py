@@ -29,7 +29,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 
-from granseg import drum  # noqa: E402
+from granseg import drum, foamdict  # noqa: E402
 
 
 def main(argv=None):
@@ -41,7 +41,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         path = drum.write_report(args.case, args.out, args.t_from)
-    except (OSError, ValueError, KeyError) as err:
+    except (OSError, ValueError, KeyError, foamdict.DictionaryError) as err:
         print("makeReport.py: %s" % err, file=sys.stderr)
         return 1
     print("makeReport.py: wrote %s" % path)

@@ -15,7 +15,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 
-from granseg import drum  # noqa: E402
+from granseg import drum, foamdict  # noqa: E402
 
 
 def main(argv=None):
@@ -25,7 +25,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         n, top = drum.set_wall_velocity(args.case, args.time)
-    except (OSError, ValueError, KeyError) as err:
+    except (OSError, ValueError, KeyError, foamdict.DictionaryError) as err:
         print("setWallVelocity.py: %s" % err, file=sys.stderr)
         return 1
     print("setWallVelocity.py: %d wall faces, largest speed %.6g m/s" % (n, top))

@@ -44,7 +44,7 @@ import numpy as np
 
 from granseg import foamcase, foamdict, runcase
 
-PARAMETERS = ("R", "omega", "gMag", "tilt", "gx", "gz", "law", "muS", "mu2", "I0",
+PARAMETERS = ("R", "omega", "gMag", "tilt", "gx", "gz", "law", "muS", "mu2", "I0", "gammaDotMin",
               "rhoP", "rhoBulk", "d", "nuMax", "pAmbient", "endTime", "maxCo",
               "maxAlphaCo")
 SOLID = 0.5            # alpha of the free surface and of a 'bed' cell
@@ -67,15 +67,23 @@ def read_parameters(case):
 class Mesh(object):
     """Cell centres (x, z) [m], volumes [m^3] and their triangulation."""
 
-    def __init__(self, case):
+    def __init__(self, x, z, V):
         import matplotlib.tri as mtri
-        c = foamcase.read_field(case, "0", "C")
-        self.x = c[:, 0]
-        self.z = c[:, 2]
-        self.V = foamcase.read_field(case, "0", "V")
-        if len(self.V) != len(self.x):
-            raise ValueError("%s: 0/C and 0/V differ in length" % case)
+        self.x = np.asarray(x, dtype=float)
+        self.z = np.asarray(z, dtype=float)
+        self.V = np.asarray(V, dtype=float)
+        if not (len(self.x) == len(self.z) == len(self.V)):
+            raise ValueError("cell centres and volumes differ in length")
         self.tri = mtri.Triangulation(self.x, self.z)
+
+    @classmethod
+    def read(cls, case):
+        """From 0/C and 0/V (writeCellCentres, writeCellVolumes)."""
+        c = foamcase.read_field(case, "0", "C")
+        V = foamcase.read_field(case, "0", "V")
+        if len(V) != len(c):
+            raise ValueError("%s: 0/C and 0/V differ in length" % case)
+        return cls(c[:, 0], c[:, 2], V)
 
     def interpolator(self, values):
         import matplotlib.tri as mtri
@@ -293,7 +301,7 @@ def analyse_run(case, t_min, mesh=None, stations=None):
     the first one's chord kept for all (so that they can be averaged):
     (mesh, [(t, result)])."""
     params = read_parameters(case)
-    mesh = mesh or Mesh(case)
+    mesh = mesh or Mesh.read(case)
     out = []
     for t, name in write_times(case, t_min):
         alpha, U = read_snapshot(case, name)
@@ -668,7 +676,7 @@ def write_report(case, out, t_from=None):
     returns the README's path."""
     from granseg.report import Report, fmt
     params = read_parameters(case)
-    mesh = Mesh(case)
+    mesh = Mesh.read(case)
     os.makedirs(out, exist_ok=True)
     rep = Report(out)
     tilt = float(params["tilt"])
@@ -679,15 +687,17 @@ def write_report(case, out, t_from=None):
         title = "%s rev/s" % fmt(float(params["omega"]) / (2 * math.pi))
     rep.add("# Rotating drum: %s" % title)
     rep.add()
-    rep.paragraph("Case %s. Drum of inner diameter %s mm, axis y, %d cells (O-grid), half "
-                  "full; mu(I) law %s (mu_s %s, mu_2 %s, I0 %s, d %s m, rho_p %s, rho_bulk %s "
-                  "kg/m^3, nuMax %s m^2/s); omega %s rad/s about +y (counter-clockwise seen "
-                  "from +y); gravity (%s 0 %s) m/s^2; maxCo = %s, maxAlphaCo = %s."
+    rep.paragraph("Case %s. Drum of inner diameter %s mm, axis y, %d Cartesian cells "
+                  "(staircase wall), half full; mu(I) law %s (mu_s %s, mu_2 %s, I0 %s, d %s m, "
+                  "rho_p %s, rho_bulk %s kg/m^3, nuMax %s m^2/s, gammaDotMin %s 1/s); omega %s "
+                  "rad/s about +y (counter-clockwise seen from +y); gravity (%s 0 %s) m/s^2; "
+                  "maxCo = %s, maxAlphaCo = %s."
                   % (os.path.abspath(case), fmt(2 * float(params["R"])), len(mesh.x),
                      params["law"], fmt(params["muS"]), fmt(params["mu2"]), fmt(params["I0"]),
                      fmt(params["d"]), fmt(params["rhoP"]), fmt(params["rhoBulk"]),
-                     fmt(params["nuMax"]), fmt(params["omega"]), fmt(params["gx"]),
-                     fmt(params["gz"]), fmt(params["maxCo"]), fmt(params["maxAlphaCo"])))
+                     fmt(params["nuMax"]), fmt(params["gammaDotMin"]), fmt(params["omega"]),
+                     fmt(params["gx"]), fmt(params["gz"]), fmt(params["maxCo"]),
+                     fmt(params["maxAlphaCo"])))
     if rest:
         _rest_report(rep, case, params, mesh, out)
     else:

@@ -9,7 +9,10 @@ non-orthogonal without going back to 'corrected' fails here.
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   shipped_schemes_test.py --work DIR [CASE...]   (default: cases/chute,
                                                   cases/periodicChute,
-                                                  cases/inclinedPlane)
+                                                  cases/inclinedPlane,
+                                                  cases/rotatingDrum: its
+                                                  blockMesh square; the
+                                                  subset keeps its faces)
 """
 
 import argparse
@@ -23,7 +26,8 @@ TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 from granseg import foamcase, runcase  # noqa: E402
 
-SHIPPED = [os.path.join(TOP, "cases", c) for c in ("chute", "periodicChute", "inclinedPlane")]
+SHIPPED = [os.path.join(TOP, "cases", c)
+           for c in ("chute", "periodicChute", "inclinedPlane", "rotatingDrum")]
 MAX_NON_ORTHOGONALITY_DEG = 1e-6
 
 

@@ -15,7 +15,15 @@
               entry is an error
   bagnold     mu(I_theta) = tan(theta); Eq. 41 (Simpson) with a constant d
               equals the closed-form profile to 1e-9; p linear
-  foamcase    internalField write/read round trip; time folders in order
+  foamcase    internalField and patch value write/read round trips; time
+              folders in order
+  drum        the observables of a synthetic drum on 0.5 mm cells: a straight
+              free surface at a known angle and offset (alpha = 0.5 there)
+              is found to 0.05 deg and 0.05 mm; a tangential velocity linear
+              in depth crossing zero 8 mm down gives the surface depth and
+              the flowing layer to 0.15 mm and the surface speed to 5e-3
+              m/s (0.3 m/s); the rigid rotation's wall velocity is omega x
+              r; a drum without a surface is an error
   bench       csv_text quotes a field with a comma or a quote (csv reads it back)
   runcase     solver_cost and per_step of a synthetic log; run-parallel.sh on
               2 ranks: rank 0's output in the log, empty rank files removed,
@@ -34,10 +42,13 @@ import sys
 import tempfile
 import unittest
 
+import numpy as np
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
-from granseg import bagnold, bench, foamcase, foamdict, layers, quadrature, runcase  # noqa: E402
+from granseg import bagnold, bench, drum, foamcase, foamdict, layers, quadrature  # noqa: E402
+from granseg import runcase  # noqa: E402
 
 # reduced1d to test as a writer of layers.csv: --reduced1d EXE or $REDUCED1D
 REDUCED1D = os.environ.get("REDUCED1D")
@@ -223,7 +234,6 @@ class Bagnold(unittest.TestCase):
                                    delta=1e-9 * f.surface_velocity())
 
     def test_arrays_and_pressure(self):
-        import numpy as np
         f = self.flow
         z = np.array([0.0, 0.005, 0.02])
         self.assertEqual(list(f.velocity(z)), [f.velocity(v) for v in z])
@@ -256,6 +266,67 @@ class FoamCase(unittest.TestCase):
                 os.makedirs(os.path.join(case, name))
             self.assertEqual(foamcase.time_names(case), ["0", "1e-3", "0.5", "2", "10"])
             self.assertEqual(foamcase.latest_time(case), "10")
+
+
+class FoamCasePatch(unittest.TestCase):
+    def test_patch_value_round_trip(self):
+        text = FIELD.replace("boundaryField { }", "boundaryField\n{\n    wall\n    {\n"
+                             "        type fixedValue;\n        value uniform (0 0 0);\n    }\n}")
+        with tempfile.TemporaryDirectory() as case:
+            path = write(os.path.join(case, "U"), text)
+            values = [(0.1, 0.0, -1e-3), (3.5, 0.0, 2.0), (-1.0, 0.0, 0.0)]
+            foamcase.write_patch_value(path, "wall", "vector", values)
+            self.assertEqual(foamcase.read_patch_value(path, "wall").tolist(),
+                             [list(v) for v in values])
+            self.assertEqual(foamcase.read_internal_field(path).tolist(), [[0.0, 0.0, 0.0]])
+            with self.assertRaises(ValueError):
+                foamcase.read_patch_value(path, "inlet")
+
+
+class Drum(unittest.TestCase):
+    R = 0.025
+
+    def synthetic(self, angle_deg, offset, depth0, u_surface, h=5e-4):
+        """Cells of size h inside the drum; the surface z = -tan(angle) x +
+        offset / cos(angle); u_t = u_surface (1 - depth/depth0) along the
+        downhill tangent."""
+        n = int(round(2 * self.R / h))
+        c = (np.arange(n) + 0.5) * h - self.R
+        X, Z = np.meshgrid(c, c)
+        inside = X ** 2 + Z ** 2 < self.R ** 2
+        x, z = X[inside], Z[inside]
+        a = math.radians(angle_deg)
+        t = np.array([math.cos(a), -math.sin(a)])
+        nrm = np.array([math.sin(a), math.cos(a)])
+        depth = offset - (x * nrm[0] + z * nrm[1])
+        alpha = np.clip(0.5 + depth / h, 0.0, 1.0)     # 0.5 on the surface line
+        ut = u_surface * (1 - depth / depth0)
+        U = np.column_stack((ut * t[0], np.zeros(len(x)), ut * t[1]))
+        return drum.Mesh(x, z, np.full(len(x), h * h * 1e-3)), alpha, U
+
+    def test_surface_flowing_layer(self):
+        for angle, offset in ((24.0, 0.0), (31.5, 2e-3), (0.0, -1e-3)):
+            mesh, alpha, U = self.synthetic(angle, offset, depth0=8e-3, u_surface=0.3)
+            r = drum.analyse(mesh, alpha, U, self.R)
+            self.assertAlmostEqual(r["angle_deg"], angle, delta=0.05)
+            self.assertAlmostEqual(float(np.linalg.norm(r["surface"].origin)), abs(offset),
+                                   delta=5e-5)
+            k = drum.centre_index(r["stations"])
+            # linear interpolation across the cells of a tilted surface:
+            # within 0.3 of a 0.5 mm cell (measured: 0.1 to 0.2)
+            self.assertAlmostEqual(r["h_s"][k], 0.0, delta=1.5e-4)
+            self.assertAlmostEqual(r["u_s"][k], 0.3, delta=5e-3)
+            self.assertAlmostEqual(r["delta"][k], 8e-3, delta=1.5e-4)
+
+    def test_rigid_velocity(self):
+        U = drum.rigid_velocity(2.0, np.array([0.0, -0.025]), np.array([-0.025, 0.0]))
+        # bottom: -x; at x = -R: upwards (counter-clockwise seen from +y)
+        self.assertEqual(U.tolist(), [[-0.05, 0.0, 0.0], [0.0, 0.0, 0.05]])
+
+    def test_no_surface(self):
+        mesh, alpha, U = self.synthetic(20.0, 0.0, 8e-3, 0.3)
+        with self.assertRaises(ValueError):
+            drum.analyse(mesh, np.ones(len(alpha)), U, self.R)
 
 
 LOG = """Time = 0.001

@@ -1,0 +1,19 @@
+# Case test of cases/rotatingDrum (drum_test.py): its own Allrun, serial,
+# on a clean copy in this build folder. rolling: 1 s at 1 rev/s, a steady
+# angle between atan(mu_s) and atan(mu_2), a flowing layer, the granular
+# volume within 2 %; about 50 s of one core. Added from
+# tests/cases/CMakeLists.txt, which defines SEG_TOP and SEG_PYTHON.
+if(NOT DEFINED SEG_TOP)
+    set(SEG_TOP "${PROJECT_SOURCE_DIR}")
+endif()
+if(NOT DEFINED SEG_PYTHON)
+    set(SEG_PYTHON /usr/bin/python3)
+endif()
+
+foreach(test rolling)
+    add_test(NAME case.rotatingDrum.${test}
+        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+            "${CMAKE_CURRENT_SOURCE_DIR}/drum_test.py"
+            --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/work" ${test})
+    set_tests_properties(case.rotatingDrum.${test} PROPERTIES TIMEOUT 300 LABELS case)
+endforeach()
