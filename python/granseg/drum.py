@@ -95,7 +95,7 @@ def write_times(case, t_min=0.0):
     [(t, name)] (time 0 included when t_min <= 0)."""
     out = []
     for t, path in foamcase.time_dirs(case):
-        if t < t_min - 1e-9:
+        if t < t_min - 1e-12:
             continue
         if all(os.path.isfile(os.path.join(path, f)) for f in ("U", "alpha.solid")):
             out.append((t, os.path.basename(path)))

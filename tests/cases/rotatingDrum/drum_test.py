@@ -11,8 +11,8 @@ does not stay at rest with this coupling, README.md "The drum at rest".)
             and a flowing layer exists (the tangential velocity crosses zero
             below the surface); the granular volume (volIntegrate of
             alpha.solid, every step) stays within 2 % of its start (the
-            staircase wall's flux gains 0.8 % in the first second, README.md
-            "Granular volume")
+            staircase wall's flux gains solid: 0.2-0.8 % in the first
+            second, README.md "Granular volume")
 The log proves muI was selected and read the pressure field p; the
 wall's rigid velocity was written (log.setWallVelocity); checkMesh passed.
 
