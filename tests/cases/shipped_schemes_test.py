@@ -9,7 +9,10 @@ non-orthogonal without going back to 'corrected' fails here.
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   shipped_schemes_test.py --work DIR [CASE...]   (default: cases/chute,
                                                   cases/periodicChute,
-                                                  cases/inclinedPlane)
+                                                  cases/inclinedPlane,
+                                                  cases/rotatingDrum: its
+                                                  blockMesh square; the
+                                                  subset keeps its faces)
 """
 
 import argparse
@@ -22,7 +25,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 from granseg import foamcase, runcase  # noqa: E402
 
-SHIPPED = [os.path.join(TOP, "cases", c) for c in ("chute", "periodicChute", "inclinedPlane")]
+SHIPPED = [os.path.join(TOP, "cases", c)
+           for c in ("chute", "periodicChute", "inclinedPlane", "rotatingDrum")]
 MAX_NON_ORTHOGONALITY_DEG = 1e-6
 
 
