@@ -264,6 +264,16 @@ double inertialNumber(double d, double gammaDot, double p, double rhoP)
     return d * gammaDot / std::sqrt(p / rhoP);
 }
 
+double localMeanDiameter(double fieldValue, double d)
+{
+    if (!std::isfinite(fieldValue))
+    {
+        throw InputError("mean diameter field value " + numberText(fieldValue)
+                         + " m (expected a finite value; <= 0 where there are no grains)");
+    }
+    return fieldValue > 0.0 ? fieldValue : d;
+}
+
 double effectiveViscosity(const MuILaw& law, double d, double gammaDot, double p,
                           double rhoP, const ViscosityRegularisation& reg)
 {

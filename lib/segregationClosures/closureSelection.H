@@ -27,6 +27,9 @@ License
 Class
     Foam::selectClosure (function template)
 
+Group
+    grpSegregationClosures
+
 Description
     The user syntax shared by the segregation closures' selectors: the
     entry <entry> of the function object's dictionary is either a type name

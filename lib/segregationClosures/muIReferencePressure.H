@@ -27,6 +27,9 @@ License
 Function
     Foam::muIReferencePressure
 
+Group
+    grpSegregationClosures
+
 Description
     The ambient pressure pRef of the muI viscosity model (the granular
     pressure is p - pRef) from constant/transportProperties, which

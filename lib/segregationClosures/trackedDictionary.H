@@ -27,6 +27,9 @@ License
 Class
     Foam::trackedDictionary
 
+Group
+    grpSegregationClosures
+
 Description
     A read-only view of a dictionary that records every keyword asked for
     through it (get, getOrDefault, getCheck, found, isDict, findDict,

@@ -3,9 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 #include <limits>
 #include <vector>
 
+#include "seg/errors.hpp"
 #include "seg/muI.hpp"
 #include "testSupport.hpp"
 
@@ -257,5 +259,30 @@ TEST_CASE("Effective viscosity decreases with shear rate (shear thinning)", "[mu
         CHECK(eta * gd / 100.0 > 0.176);
         CHECK(eta * gd / 100.0 < 0.643);
         previous = eta;
+    }
+}
+
+TEST_CASE("mu(I) diameter of a field value: d where <= 0, an error where not finite",
+          "[muI]")
+{
+    // The muI viscosity's rule (lib/viscosityModels/muI): a NaN dMean of a
+    // diverged population balance must not pass for the constant d
+    CHECK(seg::localMeanDiameter(1.2e-3, 1e-3) == 1.2e-3);
+    CHECK(seg::localMeanDiameter(0.0, 1e-3) == 1e-3);
+    CHECK(seg::localMeanDiameter(-2e-4, 1e-3) == 1e-3);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (double v : {nan, inf, -inf})
+    {
+        try
+        {
+            seg::localMeanDiameter(v, 1e-3);
+            FAIL("no InputError for a mean diameter of " << v);
+        }
+        catch (const seg::InputError& err)
+        {
+            CHECK(std::string(err.what()).find("mean diameter field value") != std::string::npos);
+            CHECK(std::string(err.what()).find("expected a finite value") != std::string::npos);
+        }
     }
 }

@@ -102,6 +102,13 @@ private:
 // (all finite), else InputError.
 double inertialNumber(double d, double gammaDot, double p, double rhoP);
 
+// The diameter of mu(I) at a cell or face from a mean-diameter field's
+// value: the value where it is > 0, the constant d where it is <= 0 (no
+// grains there: M0 = 0, the air). A non-finite value (NaN, inf) is an
+// InputError naming it: a diverged population balance must not pass for
+// the constant d.
+double localMeanDiameter(double fieldValue, double d);
+
 // Regularisation of eta = mu(I) p / gammaDot where gammaDot -> 0 (plug,
 // rest) and p -> 0 (free surface):
 //   gammaDot_r = sqrt(gammaDot^2 + gammaDotMin^2),  p_r = max(p, pMin),

@@ -189,7 +189,7 @@ void Foam::functionObjects::dqmomSegregation::advance
             segregating ? segregationFlux_->courantNumber() : 0, deltaT
         );
     }
-    Info<< type() << ' ' << name() << ": segregation Co "
+    Log << type() << ' ' << name() << ": segregation Co "
         << segregationFlux_->courantNumber() << ", sub-cycles " << nSub
         << ", max|sum w - 1| " << b.sumError << ", w in [" << b.wMin
         << ", " << b.wMax << "], nodes outside the PSD range "
@@ -206,7 +206,7 @@ void Foam::functionObjects::dqmomSegregation::advancePending()
         return;
     }
 
-    Info<< type() << ' ' << name() << ": population-balance step of "
+    Log << type() << ' ' << name() << ": population-balance step of "
         << interval_.steps() << " time step(s), " << interval_.time() << " s"
         << endl;
 
@@ -215,7 +215,7 @@ void Foam::functionObjects::dqmomSegregation::advancePending()
 
     if (intervalControl_.adaptive())
     {
-        Info<< type() << ' ' << name() << ": transportInterval auto: "
+        Log << type() << ' ' << name() << ": transportInterval auto: "
             << intervalControl_.report().c_str() << endl;
     }
 }
@@ -229,7 +229,9 @@ void Foam::functionObjects::dqmomSegregation::readParts
     // The heap policy before the time loop's allocations
     mallocTuning::apply(dict);
 
+    checkStaticMesh();
     readSolverFields(dict);
+    fieldGroup_ = dict.getOrDefault<word>("fieldGroup", word::null);
     const volScalarField& alpha =
         mesh_.lookupObject<volScalarField>(alphaName_);
 
@@ -300,7 +302,8 @@ void Foam::functionObjects::dqmomSegregation::readParts
     (
         new sizeDistributionFields
         (
-            mesh_, alpha, method, *inflow_, dict, granular_->alphaMin()
+            mesh_, alpha, method, *inflow_, dict, granular_->alphaMin(),
+            fieldGroup_, fileName(name() + ".lastGood")
         )
     );
 }
@@ -392,6 +395,10 @@ bool Foam::functionObjects::dqmomSegregation::execute()
         mesh_.lookupObject<surfaceScalarField>(alphaPhiName_);
     const scalar deltaT = runTime.deltaTValue();
     checkNoSkippedStep();
+    if (mesh_.moving() || mesh_.topoChanging())
+    {
+        checkStaticMesh();
+    }
 
     // pRef against the air's pressure at write times (not at the first
     // step: the start from rest has pressure transients of kPa in the bed)
@@ -449,7 +456,8 @@ bool Foam::functionObjects::dqmomSegregation::write()
         mesh_.time().value(),
         writePrecision_,
         Pstream::master() && writeToFile() ? &file() : nullptr,
-        Pstream::master() ? depthFilePtr_.get() : nullptr
+        Pstream::master() ? depthFilePtr_.get() : nullptr,
+        log
     );
 
     return true;

@@ -124,6 +124,8 @@ Usage
         maxSegregationCo | sub-cycling limit of the segregation | scalar | no | 0.5
         maxSegregationSubCycles | bound on the sub-cycles per step | label | no | 1000
         initialiseMissing | PSD start of fields missing at a restart | bool | no | false
+        fieldGroup   | group of the field names: weight1.<group>, dMean.<group> ... (a second instance) | word | no | none
+        log          | per-step and write-time lines in the log | bool | no | true
         pRefTolerance | muI pRef vs the air's pressure, share of overburden | scalar | no | 0.05
         alphaMin     | phase fraction of the granular faces | scalar | no    | 1e-3
         alphaRegularisation | inertia added where alpha -> 0 | scalar | no  | 1e-10
@@ -153,7 +155,12 @@ Usage
     upwind plus deferred correction), div(segregation,dqmom) (Gauss upwind,
     vanLeer or Minmod, unless segregationScheme is given),
     laplacianSchemes laplacian(Dalpha,dqmom), solvers "(weight|sigma).*"
-    (smoothSolver/GaussSeidel for all of them: fusedGaussSeidel).
+    (smoothSolver/GaussSeidel for all of them: fusedGaussSeidel; every
+    weight<a> and sigma<a> needs an entry), interpolationSchemes
+    interpolate(dqmomGammaDot) (segregating), interpolate(dqmomD)
+    (shearScaled), and with segregationDirection pressureGradient
+    snGradSchemes snGrad(p) and interpolationSchemes interpolate(rho); all
+    checked at start-up (one FatalIOError listing the missing ones).
 
 Note
     - interFoam must not sub-cycle alpha: nAlphaSubCycles 1 (its
@@ -198,13 +205,42 @@ Note
       takes its constant d where dMean is not positive, so a restart
       reproduces the uninterrupted run.
     - Unknown entries: an entry that no part asked for is a warning; one
-      within two edits of an entry some part asked for (nodse for nodes) a
-      FatalIOError with the suggestion. The known entries are what the
-      parts read through their trackedDictionary view (a new closure
-      coefficient needs no list) and OpenFOAM's function-object entries.
-    - The settings are read at start-up only.
+      within two edits of an entry some part asked for (nodse for nodes)
+      and written in the function object's own file (that of its 'type'
+      entry) a FatalIOError with the suggestion. The same key read from
+      another file, an #included parameter file whose entries serve as
+      $macros (cAlpha, alphaIn, normalU), is a warning with the suggestion:
+      a parameter is no misspelling, and the error would reject legitimate
+      cases. The known entries are what the parts read through their
+      trackedDictionary view (a new closure coefficient needs no list) and
+      OpenFOAM's function-object entries.
+    - The settings are read at start-up only. 'log false' silences the
+      per-step and write-time lines (the start-up report, warnings and
+      errors stay).
+    - Initial fields at the first start: all transported fields (weight<a>
+      and, dqmom, sigma<a>) or none (all uniform from the PSD); a partial
+      set, e.g. weight1 without sigma1, is a FatalIOError naming the given
+      and the missing ones (it would give nodes outside the PSD range). At
+      a restart see initialiseMissing (a sigma<a> missing beside its
+      weight<a> is then weight<a> times the PSD's node). A field readable
+      on some processors only is a FatalIOError.
+    - Several instances: the fields of an instance are named with its
+      fieldGroup (none: weight1, sigma1, node1, M0..M3, dMean; fieldGroup
+      coarse: weight1.coarse ... dMean.coarse; point a muI viscosity at
+      one with its meanDiameterField). An instance whose field names are
+      registered already (two instances without distinct fieldGroup) is
+      a FatalIOError naming the fields and fieldGroup. The temporaries are
+      not registered.
+    - Moving meshes are not supported (one cell volume for both time
+      levels, no mesh flux, cached geometry): a constant/dynamicMeshDict
+      with a dynamicFvMesh other than staticFvMesh is a FatalIOError at
+      start-up, a moving or topology-changing mesh a FatalError. A
+      rotating drum: a static mesh with a rotatingWallVelocity wall.
     - A non-finite field stops the run with a FatalError naming field, cell
-      and time, after writing the last good state.
+      and time, after writing the last good population-balance state to
+      <case>/<name>.lastGood/<time>/ (processor<N>/<name>.lastGood/<time>
+      in parallel): no time folder, so that 'startFrom latestTime' does
+      not take a time folder without the flow fields.
 
 See also
     Foam::trackedDictionary
@@ -227,6 +263,7 @@ References
 SourceFiles
     dqmomSegregation.C
     dqmomSegregationChecks.C
+    dqmomSegregationEntries.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -281,6 +318,10 @@ class dqmomSegregation
         word alphaName_;
         word UName_;
         word alphaPhiName_;
+
+        //- Group of the population balance's field names (fieldGroup:
+        //  weight1.<group>, dMean.<group>...; empty: weight1, dMean...)
+        word fieldGroup_;
 
         //- Flow time steps per population-balance step (N or auto)
         transportIntervalControl intervalControl_;
@@ -376,6 +417,12 @@ class dqmomSegregation
         //  skipped step is lost physical time. transportInterval is the
         //  way to take fewer population-balance steps.
         void checkExecuteControl(const dictionary& dict) const;
+
+        //- FatalIOError for a constant/dynamicMeshDict whose mesh can move
+        //  or change (dynamicFvMesh other than staticFvMesh), FatalError
+        //  for a moving or topology-changing mesh: not supported (one cell
+        //  volume for both time levels, no mesh flux, cached geometry)
+        void checkStaticMesh() const;
 
         //- FatalError when execute() missed a flow time step (a timeStart
         //  or trigger gap, a run-time edit of the controls)

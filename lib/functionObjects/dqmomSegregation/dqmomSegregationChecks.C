@@ -27,10 +27,10 @@ License
 
 Description
     The set-up of dqmomSegregation and its start-up and run-time checks:
-    the solver's fields and nAlphaSubCycles, unknown dictionary entries
-    (against the keywords the parts asked for), every scheme and solver
+    the solver's fields and nAlphaSubCycles, every scheme and solver
     entry it needs (all missing ones in one message), the muI pRef against
-    the measured ambient pressure, and the start-up report. Part of the
+    the measured ambient pressure, and the start-up report (the entries'
+    and the mesh's checks: dqmomSegregationEntries.C). Part of the
     dqmomSegregation class; see dqmomSegregation.H.
 
 \*---------------------------------------------------------------------------*/
@@ -38,6 +38,7 @@ Description
 #include "dqmomSegregation.H"
 #include "muIReferencePressure.H"
 #include "chuteAxes.H"
+#include "segregationDirection.H"
 #include "granularFaces.H"
 #include "segregationFluxScheme.H"
 #include "dqmomSourceTerms.H"
@@ -96,138 +97,6 @@ void Foam::functionObjects::dqmomSegregation::readSolverFields
             << "Entry 'nAlphaSubCycles' " << nAlphaSubCycles
             << ": " << type() << " needs 1 (the phase flux of the whole"
             << " time step)" << exit(FatalIOError);
-    }
-}
-
-
-void Foam::functionObjects::dqmomSegregation::checkExecuteControl
-(
-    const dictionary& dict
-) const
-{
-    const word control =
-        dict.getOrDefault<word>("executeControl", "timeStep");
-    const label interval = dict.getOrDefault<label>("executeInterval", 1);
-    if (control != "timeStep" || interval != 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'executeControl " << control << "; executeInterval "
-            << interval << "': " << type() << " must execute every time"
-            << " step (it integrates the step it is called in, so skipped"
-            << " steps would be lost physical time). Remove both entries"
-            << " (default: timeStep, 1) and set 'transportInterval N' or"
-            << " 'transportInterval auto' for fewer population-balance steps"
-            << exit(FatalIOError);
-    }
-}
-
-
-void Foam::functionObjects::dqmomSegregation::checkNoSkippedStep()
-{
-    const label index = mesh_.time().timeIndex();
-    if (lastExecutedIndex_ >= 0 && index != lastExecutedIndex_ + 1)
-    {
-        FatalErrorInFunction
-            << type() << ' ' << name() << ": executed at time step " << index
-            << " (t = " << mesh_.time().timeName() << " s) after step "
-            << lastExecutedIndex_ << ": " << (index - lastExecutedIndex_ - 1)
-            << " flow step(s) did not reach the population balance, whose"
-            << " state would lag the flow. Something switched the function"
-            << " object off between them (a run-time edit of 'enabled',"
-            << " 'executeControl' or a trigger); keep it executing every"
-            << " step and use 'transportInterval' for fewer steps"
-            << exit(FatalError);
-    }
-    lastExecutedIndex_ = index;
-}
-
-
-void Foam::functionObjects::dqmomSegregation::checkKnownEntries
-(
-    const dictionary& dict,
-    const wordHashSet& asked
-) const
-{
-    // Known: what read(), the closures and the parts asked for, and the
-    // entries OpenFOAM reads for every function object (functionObject,
-    // functionObjectList, timeControl, regionFunctionObject, writeFile)
-    static const wordHashSet functionObjectEntries
-    ({
-        "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
-        "executeControl", "executeInterval", "writeControl", "writeInterval",
-        "writePrecision", "writeToFile", "useUserTime", "updateHeader"
-    });
-    wordHashSet known(asked);
-    known |= functionObjectEntries;
-
-    // A key within two edits of a known one is a misspelling (e.g. 'nodse'
-    // for 'nodes'): an error, since its default would be used silently.
-    // Other unknown keys are warned about only: cases commonly #include
-    // macro parameters (e.g. cases/chute's chuteParameters) into the
-    // dictionary for $-expansion.
-    auto editDistance = [](const word& x, const word& y)
-    {
-        labelList prev(y.size() + 1), cur(y.size() + 1);
-        forAll(prev, j) prev[j] = j;
-        for (label i = 1; i <= label(x.size()); ++i)
-        {
-            cur[0] = i;
-            for (label j = 1; j <= label(y.size()); ++j)
-            {
-                const label sub = prev[j - 1] + (x[i - 1] == y[j - 1] ? 0 : 1);
-                cur[j] = min(sub, min(prev[j], cur[j - 1]) + 1);
-            }
-            prev = cur;
-        }
-        return prev[y.size()];
-    };
-
-    const wordList valid(known.sortedToc());
-    wordList misspelt, unknown;
-    wordList suggestions;
-    for (const word& key : dict.sortedToc())
-    {
-        if (known.found(key))
-        {
-            continue;
-        }
-        word nearest;
-        if (key.size() >= 4)
-        {
-            for (const word& k : valid)
-            {
-                if (k.size() >= 4 && editDistance(key, k) <= 2)
-                {
-                    nearest = k;
-                    break;
-                }
-            }
-        }
-        if (nearest.empty())
-        {
-            unknown.append(key);
-        }
-        else
-        {
-            misspelt.append(key);
-            suggestions.append(nearest);
-        }
-    }
-
-    if (!misspelt.empty())
-    {
-        FatalIOErrorInFunction(dict)
-            << "Unknown entr" << (misspelt.size() == 1 ? "y " : "ies ")
-            << misspelt << " (misspelt? did you mean " << suggestions
-            << "; an unknown entry would be ignored and its default used);"
-            << " valid entries: " << valid
-            << exit(FatalIOError);
-    }
-    if (!unknown.empty())
-    {
-        IOWarningInFunction(dict)
-            << "entries not used by dqmomSegregation with these settings"
-            << " (ignored): " << unknown << endl;
     }
 }
 
@@ -427,15 +296,60 @@ void Foam::functionObjects::dqmomSegregation::checkSchemesAndSolvers
     {
         missing.append("system/fvSchemes laplacianSchemes laplacian(Dalpha,dqmom)");
     }
+    // The interpolation (and snGrad) schemes of the explicit operators:
+    // the granular faces' shear rate (segregating), the diffusivity field
+    // (shearScaled), the direction model's (pressureGradient)
+    List<Pair<word>> schemes(direction_->requiredSchemes());
+    if (inflow_->size() > 1)
+    {
+        schemes.append
+        (
+            Pair<word>("interpolationSchemes", "interpolate(dqmomGammaDot)")
+        );
+    }
+    if (!diffusivity_->isZero() && !diffusivity_->uniform())
+    {
+        schemes.append
+        (
+            Pair<word>("interpolationSchemes", "interpolate(dqmomD)")
+        );
+    }
+    for (const Pair<word>& s : schemes)
+    {
+        if (!schemeFound(s.first(), s.second()))
+        {
+            missing.append
+            (
+                "system/fvSchemes " + s.first() + " " + s.second()
+            );
+        }
+    }
+
+    // Every transported field's solver entry (the solver looks each up)
     const dictionary* solversPtr = mesh_.solutionDict().findDict("solvers");
     const dictionary solvers(solversPtr ? *solversPtr : dictionary::null);
-    if (!solvers.found("weight1"))
+    for (label a = 0; a < inflow_->size(); ++a)
     {
-        missing.append("system/fvSolution solvers \"(weight|sigma).*\" (weight1)");
-    }
-    if (dqmom && !solvers.found("sigma1"))
-    {
-        missing.append("system/fvSolution solvers \"(weight|sigma).*\" (sigma1)");
+        const word index(Foam::name(a + 1));
+        for (const word base : {word("weight"), word("sigma")})
+        {
+            if (base == "sigma" && !dqmom)
+            {
+                continue;
+            }
+            const word field
+            (
+                sizeDistributionFields::fieldName(base + index, fieldGroup_)
+            );
+            if (!solvers.found(field))
+            {
+                missing.append
+                (
+                    "system/fvSolution solvers \"(weight|sigma).*\" ("
+                  + field + ")"
+                );
+            }
+        }
     }
 
     if (missing.size())
@@ -490,7 +404,7 @@ void Foam::functionObjects::dqmomSegregation::writeMixing()
     (
         mixingFilePtr_.get(), mesh_.time().value(), r, writePrecision_
     );
-    Info<< type() << ' ' << name() << ": granular volume "
+    Log << type() << ' ' << name() << ": granular volume "
         << r.granularVolume << " m^3, segregation index "
         << r.segregationIndex << endl;
 }

@@ -70,7 +70,15 @@ const Foam::volScalarField& Foam::segregationVelocity::scaleMoment
         (
             new volScalarField
             (
-                IOobject::groupName("M", "scale"),
+                IOobject
+                (
+                    IOobject::groupName("M", "scale"),
+                    moments[0].time().timeName(),
+                    moments[0].db(),
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
                 moments[0]
             )
         );

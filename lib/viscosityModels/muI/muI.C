@@ -193,8 +193,9 @@ inline Foam::scalar Foam::viscosityModels::muI::localDiameter
     const scalar fieldValue
 ) const
 {
-    // No grains (M0 = 0, e.g. in the air): the field carries no diameter
-    return fieldValue > 0 ? fieldValue : d_;
+    // No grains (M0 = 0, e.g. in the air): the field carries no diameter;
+    // a non-finite value throws (calcNu: FatalError)
+    return seg::localMeanDiameter(fieldValue, d_);
 }
 
 

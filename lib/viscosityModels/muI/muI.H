@@ -27,6 +27,9 @@ License
 Class
     Foam::viscosityModels::muI
 
+Group
+    grpIncompressibleViscosityModels
+
 Description
     The mu(I) rheology of dense granular flow as an incompressible
     viscosityModel: one phase of interFoam's incompressibleTwoPhaseMixture
@@ -202,7 +205,8 @@ class muI
         //- Read and check the coefficients, print them
         void readCoeffs(const dictionary& viscosityProperties);
 
-        //- The mean diameter field's value, or d where it is not positive
+        //- The mean diameter field's value, or d where it is not positive;
+        //  seg::InputError where it is not finite
         inline scalar localDiameter(scalar fieldValue) const;
 
         //- Kinematic viscosity for one cell or face

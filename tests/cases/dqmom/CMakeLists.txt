@@ -61,7 +61,9 @@ endforeach()
 # (robustness_test.py)
 foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
         airValues airRestart closureEntries wrongPRef tiltedNormal shippedInclined
-        missingSchemes powerPRefMissing powerPRefFromMuI executeInterval executeControlWriteTime)
+        missingSchemes powerPRefMissing powerPRefFromMuI executeInterval executeControlWriteTime
+        missingSolver missingInterpolation partialInitial processorFields processorPatchTypes
+        movingMesh powerDragInputError twoInstances logFalse includedParameters)
     add_test(NAME case.dqmom.robust.${test}
         COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
             "${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.py"

@@ -42,7 +42,7 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              to 1e-10, the budget read from the restart time's state;
              2 ranks against serial to 1e-6.
   nonFinite  a 1e300 weighted node: FatalError naming field, cell and time,
-             last good state written.
+             last good state written to segregation.lastGood/0 (no time folder).
   bad        a bad dictionary (--variant) stops at start-up with a
              FOAM FATAL IO ERROR naming the entry.
 
@@ -773,10 +773,16 @@ def test_non_finite(args):
     # writing the last good state (the start state, time 0). Floating-point
     # trapping is off so that the non-finite value reaches the check.
     case = prepare(args, "nonFinite", 0.005)
-    w = 0.3940459863834247
-    sigma = np.full(40, w * 0.0009190503817252981)
-    sigma[10] = 1e300
-    write_initial_field(case, "sigma1", sigma, "[0 1 0 0 0 0 0]")
+    # all four fields (a partial set is an error): the inflow state with
+    # one cell's sigma1 at 1e300
+    w = (0.3940459863834247, 1 - 0.3940459863834247)
+    x = (0.0009190503817252981, 0.0014)
+    for a in range(2):
+        write_initial_field(case, "weight%d" % (a + 1), np.full(40, w[a]), "[0 0 0 0 0 0 0]")
+        sigma = np.full(40, w[a] * x[a])
+        if a == 0:
+            sigma[10] = 1e300
+        write_initial_field(case, "sigma%d" % (a + 1), sigma, "[0 1 0 0 0 0 0]")
     env_sigfpe = os.environ.get("FOAM_SIGFPE")
     os.environ["FOAM_SIGFPE"] = "false"
     try:
@@ -789,14 +795,21 @@ def test_non_finite(args):
     log = log_text(case)
     check(rc != 0, "nonFinite: interFoam exited 0")
     m = re.search(r"Non-finite (\w+) in cell (\d+) .* at time ([0-9.e-]+); the last good"
-                  r" state \(time 0\) was written", log)
-    check(m, "nonFinite: no FatalError naming the field, cell and time")
+                  r" population-balance state \(time 0\) was written to"
+                  r" segregation.lastGood/0 in the case folder \(no time folder", log)
+    check(m, "nonFinite: no FatalError naming the field, cell, time and the folder"
+          " segregation.lastGood/0")
     check(m.group(3) == "0.001", "nonFinite: stopped at time %s, expected 0.001" % m.group(3))
     check(not os.path.exists(os.path.join(case, "0.001", "weight1")),
           "nonFinite: fields written at the failing time 0.001")
+    # The last good state in a folder of its own, none in a time folder (a
+    # time folder of population fields only misleads startFrom latestTime)
     for name in ("weight1", "weight2", "sigma2", "node1", "M0", "dMean"):
-        check(os.path.exists(os.path.join(case, "0", name)),
-              "nonFinite: last good state: 0/%s not written" % name)
+        check(os.path.exists(os.path.join(case, "segregation.lastGood", "0", name)),
+              "nonFinite: last good state: segregation.lastGood/0/%s not written" % name)
+    for name in ("node1", "M0", "dMean"):
+        check(not os.path.exists(os.path.join(case, "0", name)),
+              "nonFinite: the rollback wrote 0/%s into a time folder" % name)
     print("  nonFinite: stopped at time %s naming %s in cell %s"
           % (m.group(3), m.group(1), m.group(2)))
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Robustness case tests of the dqmomSegregation function object (issues 12, 13).
+"""Robustness case tests of the dqmomSegregation function object (issues 12, 13, 24).
 
 Each test runs Debian's interFoam on a short copy of the periodic column
 (tests/cases/dqmom/column, set up by dqmom_test.prepare) and checks that a
@@ -59,6 +59,32 @@ bad start or a bad input stops with a message naming the cause:
                   cases/inclinedPlane with dragCoefficient power, no pRef
                   entry and the muI pRef set to 0.5 Pa: the drag uses
                   p - 0.5 Pa (its start-up line), the run ends normally.
+  missingSolver   the solver entry matching weight1 and the sigmas only: a
+                  start-up FatalIOError naming weight2 (every field's
+                  solver entry is checked, not weight1's and sigma1's).
+  missingInterpolation
+                  interpolationSchemes default none with interFoam's own:
+                  a start-up FatalIOError naming interpolate(dqmomGammaDot).
+  partialInitial  0/weight1 without sigma1 at the first start: FatalIOError
+                  naming the given and the missing fields.
+  processorFields initial fields in processor0 only: FatalIOError naming the
+                  field and processor 1 (a reduced decision), no deadlock.
+  processorPatchTypes
+                  sigma1's base patch fixedValue in processor0 only: the
+                  fused/shared choice is reduced; the run ends and agrees
+                  with the serial one to 1e-6.
+  movingMesh      a constant/dynamicMeshDict of a moving mesh: FatalIOError
+                  pointing to rotatingWallVelocity.
+  powerDragInputError
+                  a negative dMean in the power drag: a FatalError naming
+                  it, not std::terminate.
+  twoInstances    a second instance without fieldGroup: FatalIOError naming
+                  the clash; with fieldGroup coarse both run, the first's
+                  fields byte-identical to a single instance's.
+  logFalse        log false: no per-step or write-time lines.
+  includedParameters
+                  #included cAlpha, alphaIn, normalU: a warning with the
+                  suggestion, not the misspelling error.
 
 Usage:
   robustness_test.py --top REPO --work DIR [--lib LIB] TEST
@@ -461,6 +487,289 @@ def fv_option(key, value):
                                   "chuteSlope/" + key, value)
 
 
+
+# ------------------------------------------------ review items (issue 24)
+
+def inflow_state(args):
+    """The column's inflow weights and nodes [m] (2 nodes), from the
+    start-up report of a one-step run: (weights, nodes)."""
+    case = dq.prepare(args, "inflowState", 0.001)
+    interfoam(case)
+    log = log_text(case)
+
+    def values(label):
+        m = re.search(r"%s 2\(([^)]*)\)" % re.escape(label), log)
+        check(m, "inflowState: no '%s' in the log" % label)
+        return [float(v) for v in m.group(1).split()]
+    return values("inflow weights"), values("inflow nodes [m]")
+
+
+def write_inflow_fields(args, case, sigma1=None):
+    """0/weight1, weight2, sigma1, sigma2 of the column, uniform at the
+    inflow state (sigma1 replaced by the array sigma1 if given)."""
+    w, x = inflow_state(args)
+    n = len(dq.read_field(case, "0", "alpha.solid"))
+    for a in range(2):
+        dq.write_initial_field(case, "weight%d" % (a + 1), np.full(n, w[a]), "[0 0 0 0 0 0 0]")
+        s = np.full(n, w[a] * x[a]) if (a or sigma1 is None) else sigma1
+        dq.write_initial_field(case, "sigma%d" % (a + 1), s, "[0 1 0 0 0 0 0]")
+    return w, x
+
+
+def test_partial_initial(args):
+    """Item 5: 0/weight1 without 0/sigma1 (and the others) at the first
+    start: a FatalIOError naming the given and the missing fields, not a
+    start from nodes outside the PSD range."""
+    case = dq.prepare(args, "partialInitial", 0.002)
+    w, _ = inflow_state(args)
+    n = len(dq.read_field(case, "0", "alpha.solid"))
+    dq.write_initial_field(case, "weight1", np.full(n, w[0]), "[0 0 0 0 0 0 0]")
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    check(rc != 0 and "FOAM FATAL IO ERROR" in log,
+          "partialInitial: no FOAM FATAL IO ERROR (exit %d)" % rc)
+    error = log.split("FOAM FATAL IO ERROR", 1)[1]
+    for text in ("Initial fields of time folder '0'", "1(weight1) given",
+                 "3(weight2 sigma1 sigma2) missing", "or none of them"):
+        check(text in error, "partialInitial: the error does not name '%s'" % text)
+    check("segregation Co" not in log, "partialInitial: the run went on")
+    print("  weight1 without sigma1: FatalIOError naming the given and missing fields")
+
+
+def run_parallel_bounded(case, seconds=120):
+    """interFoam on the 2 ranks of the decomposed case (no decomposePar),
+    killed after seconds (a deadlock): the exit status (124: killed)."""
+    cmd = ["timeout", str(seconds)] + dq.runcase.parallel_command("log.interFoam", 2, "interFoam")
+    return dq.run(cmd, case, "log.interFoam", allow_failure=True)
+
+
+def test_processor_fields(args):
+    """Item 6: initial fields on one processor only (processor1's deleted
+    after decomposePar): every rank must take the same decision, here a
+    FatalIOError naming the field and processor 1 (unreduced, rank 0 read
+    them and rank 1 created uniform ones)."""
+    case = dq.prepare(args, "processorFields", 0.002)
+    write_inflow_fields(args, case)
+    dq.run(["decomposePar", "-force"], case, "log.decomposePar")
+    for path in glob.glob(os.path.join(case, "processor1", "0", "[ws][ei]*[0-9]")):
+        os.remove(path)
+    rc = run_parallel_bounded(case)
+    log = log_text(case)
+    check(rc not in (0, 124), "processorFields: exit %d (124: deadlock)" % rc)
+    check("FOAM FATAL IO ERROR" in log, "processorFields: no FOAM FATAL IO ERROR")
+    error = log.split("FOAM FATAL IO ERROR", 1)[1]
+    for text in ("Field weight1", "readable on some processors only", "processor 1(1)"):
+        check(text in error, "processorFields: the error does not name '%s'" % text)
+    print("  fields on processor 0 only: FatalIOError naming weight1 and processor 1")
+
+
+def set_patch_type(path, patch, text):
+    body = open(path).read()
+    new, n = re.subn(r"(\b%s\s*)\{[^}]*\}" % patch, r"\g<1>{ %s }" % text, body, count=1)
+    check(n == 1, "%s: no patch %s" % (path, patch))
+    open(path, "w").write(new)
+
+
+def test_processor_patch_types(args):
+    """Item 6: sigma1's base patch fixedValue in processor0 only (processor1
+    holds no base face, its sigma1 keeps zeroGradient there): on rank 0
+    sigma1's patch types differ from weight1's, on rank 1 not, so the choice
+    of the fused Gauss-Seidel sweep (or the shared operator) must be
+    reduced. The run must end (not deadlock) and agree with the serial run
+    of the same fields to 1e-6 (the 'parallel' test's tolerance)."""
+    end = 0.05
+    cases = {}
+    for name in ("patchTypesSerial", "patchTypesParallel"):
+        case = dq.prepare(args, name, end)
+        w, x = write_inflow_fields(args, case)
+        fixed = "type fixedValue; value uniform %r;" % (w[0] * x[0])
+        cases[name] = (case, fixed)
+    serial, fixed = cases["patchTypesSerial"]
+    set_patch_type(os.path.join(serial, "0", "sigma1"), "base", fixed)
+    interfoam(serial)
+    par, fixed = cases["patchTypesParallel"]
+    dq.run(["decomposePar", "-force"], par, "log.decomposePar")
+    set_patch_type(os.path.join(par, "processor0", "0", "sigma1"), "base", fixed)
+    rc = run_parallel_bounded(par)
+    check(rc == 0, "patchTypes: the parallel run exited %d (124: deadlock after 120 s)" % rc)
+    dq.run(["reconstructPar", "-latestTime"], par, "log.reconstructPar")
+    t = dq.time_dirs(serial)[-1]
+    worst = dq.compare_fields(serial, t, par, t,
+                              ["weight1", "weight2", "sigma1", "sigma2", "dMean"], 1e-6)
+    print("  sigma1 base fixedValue on processor 0 only: ran, serial = parallel to %.3g"
+          % worst)
+
+
+DYNAMIC_MESH = """FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
+dynamicFvMesh   dynamicMotionSolverFvMesh;
+motionSolverLibs (fvMotionSolvers);
+motionSolver    solidBody;
+solidBodyMotionFunction linearMotion;
+linearMotionCoeffs { velocity (0 0 0); }
+"""
+
+
+def write_dynamic_mesh(case):
+    open(os.path.join(case, "constant", "dynamicMeshDict"), "w").write(DYNAMIC_MESH)
+
+
+def test_power_drag_input_error(args):
+    """Item 8: a negative weighted node in one cell gives a negative dMean
+    there; the power drag's inertial number (betaI != 0) rejects it with a
+    seg::InputError, which must become an OpenFOAM FatalError naming the
+    drag coefficient, not std::terminate. (D 0: no DQMOM sources before
+    the drag.)"""
+    case = dq.prepare(args, "powerDragInputError", 0.002, {"c": None, "D": "0"})
+    for key, value in (("dragCoefficient", "power"), ("c0", "6e4"), ("p0", "100"),
+                       ("Ir", "0.1"), ("betaI", "0.5"), ("rhoP", "2500"), ("pRef", "0")):
+        add_function_entry(case, key, value)
+    w, x = inflow_state(args)
+    n = len(dq.read_field(case, "0", "alpha.solid"))
+    sigma1 = np.full(n, w[0] * x[0])
+    sigma1[5] = -w[0] * x[0]
+    write_inflow_fields(args, case, sigma1)
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    check(rc != 0, "powerDragInputError: interFoam exited 0")
+    check("terminate called" not in log, "powerDragInputError: std::terminate (seg::InputError"
+          " escaped)")
+    check("FOAM FATAL ERROR" in log, "powerDragInputError: no FOAM FATAL ERROR")
+    error = log.split("FOAM FATAL ERROR", 1)[1]
+    for text in ("dragCoefficient power", "inertial number: diameter", "dMean"):
+        check(text in error, "powerDragInputError: the error does not name '%s'" % text)
+    print("  negative dMean in the power drag: FatalError naming it")
+
+
+SECOND = "segregationCoarse"
+
+
+def add_second_instance(case, entries=None):
+    """A copy of the segregation function object named segregationCoarse
+    (with entries set), in system/functions."""
+    path = os.path.join(case, "system", "functions")
+    text = open(path).read()
+    m = re.search(r"^segregation\n\{.*?^\}\n", text, re.S | re.M)
+    check(m, "system/functions: no segregation dictionary")
+    block = m.group(0).replace("segregation\n", SECOND + "\n", 1)
+    open(path, "w").write(text[:m.end()] + "\n" + block + text[m.end():])
+    for key, value in (entries or {}).items():
+        set_entry(path, SECOND + "/" + key, value, add=True)
+
+
+def test_two_instances(args):
+    """Item 9: a second instance with the first one's field names is a
+    FatalIOError naming the clash and fieldGroup; with 'fieldGroup coarse'
+    both run on their own fields: the first instance's written fields
+    equal those of a run with it alone (byte for byte) and the second's
+    (same settings) the same values under the names weight1.coarse..."""
+    case = dq.prepare(args, "twoInstancesClash", 0.002)
+    add_second_instance(case)
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    check(rc != 0 and "FOAM FATAL IO ERROR" in log,
+          "twoInstances: no FOAM FATAL IO ERROR for the clash (exit %d)" % rc)
+    error = log.split("FOAM FATAL IO ERROR", 1)[1]
+    for text in ("Entry 'fieldGroup' (none)", "weight1", "dMean", "registered already"):
+        check(text in error, "twoInstances: the error does not name '%s'" % text)
+    print("  second instance without fieldGroup: FatalIOError naming the clash")
+
+    alone = dq.prepare(args, "twoInstancesAlone", 0.1)
+    interfoam(alone)
+    both = dq.prepare(args, "twoInstancesGrouped", 0.1)
+    add_second_instance(both, {"fieldGroup": "coarse"})
+    interfoam(both)
+    log = log_text(both)
+    check("FOAM Warning" not in log.split("Starting time loop")[-1],
+          "twoInstances: a warning in the time loop")
+    t = dq.time_dirs(alone)[-1]
+    names = ["weight1", "weight2", "sigma1", "sigma2", "node1", "node2",
+             "M0", "M1", "M2", "M3", "dMean"]
+    for name in names:
+        first = open(os.path.join(alone, t, name)).read()
+        check(first == open(os.path.join(both, t, name)).read(),
+              "twoInstances: %s/%s differs from the single instance's" % (t, name))
+        grouped = dq.read_field(both, t, name + ".coarse")
+        check(np.array_equal(np.broadcast_to(grouped, dq.read_field(alone, t, "alpha.solid").shape),
+                             np.broadcast_to(dq.read_field(alone, t, name), grouped.shape)),
+              "twoInstances: %s.coarse differs from the single instance's %s" % (name, name))
+    print("  fieldGroup coarse: both instances run; the first's %d fields identical to a single"
+          " run, the second's the same values under <name>.coarse" % len(names))
+
+
+def test_log_false(args):
+    """Item 10: 'log false' silences the per-step and write-time lines
+    (the start-up report stays)."""
+    case = dq.prepare(args, "logFalse", 0.1)
+    add_function_entry(case, "log", "false")
+    interfoam(case)
+    log = log_text(case)
+    check("inflow weights" in log, "logFalse: no start-up report")
+    for text in ("segregation Co", "granular volume", "bed depth"):
+        check(text not in log, "logFalse: '%s' in the log with log false" % text)
+    check(os.path.isfile(os.path.join(case, "0.1", "weight1")), "logFalse: no 0.1/weight1")
+    print("  log false: no per-step or write-time lines, the run goes on")
+
+
+def test_moving_mesh(args):
+    """Item 7: a constant/dynamicMeshDict with a mesh that can move (a
+    solid-body motion, here of zero velocity): FatalIOError at start-up
+    naming the entry and pointing to rotatingWallVelocity."""
+    start_up_error(
+        "movingMesh", write_dynamic_mesh,
+        ["dynamicFvMesh dynamicMotionSolverFvMesh", "static meshes only",
+         "rotatingWallVelocity"])(args)
+
+
+def include_parameters(case):
+    """An #included parameter file in the function object's dictionary
+    whose keys are within two edits of known ones (cAlpha: alpha, alphaIn:
+    alpha, normalU: normal), used as $macros."""
+    open(os.path.join(case, "system", "segregationParameters"), "w").write(
+        "cAlpha 1;\nalphaIn 0.6;\nnormalU 0.2;\ncValue 6e4;\n")
+    path = os.path.join(case, "system", "functions")
+    text = open(path).read()
+    text = text.replace("    type            dqmomSegregation;\n",
+                        "    type            dqmomSegregation;\n"
+                        "    #include \"segregationParameters\"\n", 1)
+    text = re.sub(r"(\n    c\s+)6e4;", r"\g<1>$cValue;", text, count=1)
+    check("$cValue" in text and "#include" in text, "includeParameters: edit failed")
+    open(path, "w").write(text)
+
+
+def test_included_parameters(args):
+    """The misspelling check: keys of an #included parameter file close to
+    known ones are a warning with the suggestion (the run goes on); the
+    same key written in the function object itself stays an error
+    (unknownEntry)."""
+    case = dq.prepare(args, "includedParameters", 0.002)
+    include_parameters(case)
+    interfoam(case)
+    log = log_text(case)
+    check(re.search(r"entries 3\(alphaIn cAlpha normalU\) of an #included file", log),
+          "includedParameters: no warning naming the #included keys")
+    check("did you mean 3(alpha alpha normal)" in log,
+          "includedParameters: the warning gives no suggestion")
+    check("segregation Co" in log, "includedParameters: the run did not go on")
+    print("  #included cAlpha, alphaIn, normalU: a warning with the suggestion, the run goes on")
+
+
+def restrict_weight_solver(case):
+    """The solver entry matches weight1 and the sigmas only."""
+    solution = os.path.join(case, "system", "fvSolution")
+    text = open(solution).read()
+    check('"(weight|sigma).*"' in text, "fvSolution: no (weight|sigma).* entry")
+    open(solution, "w").write(text.replace('"(weight|sigma).*"', '"(weight1|sigma.*)"'))
+
+
+def interpolation_default_none(case):
+    """interpolationSchemes default none with what interFoam needs (the
+    frozen column), not the function object's interpolate(dqmomGammaDot)."""
+    schemes = os.path.join(case, "system", "fvSchemes")
+    set_entry(schemes, "interpolationSchemes/default", "none")
+    for key in INTERFOAM_INTERPOLATION:
+        set_entry(schemes, "interpolationSchemes/" + key, "linear", add=True)
+
+
 TESTS = {
     # muI pRef 100 Pa above an atmosphere at 0 Pa (issue 13)
     "wrongPRef": inclined_error(
@@ -498,8 +807,23 @@ TESTS = {
     # every missing scheme and solver entry in one message
     "missingSchemes": start_up_error(
         "missingSchemes", remove_schemes_and_solvers,
-        ["4 missing entries", "div(alphaPhi0.solid,dqmom)", "div(segregation,dqmom)",
-         "(weight1)", "(sigma1)"]),
+        ["6 missing entries", "div(alphaPhi0.solid,dqmom)", "div(segregation,dqmom)",
+         "(weight1)", "(sigma1)", "(weight2)", "(sigma2)"]),
+    # every field's solver entry (item 13): weight2 has none
+    "missingSolver": start_up_error(
+        "missingSolver", restrict_weight_solver, ["1 missing entry", "(weight2)"]),
+    # the interpolation schemes (item 13)
+    "missingInterpolation": start_up_error(
+        "missingInterpolation", interpolation_default_none,
+        ["1 missing entry", "interpolationSchemes interpolate(dqmomGammaDot)"]),
+    "partialInitial": test_partial_initial,
+    "processorFields": test_processor_fields,
+    "processorPatchTypes": test_processor_patch_types,
+    "movingMesh": test_moving_mesh,
+    "powerDragInputError": test_power_drag_input_error,
+    "twoInstances": test_two_instances,
+    "logFalse": test_log_false,
+    "includedParameters": test_included_parameters,
     "badTheta": start_up_error(
         "badTheta", fv_option("theta", "95"), ["Entry 'theta' 95", "0 < theta < 90"]),
     "powerPRefMissing": start_up_error(

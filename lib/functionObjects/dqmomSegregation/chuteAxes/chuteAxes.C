@@ -287,7 +287,15 @@ const Foam::surfaceScalarField& Foam::chuteAxes::segregationAreaFlux() const
         (
             new surfaceScalarField
             (
-                "dqmomSegregationAreaFlux",
+                IOobject
+                (
+                    "dqmomSegregationAreaFlux",
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
                 dimensionedVector
                 (
                     "as",

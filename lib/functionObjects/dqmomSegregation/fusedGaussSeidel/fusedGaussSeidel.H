@@ -27,6 +27,9 @@ License
 Class
     Foam::fusedGaussSeidel
 
+Group
+    grpSolversFunctionObjects
+
 Description
     OpenFOAM's smoothSolver with the GaussSeidel smoother applied to several
     scalar systems that share their off-diagonal coefficients,

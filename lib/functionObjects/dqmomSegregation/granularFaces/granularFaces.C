@@ -213,7 +213,22 @@ Foam::granularFaces::granularFlux
     // (alpha_f = min(alpha_P, alpha_N) >= alphaMin) carry the deferred
     // correction, else the correction of a nearly empty cell, relative to
     // its tiny content, leaves its weights far outside [0, 1]
-    tmp<surfaceScalarField> tflux(new surfaceScalarField("dqmomGranularFlux", alphaPhi));
+    tmp<surfaceScalarField> tflux
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "dqmomGranularFlux",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            alphaPhi
+        )
+    );
     const scalar alphaMin = alphaMin_;
     auto granularOnly = [alphaMin](scalarField& flux, const scalarField& af)
     {

@@ -297,18 +297,19 @@ void Foam::functionObjects::layerStatistics::write
     const scalar t,
     const label precision,
     Ostream* layersFile,
-    Ostream* depthFile
+    Ostream* depthFile,
+    const bool log
 ) const
 {
     const scalar H = depth(alpha);
     const FixedList<layer, 3> result = compute(alpha, moments, H);
 
-    Info<< prefix.c_str() << ": bed depth " << 1e3*H << " mm";
+    Log << prefix.c_str() << ": bed depth " << 1e3*H << " mm";
     if (H < 3*thickness_)
     {
-        Info<< " (< 3 layer thicknesses: the layers overlap)";
+        Log << " (< 3 layer thicknesses: the layers overlap)";
     }
-    Info<< endl;
+    Log << endl;
 
     if (layersFile)
     {

@@ -27,6 +27,9 @@ License
 Class
     Foam::functionObjects::layerStatistics
 
+Group
+    grpSolversFunctionObjects
+
 Description
     Layer-averaged moments of the size distribution in a streamwise window
     of a chute (the project's specification, section 6): the bed is divided
@@ -177,8 +180,9 @@ public:
         ) const;
 
         //- The layers and the bed depth at time t: a log line (after
-        //  prefix) and, where the streams are given (the master), one row
-        //  per layer to layersFile and t,depth_mm to depthFile
+        //  prefix; with log only: the function object's 'log' entry) and,
+        //  where the streams are given (the master), one row per layer to
+        //  layersFile and t,depth_mm to depthFile
         void write
         (
             const string& prefix,
@@ -187,7 +191,8 @@ public:
             const scalar t,
             const label precision,
             Ostream* layersFile,
-            Ostream* depthFile
+            Ostream* depthFile,
+            const bool log
         ) const;
 
         //- The same, for the list of moments M0..M3 (at least 4)

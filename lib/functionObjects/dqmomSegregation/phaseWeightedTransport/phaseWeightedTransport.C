@@ -365,9 +365,15 @@ void Foam::phaseWeightedTransport::solve
     );
     const bool shared = shareableOperator(tshared.ref(), alphaPhi, DalphaFacePtr);
 
-    // Patch types decide the coupled patches' coefficients
-    auto samePatchTypes = [&fields](const volScalarField& psi)
+    // Patch types decide the coupled patches' coefficients. Each field's
+    // choice, and the fused sweep, decides between code paths with
+    // different collectives: the same on every processor (reduced), as a
+    // processor's patch types may differ from another's (fields read from
+    // its own processor folder)
+    boolList samePatchTypes(fields.size(), true);
+    forAll(fields, i)
     {
+        const volScalarField& psi = fields[i];
         forAll(psi.boundaryField(), patchi)
         {
             if
@@ -376,11 +382,12 @@ void Foam::phaseWeightedTransport::solve
              != fields[0].boundaryField()[patchi].type()
             )
             {
-                return false;
+                samePatchTypes[i] = false;
             }
         }
-        return true;
-    };
+    }
+    Pstream::listCombineGather(samePatchTypes, andEqOp<bool>());
+    Pstream::listCombineScatter(samePatchTypes);
 
     // smoothSolver/GaussSeidel on the shared operator: all fields swept
     // together (fusedGaussSeidel.H)
@@ -389,12 +396,13 @@ void Foam::phaseWeightedTransport::solve
     {
         fused =
             fused
-         && samePatchTypes(fields[i])
+         && samePatchTypes[i]
          && fusedGaussSeidel::selects
             (
                 mesh_.solverDict(fields[i].select(false))
             );
     }
+    reduce(fused, andOp<bool>());
 
     // The explicit parts: time coefficient, and the deferred-correction
     // scheme and face fluxes, once per step for all fields
@@ -450,7 +458,7 @@ void Foam::phaseWeightedTransport::solve
             const tmp<scalarField> texplicit(explicitPart(i));
             tmp<fvScalarMatrix> teqn
             (
-                shared && samePatchTypes(psi)
+                shared && samePatchTypes[i]
               ? sharedOperator(psi, tshared(), alphaPhi, DalphaFacePtr, true)
               : transportOperator
                 (

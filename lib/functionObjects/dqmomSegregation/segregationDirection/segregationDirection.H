@@ -101,6 +101,7 @@ SourceFiles
 #define segregationDirection_H
 
 #include "surfaceFields.H"
+#include "Pair.H"
 #include "trackedDictionary.H"
 #include "runTimeSelectionTables.H"
 
@@ -169,6 +170,13 @@ public:
         //- The chute's axes (base normal, flow direction), or nullptr in
         //  a geometry-free mode
         virtual const chuteAxes* axes() const { return nullptr; }
+
+        //- The fvSchemes entries areaFlux() looks up: (group, keyword)
+        //  pairs, for the start-up check (none: geometry only)
+        virtual List<Pair<word>> requiredSchemes() const
+        {
+            return List<Pair<word>>();
+        }
 };
 
 

@@ -89,47 +89,6 @@ Foam::wordList Foam::sizeDistributionFields::transportedPatchTypes() const
     return types;
 }
 
-Foam::volScalarField*
-Foam::sizeDistributionFields::newTransportedField
-(
-    const word& name,
-    const dimensionSet& dims,
-    const scalar inflowValue
-) const
-{
-    IOobject io
-    (
-        name,
-        mesh_.time().timeName(),
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE
-    );
-
-    if (io.typeHeaderOk<volScalarField>(true))
-    {
-        Info<< "    reading " << name << " from time "
-            << mesh_.time().timeName() << endl;
-        return new volScalarField(io, mesh_);
-    }
-
-    io.readOpt() = IOobject::NO_READ;
-    volScalarField* fieldPtr = new volScalarField
-    (
-        io,
-        mesh_,
-        dimensionedScalar(name, dims, inflowValue),
-        transportedPatchTypes()
-    );
-    *fieldPtr == dimensionedScalar(name, dims, inflowValue);
-
-    Info<< "    " << name << " initialised uniform " << inflowValue
-        << " (the PSD's)" << endl;
-
-    return fieldPtr;
-}
-
-
 void Foam::sizeDistributionFields::createFields()
 {
     const label n = inflow_.size();
@@ -179,7 +138,11 @@ void Foam::sizeDistributionFields::createFields()
         weights_.set
         (
             a,
-            newTransportedField("weight" + index, dimless, inflowWeights[a])
+            newTransportedField
+            (
+                fieldName("weight" + index, group_), dimless,
+                inflowWeights[a]
+            )
         );
 
         if (withSigma())
@@ -189,14 +152,19 @@ void Foam::sizeDistributionFields::createFields()
                 a,
                 newTransportedField
                 (
-                    "sigma" + index,
+                    fieldName("sigma" + index, group_),
                     dimLength,
-                    inflowWeights[a]*inflowNodes[a]
+                    inflowWeights[a]*inflowNodes[a],
+                    &weights_[a],
+                    inflowNodes[a]
                 )
             );
         }
 
-        nodes_.set(a, derivedField("node" + index, dimLength));
+        nodes_.set
+        (
+            a, derivedField(fieldName("node" + index, group_), dimLength)
+        );
         if (!withSigma())
         {
             // Fixed class diameters
@@ -210,11 +178,14 @@ void Foam::sizeDistributionFields::createFields()
         moments_.set
         (
             k,
-            derivedField("M" + Foam::name(k), pow(dimLength, k))
+            derivedField
+            (
+                fieldName("M" + Foam::name(k), group_), pow(dimLength, k)
+            )
         );
     }
 
-    dMean_.reset(derivedField("dMean", dimLength));
+    dMean_.reset(derivedField(fieldName("dMean", group_), dimLength));
 
     updateDerived();
 }
@@ -229,7 +200,9 @@ Foam::sizeDistributionFields::sizeDistributionFields
     const methodType method,
     const inflowDistribution& inflow,
     const trackedDictionary& dict,
-    const scalar alphaMin
+    const scalar alphaMin,
+    const word& group,
+    const fileName& lastGoodDir
 )
 :
     mesh_(mesh),
@@ -237,10 +210,25 @@ Foam::sizeDistributionFields::sizeDistributionFields
     alphaMin_(alphaMin),
     method_(method),
     inflow_(inflow),
-    initialiseMissing_(dict.getOrDefault<bool>("initialiseMissing", false))
+    initialiseMissing_(dict.getOrDefault<bool>("initialiseMissing", false)),
+    group_(group),
+    lastGoodDir_(lastGoodDir)
 {
+    checkNamesFree(dict);
     checkRestartFields(dict);
     createFields();
+}
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::word Foam::sizeDistributionFields::fieldName
+(
+    const word& base,
+    const word& group
+)
+{
+    return IOobject::groupName(base, group);
 }
 
 

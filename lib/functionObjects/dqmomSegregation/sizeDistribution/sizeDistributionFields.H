@@ -139,6 +139,17 @@ private:
         //  time after the first (otherwise a FatalError)
         const bool initialiseMissing_;
 
+        //- Group of the field names (fieldGroup; empty: weight1, dMean...)
+        const word group_;
+
+        //- The transported fields present at the start time (readable on
+        //  every processor: checkRestartFields)
+        wordHashSet present_;
+
+        //- Folder of the last good state (checkFinite), relative to the
+        //  case (processor) path: no time folder
+        const fileName lastGoodDir_;
+
         //- Transported weights, weighted nodes (dqmom), nodes [m]
         PtrList<volScalarField> weights_;
         PtrList<volScalarField> sigmas_;
@@ -155,20 +166,41 @@ private:
         wordList transportedPatchTypes() const;
 
         //- A transported field: read at the start time if present, else
-        //  uniform at the inflow value
+        //  uniform at the inflow value, or (a weighted node whose weight
+        //  was read) weight times inflowNode
         volScalarField* newTransportedField
         (
             const word& name,
             const dimensionSet& dims,
-            const scalar inflowValue
+            const scalar inflowValue,
+            const volScalarField* weight = nullptr,
+            const scalar inflowNode = 0
         ) const;
 
-        //- At a start time after the case's first time folder every
-        //  transported field must be readable (a half-written restart
-        //  folder otherwise corrupts the population balance silently):
-        //  FatalError naming the missing fields and the folder, unless
-        //  initialiseMissing_
-        void checkRestartFields(const trackedDictionary& dict) const;
+        //- Whether the field is readable at the start time: the same on
+        //  every processor (the fields' construction is collective), a
+        //  FatalIOError when only some processors have it
+        bool presentEverywhere
+        (
+            const trackedDictionary& dict,
+            const word& name
+        ) const;
+
+        //- The transported fields present at the start time (present_).
+        //  The first start: all or none (a partial set, e.g. weight1
+        //  without sigma1, gives nodes outside the PSD range): otherwise
+        //  a FatalIOError naming them. A start time after the case's first
+        //  time folder: every transported field must be readable (a
+        //  half-written restart folder otherwise corrupts the population
+        //  balance silently): FatalIOError naming the missing fields and
+        //  the folder, unless initialiseMissing_ (a missing sigma<a> of a
+        //  present weight<a> is then weight<a> times the PSD's node, a
+        //  missing weight<a> of a present sigma<a> an error)
+        void checkRestartFields(const trackedDictionary& dict);
+
+        //- FatalIOError naming entry fieldGroup when a field of this
+        //  instance is registered already (a second instance)
+        void checkNamesFree(const trackedDictionary& dict) const;
 
         //- Create (or read) the fields
         void createFields();
@@ -195,8 +227,16 @@ public:
             const methodType method,
             const inflowDistribution& inflow,
             const trackedDictionary& dict,
-            const scalar alphaMin
+            const scalar alphaMin,
+            const word& group,
+            const fileName& lastGoodDir
         );
+
+    // Static Member Functions
+
+        //- The name of field base (weight1, dMean...) in group: base.group,
+        //  or base without a group
+        static word fieldName(const word& base, const word& group);
 
 
     // Member Functions
@@ -264,7 +304,9 @@ public:
             );
 
             //- FatalError if a field is not finite, after restoring the
-            //  state and writing it under the time lastGoodTime
+            //  state and writing it to <lastGoodDir>/<lastGoodTime>
+            //  (relative to the case, or processor, folder: no time
+            //  folder, so that a restart from latestTime is not misled)
             void checkFinite(const state& good, const scalar lastGoodTime);
 
 

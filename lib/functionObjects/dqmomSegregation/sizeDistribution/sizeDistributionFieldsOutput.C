@@ -162,8 +162,23 @@ void Foam::sizeDistributionFields::checkFinite
     correctTransported();
     updateDerived();
 
-    // Written by hand: regIOobject::write() would use the current time
-    writeFields(runTime.path()/lastGood);
+    // Not into a time folder: the population fields alone there would make
+    // a partial time folder that a later 'startFrom latestTime' takes (no
+    // flow fields), so a folder of its own (per processor)
+    const fileName dir(runTime.path()/lastGoodDir_/lastGood);
+    writeFields(dir);
+    const string shown
+    (
+        string(Pstream::parRun() ? "processor<N>/" : "")
+      + lastGoodDir_ + "/" + lastGood
+    );
+    const string where
+    (
+        "; the last good population-balance state (time " + lastGood
+      + ") was written to " + shown + " in the case folder (no time"
+        " folder: to restart from it, copy its fields into a time folder"
+        " with the flow fields of that time)"
+    );
 
     if (badCell >= 0)
     {
@@ -171,13 +186,11 @@ void Foam::sizeDistributionFields::checkFinite
             << "Non-finite " << badField << " in cell " << badCell
             << " (centre " << mesh_.C()[badCell] << ", processor "
             << Pstream::myProcNo() << ") at time " << runTime.timeName()
-            << "; the last good state (time " << lastGood
-            << ") was written" << exit(FatalError);
+            << where.c_str() << exit(FatalError);
     }
     FatalErrorInFunction
         << "Non-finite weights on another processor at time "
-        << runTime.timeName() << "; the last good state (time " << lastGood
-        << ") was written" << exit(FatalError);
+        << runTime.timeName() << where.c_str() << exit(FatalError);
 }
 
 

@@ -48,10 +48,27 @@ void Foam::transportIntervalAccumulator::add
 {
     if (steps_ == 0)
     {
-        alphaStart_.reset(new volScalarField("dqmomAlphaStart", alphaOld));
+        // Not registered: another instance keeps its own
+        const fvMesh& mesh = alphaOld.mesh();
+        auto io = [&mesh](const word& name)
+        {
+            return IOobject
+            (
+                name,
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            );
+        };
+        alphaStart_.reset
+        (
+            new volScalarField(io("dqmomAlphaStart"), alphaOld)
+        );
         alphaPhiSum_.reset
         (
-            new surfaceScalarField("dqmomAlphaPhiSum", alphaPhi*deltaT)
+            new surfaceScalarField(io("dqmomAlphaPhiSum"), alphaPhi*deltaT)
         );
     }
     else

@@ -147,12 +147,25 @@ Foam::dragCoefficients::power::faceValues
 
     // Granular pressure p - pRef and inertial number of the cells (and
     // patch faces), bounded below as the core bounds them
+    // (not registered: another instance computes its own)
+    auto io = [this](const word& name)
+    {
+        return IOobject
+        (
+            name,
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+    };
     volScalarField pg
     (
-        "dqmomGranularPressure",
+        io("dqmomGranularPressure"),
         *pPtr - dimensionedScalar("pRef", pPtr->dimensions(), pRef_)
     );
-    volScalarField I("dqmomInertialNumber", gammaDot);
+    volScalarField I(io("dqmomInertialNumber"), gammaDot);
     I.dimensions().reset(dimless);
 
     auto inertialNumber = [&](scalar d, scalar g, scalar p)
@@ -163,23 +176,37 @@ Foam::dragCoefficients::power::faceValues
           : par.IMin;
     };
 
-    forAll(I, celli)
+    // The core's checks throw seg::InputError (a non-finite or negative
+    // diameter, shear rate or pressure): a FatalError, as muI does
+    try
     {
-        I[celli] = inertialNumber(dMean[celli], gammaDot[celli], pg[celli]);
-    }
-    forAll(I.boundaryField(), patchi)
-    {
-        if (mesh_.boundary()[patchi].coupled()) continue;
-
-        const scalarField& dp = dMean.boundaryField()[patchi];
-        const scalarField& gp = gammaDot.boundaryField()[patchi];
-        const scalarField& pp = pg.boundaryField()[patchi];
-        scalarField Ip(pp.size());
-        forAll(Ip, facei)
+        forAll(I, celli)
         {
-            Ip[facei] = inertialNumber(dp[facei], gp[facei], pp[facei]);
+            I[celli] = inertialNumber(dMean[celli], gammaDot[celli], pg[celli]);
         }
-        I.boundaryFieldRef()[patchi] == Ip;
+        forAll(I.boundaryField(), patchi)
+        {
+            if (mesh_.boundary()[patchi].coupled()) continue;
+
+            const scalarField& dp = dMean.boundaryField()[patchi];
+            const scalarField& gp = gammaDot.boundaryField()[patchi];
+            const scalarField& pp = pg.boundaryField()[patchi];
+            scalarField Ip(pp.size());
+            forAll(Ip, facei)
+            {
+                Ip[facei] = inertialNumber(dp[facei], gp[facei], pp[facei]);
+            }
+            I.boundaryFieldRef()[patchi] == Ip;
+        }
+    }
+    catch (const seg::InputError& err)
+    {
+        FatalErrorInFunction
+            << "dragCoefficient power: " << err.what() << nl
+            << "    (the inertial number from the diameter field "
+            << dMean.name() << ", the shear rate " << gammaDot.name()
+            << " and p = " << pName_ << " - " << pRef_ << " Pa)" << nl
+            << exit(FatalError);
     }
     I.correctBoundaryConditions();
 

@@ -105,4 +105,14 @@ Foam::segregationDirections::pressureGradient::areaFlux()
 }
 
 
+Foam::List<Foam::Pair<Foam::word>>
+Foam::segregationDirections::pressureGradient::requiredSchemes() const
+{
+    List<Pair<word>> schemes(2);
+    schemes[0] = Pair<word>("snGradSchemes", "snGrad(" + pName_ + ')');
+    schemes[1] = Pair<word>("interpolationSchemes", "interpolate(" + rhoName_ + ')');
+    return schemes;
+}
+
+
 // ************************************************************************* //

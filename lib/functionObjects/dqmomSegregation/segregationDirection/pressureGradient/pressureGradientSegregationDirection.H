@@ -122,6 +122,9 @@ public:
 
         //- a_s & S_f of the current pressure
         virtual const surfaceScalarField& areaFlux();
+
+        //- snGrad(<p>) and interpolate(<rho>)
+        virtual List<Pair<word>> requiredSchemes() const;
 };
 
 

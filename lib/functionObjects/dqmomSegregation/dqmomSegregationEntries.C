@@ -1,0 +1,258 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularSegregation authors
+-------------------------------------------------------------------------------
+License
+    This file is part of granularSegregation, an add-on library for
+    OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+
+Description
+    The start-up checks of dqmomSegregation's dictionary and case that
+    refuse what it does not support: executeControl/executeInterval that
+    skip flow steps, unknown and misspelt entries, moving meshes. Part of
+    the dqmomSegregation class; see dqmomSegregation.H.
+
+\*---------------------------------------------------------------------------*/
+
+#include "dqmomSegregation.H"
+#include "IOdictionary.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::dqmomSegregation::checkStaticMesh() const
+{
+    // The population balance uses one cell volume for both time levels,
+    // no mesh flux, and caches geometry (a_s & S_f, the chute axes): a
+    // moving mesh would be wrong without a symptom
+    const char* advice =
+        ": dqmomSegregation supports static meshes only (one cell volume"
+        " for both time levels, no mesh flux, cached geometry). For a"
+        " rotating drum keep the mesh static and turn the wall: U patch"
+        " type rotatingWallVelocity (origin, axis, omega)";
+
+    IOobject io
+    (
+        "dynamicMeshDict",
+        mesh_.time().constant(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (returnReduce(io.typeHeaderOk<IOdictionary>(true), orOp<bool>()))
+    {
+        const IOdictionary dynamicMeshDict(io);
+        const word type
+        (
+            dynamicMeshDict.getOrDefault<word>("dynamicFvMesh", "staticFvMesh")
+        );
+        if (type != "staticFvMesh")
+        {
+            FatalIOErrorInFunction(dynamicMeshDict)
+                << "Entry 'dynamicFvMesh " << type << "' of "
+                << "constant/dynamicMeshDict: a mesh that can move or change"
+                << advice << "; remove constant/dynamicMeshDict or set"
+                << " 'dynamicFvMesh staticFvMesh'" << exit(FatalIOError);
+        }
+    }
+    if (mesh_.moving() || mesh_.topoChanging())
+    {
+        FatalErrorInFunction
+            << type() << ' ' << name() << ": the mesh "
+            << (mesh_.moving() ? "moves" : "changes its topology")
+            << " at time " << mesh_.time().timeName() << advice
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkExecuteControl
+(
+    const dictionary& dict
+) const
+{
+    const word control =
+        dict.getOrDefault<word>("executeControl", "timeStep");
+    const label interval = dict.getOrDefault<label>("executeInterval", 1);
+    if (control != "timeStep" || interval != 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'executeControl " << control << "; executeInterval "
+            << interval << "': " << type() << " must execute every time"
+            << " step (it integrates the step it is called in, so skipped"
+            << " steps would be lost physical time). Remove both entries"
+            << " (default: timeStep, 1) and set 'transportInterval N' or"
+            << " 'transportInterval auto' for fewer population-balance steps"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkNoSkippedStep()
+{
+    const label index = mesh_.time().timeIndex();
+    if (lastExecutedIndex_ >= 0 && index != lastExecutedIndex_ + 1)
+    {
+        FatalErrorInFunction
+            << type() << ' ' << name() << ": executed at time step " << index
+            << " (t = " << mesh_.time().timeName() << " s) after step "
+            << lastExecutedIndex_ << ": " << (index - lastExecutedIndex_ - 1)
+            << " flow step(s) did not reach the population balance, whose"
+            << " state would lag the flow. Something switched the function"
+            << " object off between them (a run-time edit of 'enabled',"
+            << " 'executeControl' or a trigger); keep it executing every"
+            << " step and use 'transportInterval' for fewer steps"
+            << exit(FatalError);
+    }
+    lastExecutedIndex_ = index;
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkKnownEntries
+(
+    const dictionary& dict,
+    const wordHashSet& asked
+) const
+{
+    // Known: what read(), the closures and the parts asked for, and the
+    // entries OpenFOAM reads for every function object (functionObject,
+    // functionObjectList, timeControl, regionFunctionObject, writeFile)
+    static const wordHashSet functionObjectEntries
+    ({
+        "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
+        "executeControl", "executeInterval", "writeControl", "writeInterval",
+        "writePrecision", "writeToFile", "useUserTime", "updateHeader"
+    });
+    wordHashSet known(asked);
+    known |= functionObjectEntries;
+
+    // A key within two edits of a known one, written in the function
+    // object's own file (that of its 'type' entry), is a misspelling (e.g.
+    // 'nodse' for 'nodes'): an error, since its default would be used
+    // silently. The same key from another file is a warning with the
+    // suggestion: cases #include macro parameters (e.g. cases/chute's
+    // chuteParameters) into the dictionary for $-expansion, and such a
+    // parameter (cAlpha, alphaIn, normalU) is no misspelling. Other
+    // unknown keys are warned about only.
+    auto editDistance = [](const word& x, const word& y)
+    {
+        labelList prev(y.size() + 1), cur(y.size() + 1);
+        forAll(prev, j) prev[j] = j;
+        for (label i = 1; i <= label(x.size()); ++i)
+        {
+            cur[0] = i;
+            for (label j = 1; j <= label(y.size()); ++j)
+            {
+                const label sub = prev[j - 1] + (x[i - 1] == y[j - 1] ? 0 : 1);
+                cur[j] = min(sub, min(prev[j], cur[j - 1]) + 1);
+            }
+            prev = cur;
+        }
+        return prev[y.size()];
+    };
+
+    // The file an entry was read from: its stream is named
+    // <file>.<keyword> (primitiveEntry); empty for dictionaries
+    auto sourceFile = [&dict](const word& key)
+    {
+        const entry* e = dict.findEntry(key, keyType::LITERAL);
+        if (!e || !e->isStream())
+        {
+            return string();
+        }
+        const string& s = e->stream().name();
+        const std::string::size_type n = key.size() + 1;
+        return
+            s.size() > n && s.substr(s.size() - n) == "." + key
+          ? string(s.substr(0, s.size() - n))
+          : s;
+    };
+    const string ownFile(sourceFile("type"));
+
+    const wordList valid(known.sortedToc());
+    wordList misspelt, unknown, parameters;
+    wordList suggestions, parameterSuggestions;
+    for (const word& key : dict.sortedToc())
+    {
+        if (known.found(key))
+        {
+            continue;
+        }
+        word nearest;
+        if (key.size() >= 4)
+        {
+            for (const word& k : valid)
+            {
+                if (k.size() >= 4 && editDistance(key, k) <= 2)
+                {
+                    nearest = k;
+                    break;
+                }
+            }
+        }
+        if (nearest.empty())
+        {
+            unknown.append(key);
+        }
+        else if (!ownFile.empty() && sourceFile(key) != ownFile)
+        {
+            // From another file than the function object's own entries:
+            // an #included parameter file (cAlpha, alphaIn, normalU as
+            // $macros), which cannot be a misspelling written here
+            parameters.append(key);
+            parameterSuggestions.append(nearest);
+        }
+        else
+        {
+            misspelt.append(key);
+            suggestions.append(nearest);
+        }
+    }
+
+    if (!misspelt.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown entr" << (misspelt.size() == 1 ? "y " : "ies ")
+            << misspelt << " (misspelt? did you mean " << suggestions
+            << "; an unknown entry would be ignored and its default used);"
+            << " valid entries: " << valid
+            << exit(FatalIOError);
+    }
+    if (!parameters.empty())
+    {
+        IOWarningInFunction(dict)
+            << "entries " << parameters << " of an #included file (macro"
+            << " parameters?) are not used by dqmomSegregation; if one is"
+            << " meant for it: did you mean " << parameterSuggestions << "?"
+            << endl;
+    }
+    if (!unknown.empty())
+    {
+        IOWarningInFunction(dict)
+            << "entries not used by dqmomSegregation with these settings"
+            << " (ignored): " << unknown << endl;
+    }
+}
+
+
+
+// ************************************************************************* //
