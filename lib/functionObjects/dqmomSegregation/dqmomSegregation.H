@@ -401,7 +401,9 @@ class dqmomSegregation
 
         //- FatalIOError for an entry of dict within two edits of a known
         //  one (a misspelt 'nodse 3' would otherwise be ignored), with the
-        //  suggestion; a warning listing any other unknown entries. Known:
+        //  suggestion, when it is written in the dictionary itself (a
+        //  warning with the suggestion when an #included file defines it:
+        //  a macro parameter); a warning listing any other unknown entries. Known:
         //  the keywords asked for through the trackedDictionary view of
         //  dict by read(), the closures and the parts, and OpenFOAM's own
         //  function-object entries
@@ -410,6 +412,12 @@ class dqmomSegregation
             const dictionary& dict,
             const wordHashSet& asked
         ) const;
+
+        //- The keywords written in the text of this function object's
+        //  dictionary (system/controlDict's functions, or a file it
+        //  includes there), not those of the files it #includes: empty if
+        //  the text is not found
+        wordHashSet writtenEntries() const;
 
         //- FatalIOError for an executeControl/executeInterval that would
         //  skip flow steps: the population balance integrates the step it

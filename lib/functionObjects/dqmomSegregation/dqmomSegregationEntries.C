@@ -35,6 +35,7 @@ Description
 
 #include "dqmomSegregation.H"
 #include "IOdictionary.H"
+#include "IFstream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -127,6 +128,111 @@ void Foam::functionObjects::dqmomSegregation::checkNoSkippedStep()
 }
 
 
+Foam::wordHashSet
+Foam::functionObjects::dqmomSegregation::writtenEntries() const
+{
+    // The parsed dictionary keeps no trace of #include (its entries are
+    // renamed with its scope when functionObjectList copies it): scan the
+    // tokens of system/controlDict and of the files it #includes for
+    // '<name> {' and take the keywords that begin a statement at the top
+    // level of that block. Directives (#include "file", #remove ...) and
+    // their argument are no keywords.
+    const fileName controlDictFile(mesh_.time().controlDict().name());
+    DynamicList<fileName> files(1, controlDictFile);
+    wordHashSet written;
+
+    for (label filei = 0; filei < files.size(); ++filei)
+    {
+        IFstream is(files[filei]);
+        if (!is.good())
+        {
+            continue;
+        }
+        label depth = 0;        // braces open
+        label blockDepth = -1;  // depth of this function object's block
+        bool statementStart = true;
+        bool skipArgument = false;
+        token prev, t;
+        while (is.read(t).good() && t.good())
+        {
+            if (t.isPunctuation())
+            {
+                const token::punctuationToken p = t.pToken();
+                if (p == token::BEGIN_BLOCK)
+                {
+                    if
+                    (
+                        blockDepth < 0 && prev.isWord()
+                     && prev.wordToken() == name()
+                    )
+                    {
+                        blockDepth = depth + 1;
+                    }
+                    ++depth;
+                }
+                else if (p == token::END_BLOCK)
+                {
+                    if (depth == blockDepth)
+                    {
+                        return written;
+                    }
+                    --depth;
+                }
+                statementStart =
+                    (p == token::END_STATEMENT || p == token::BEGIN_BLOCK
+                  || p == token::END_BLOCK);
+                prev = t;
+                continue;
+            }
+
+            const bool directive =
+                t.isWord() && t.wordToken().size() && t.wordToken()[0] == '#';
+            if (skipArgument)
+            {
+                // The argument of a directive: an #included file is
+                // scanned too (it may hold this block)
+                skipArgument = false;
+                if
+                (
+                    t.isString() && prev.isWord()
+                 && prev.wordToken().substr(0, 8) == "#include"
+                 && blockDepth < 0
+                )
+                {
+                    fileName file(t.stringToken());
+                    file.expand();
+                    files.append
+                    (
+                        file.isAbsolute() ? file : files[filei].path()/file
+                    );
+                }
+                statementStart = true;
+            }
+            else if (directive)
+            {
+                skipArgument = true;
+            }
+            else if
+            (
+                statementStart && t.isWord() && blockDepth > 0
+             && depth == blockDepth
+            )
+            {
+                written.insert(t.wordToken());
+                statementStart = false;
+            }
+            else
+            {
+                statementStart = false;
+            }
+            prev = t;
+        }
+    }
+    // (not found)
+    return wordHashSet();
+}
+
+
 void Foam::functionObjects::dqmomSegregation::checkKnownEntries
 (
     const dictionary& dict,
@@ -146,7 +252,7 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
     known |= functionObjectEntries;
 
     // A key within two edits of a known one, written in the function
-    // object's own file (that of its 'type' entry), is a misspelling (e.g.
+    // object's own dictionary (writtenEntries), is a misspelling (e.g.
     // 'nodse' for 'nodes'): an error, since its default would be used
     // silently. The same key from another file is a warning with the
     // suggestion: cases #include macro parameters (e.g. cases/chute's
@@ -170,23 +276,9 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
         return prev[y.size()];
     };
 
-    // The file an entry was read from: its stream is named
-    // <file>.<keyword> (primitiveEntry); empty for dictionaries
-    auto sourceFile = [&dict](const word& key)
-    {
-        const entry* e = dict.findEntry(key, keyType::LITERAL);
-        if (!e || !e->isStream())
-        {
-            return string();
-        }
-        const string& s = e->stream().name();
-        const std::string::size_type n = key.size() + 1;
-        return
-            s.size() > n && s.substr(s.size() - n) == "." + key
-          ? string(s.substr(0, s.size() - n))
-          : s;
-    };
-    const string ownFile(sourceFile("type"));
+    // The keywords written in the function object's own dictionary (not
+    // read from an #included file): empty if its text is not found
+    const wordHashSet written(writtenEntries());
 
     const wordList valid(known.sortedToc());
     wordList misspelt, unknown, parameters;
@@ -213,7 +305,7 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
         {
             unknown.append(key);
         }
-        else if (!ownFile.empty() && sourceFile(key) != ownFile)
+        else if (written.size() && !written.found(key))
         {
             // From another file than the function object's own entries:
             // an #included parameter file (cAlpha, alphaIn, normalU as

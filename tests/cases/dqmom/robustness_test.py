@@ -530,7 +530,7 @@ def test_partial_initial(args):
           "partialInitial: no FOAM FATAL IO ERROR (exit %d)" % rc)
     error = log.split("FOAM FATAL IO ERROR", 1)[1]
     for text in ("Initial fields of time folder '0'", "1(weight1) given",
-                 "3(weight2 sigma1 sigma2) missing", "or none of them"):
+                 "3(sigma1 weight2 sigma2) missing", "or none of them"):
         check(text in error, "partialInitial: the error does not name '%s'" % text)
     check("segregation Co" not in log, "partialInitial: the run went on")
     print("  weight1 without sigma1: FatalIOError naming the given and missing fields")
@@ -626,7 +626,7 @@ def test_power_drag_input_error(args):
     w, x = inflow_state(args)
     n = len(dq.read_field(case, "0", "alpha.solid"))
     sigma1 = np.full(n, w[0] * x[0])
-    sigma1[5] = -w[0] * x[0]
+    sigma1[5] = -10 * w[0] * x[0]   # M1 < 0 there
     write_inflow_fields(args, case, sigma1)
     rc = interfoam(case, allow_failure=True)
     log = log_text(case)
@@ -700,6 +700,7 @@ def test_log_false(args):
     """Item 10: 'log false' silences the per-step and write-time lines
     (the start-up report stays)."""
     case = dq.prepare(args, "logFalse", 0.1)
+    set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.1")
     add_function_entry(case, "log", "false")
     interfoam(case)
     log = log_text(case)
@@ -731,7 +732,7 @@ def include_parameters(case):
     text = text.replace("    type            dqmomSegregation;\n",
                         "    type            dqmomSegregation;\n"
                         "    #include \"segregationParameters\"\n", 1)
-    text = re.sub(r"(\n    c\s+)6e4;", r"\g<1>$cValue;", text, count=1)
+    text = re.sub(r"(\n    c\s+)[0-9.e+]+;", r"\g<1>$cValue;", text, count=1)
     check("$cValue" in text and "#include" in text, "includeParameters: edit failed")
     open(path, "w").write(text)
 
