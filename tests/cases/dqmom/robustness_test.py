@@ -581,6 +581,7 @@ def test_processor_patch_types(args):
     cases = {}
     for name in ("patchTypesSerial", "patchTypesParallel"):
         case = dq.prepare(args, name, end)
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", repr(end))
         w, x = write_inflow_fields(args, case)
         fixed = "type fixedValue; value uniform %r;" % (w[0] * x[0])
         cases[name] = (case, fixed)
@@ -674,10 +675,11 @@ def test_two_instances(args):
     print("  second instance without fieldGroup: FatalIOError naming the clash")
 
     alone = dq.prepare(args, "twoInstancesAlone", 0.1)
-    interfoam(alone)
     both = dq.prepare(args, "twoInstancesGrouped", 0.1)
     add_second_instance(both, {"fieldGroup": "coarse"})
-    interfoam(both)
+    for case in (alone, both):
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.1")
+        interfoam(case)
     log = log_text(both)
     check("FOAM Warning" not in log.split("Starting time loop")[-1],
           "twoInstances: a warning in the time loop")
@@ -760,6 +762,12 @@ def restrict_weight_solver(case):
     text = open(solution).read()
     check('"(weight|sigma).*"' in text, "fvSolution: no (weight|sigma).* entry")
     open(solution, "w").write(text.replace('"(weight|sigma).*"', '"(weight1|sigma.*)"'))
+
+
+# What interFoam itself interpolates in the frozen column (found by running it
+# with 'default none')
+INTERFOAM_INTERPOLATION = ["flux(U)", "interpolate(nHat)", "interpolate(rho)",
+                           "interpolate(alpha.solid)"]
 
 
 def interpolation_default_none(case):
