@@ -150,6 +150,9 @@ def test_restart_missing(args):
     log = log_text(case)
     check("initialiseMissing true" in log and "sigma1" in log,
           "initialiseMissing: no warning naming the initialised fields")
+    # (the weights were read: each sigma from its weight and the PSD's node)
+    check("sigma1 = weight1 times the PSD's node" in log,
+          "initialiseMissing: sigma1 not built from the weight1 read")
     check(os.path.isfile(os.path.join(case, "0.02", "sigma1")),
           "initialiseMissing: no 0.02/sigma1 written")
     print("  initialiseMissing true: warning, run continues")
