@@ -93,6 +93,7 @@ References
 
 SourceFiles
     segregationFluxScheme.C
+    segregationFluxSchemeFaces.C
 
 \*---------------------------------------------------------------------------*/
 
