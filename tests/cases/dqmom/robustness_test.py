@@ -490,8 +490,8 @@ def fv_option(key, value):
                                   "chuteSlope/" + key, value)
 
 
-
 # ------------------------------------------------ review items (issue 24)
+
 
 def inflow_state(args):
     """The column's inflow weights and nodes [m] (2 nodes), from the
