@@ -63,7 +63,7 @@ foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
         airValues airRestart closureEntries wrongPRef tiltedNormal shippedInclined
         missingSchemes powerPRefMissing powerPRefFromMuI executeInterval executeControlWriteTime
         missingSolver missingInterpolation partialInitial processorFields processorPatchTypes
-        movingMesh powerDragInputError twoInstances logFalse includedParameters)
+        movingMesh powerDragInputError twoInstances logFalse includedParameters muINaNDiameter)
     add_test(NAME case.dqmom.robust.${test}
         COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
             "${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.py"

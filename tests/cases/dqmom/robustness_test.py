@@ -85,6 +85,9 @@ bad start or a bad input stops with a message naming the cause:
   includedParameters
                   #included cAlpha, alphaIn, normalU: a warning with the
                   suggestion, not the misspelling error.
+  muINaNDiameter  cases/periodicChute with mu(I) reading a mean diameter field
+                  with a NaN (binary file, readFields, no function object,
+                  no FPE trapping): a FatalError naming it, not the constant d.
 
 Usage:
   robustness_test.py --top REPO --work DIR [--lib LIB] TEST
@@ -782,6 +785,63 @@ def interpolation_default_none(case):
         set_entry(schemes, "interpolationSchemes/" + key, "linear", add=True)
 
 
+def write_binary_field(path, name, values, dims):
+    """A volScalarField file in OpenFOAM's binary format (which, unlike
+    ascii, can hold a NaN), zero gradient on the non-constraint patches."""
+    import struct
+    head = ("FoamFile\n{\n    version 2.0;\n    format binary;\n"
+            "    arch \"LSB;label=32;scalar=64\";\n    class volScalarField;\n"
+            "    object %s;\n}\ndimensions %s;\ninternalField nonuniform List<scalar> %d("
+            % (name, dims, len(values)))
+    tail = (");\nboundaryField\n{\n    \".*\" { type zeroGradient; }\n"
+            "    \"(upstream|downstream)\" { type cyclic; }\n"
+            "    frontAndBack { type empty; }\n}\n")
+    with open(path, "wb") as f:
+        f.write(head.encode())
+        f.write(struct.pack("<%dd" % len(values), *values))
+        f.write(tail.encode())
+
+
+def test_muI_nan_diameter(args):
+    """Item 11: a NaN in the mean diameter field mu(I) reads (here a field
+    read by readFields and named by meanDiameterField, the function object
+    removed) is a FatalError naming it, not silently the constant d.
+    Floating-point trapping off, so that the NaN reaches the model."""
+    case = os.path.join(args.work, "muINaNDiameter")
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    dq.foamcase.copy_case(os.path.join(args.top, "cases", "periodicChute"), case)
+    control = os.path.join(case, "system", "controlDict")
+    libs = '("%s")' % args.lib
+    set_entry(control, "libs", libs)
+    set_entry(control, "endTime", "3e-4")
+    functions = os.path.join(case, "system", "functions")
+    dq.foamdict.remove_entry(functions, "segregation")
+    with open(functions, "a") as f:
+        f.write("\nmeanDiameter\n{\n    type readFields;\n    libs (fieldFunctionObjects);\n"
+                "    fields (dBad);\n}\n")
+    set_entry(os.path.join(case, "constant", "transportProperties"),
+              "solid/muICoeffs/meanDiameterField", "dBad", add=True)
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    for app in (["blockMesh"], ["postProcess", "-func", "writeCellCentres", "-time", "0"],
+                ["setFields"]):
+        dq.run(app, case, "log." + app[0])
+    n = len(dq.read_field(case, "0", "C"))
+    d = [1.2e-3] * n
+    d[3] = float("nan")
+    write_binary_field(os.path.join(case, "0", "dBad"), "dBad", d, "[0 1 0 0 0 0 0]")
+    env = dict(os.environ, FOAM_SIGFPE="false")
+    rc = dq.runcase.run(["interFoam"], case, "log.interFoam", check=False, env=env)
+    log = log_text(case)
+    check("mean diameter from field dBad" in log, "muINaN: muI did not read the field dBad")
+    check(rc != 0, "muINaN: interFoam exited 0 with a NaN mean diameter")
+    check("FOAM FATAL ERROR" in log, "muINaN: no FOAM FATAL ERROR")
+    error = log.split("FOAM FATAL ERROR", 1)[1]
+    for text in ("muI viscosity", "mean diameter field value nan", "dBad"):
+        check(text in error, "muINaN: the error does not name '%s'" % text)
+    print("  NaN in the mean diameter field: FatalError naming it")
+
+
 TESTS = {
     # muI pRef 100 Pa above an atmosphere at 0 Pa (issue 13)
     "wrongPRef": inclined_error(
@@ -836,6 +896,7 @@ TESTS = {
     "twoInstances": test_two_instances,
     "logFalse": test_log_false,
     "includedParameters": test_included_parameters,
+    "muINaNDiameter": test_muI_nan_diameter,
     "badTheta": start_up_error(
         "badTheta", fv_option("theta", "95"), ["Entry 'theta' 95", "0 < theta < 90"]),
     "powerPRefMissing": start_up_error(
