@@ -36,11 +36,14 @@ Description
     nodes \f$\sigma_a = \phi_a \xi_a\f$; the derived nodes \f$\xi_a\f$ [m]
     (fixed class diameters for method classes), moments
     \f$M_k = \sum_a \phi_a \xi_a^k\f$, k = 0..3 (Eq. 17) and the mean
-    diameter dMean = M1/M0 [m] (Eq. 42), registered for the mu(I) model.
+    diameter dMean = M1/M0 [m] (Eq. 42), registered for the mu(I) model;
+    each name in the instance's group (weight1.<group>; none: weight1).
 
-    Transported fields present at the start time are read with their own
-    boundary conditions (restart); otherwise they start uniform at the
-    inflow values with patch types from the phase fraction's: fixedValue
+    Transported fields present at the start time (on every processor) are
+    read with their own boundary conditions (restart); otherwise they start
+    uniform at the inflow values (at the first start all of them or none:
+    a partial set is an error; checkRestartFields) with patch types from
+    the phase fraction's: fixedValue
     (and derived) alpha patches get the inflow weights and weighted nodes,
     constraint patches (cyclic, processor, empty, symmetry) their own type,
     all others (walls, inletOutlet outlets and atmosphere) zero gradient.
