@@ -94,6 +94,7 @@ References
 SourceFiles
     segregationFluxScheme.C
     segregationFluxRates.C
+    segregationFluxSchemeFaces.C
 
 \*---------------------------------------------------------------------------*/
 
