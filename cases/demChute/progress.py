@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Print the progress of a LIGGGHTS run of in.demChute from its log.liggghts.
+"""Print the progress of a LIGGGHTS run of in.demChute or in.demDrum from its log.
 
 Every --interval seconds while --pid lives: the phase (settling or flow), the
-simulated time reached (flow time counts from the tilt), the wall time and
-the time left estimated from the flow's mean rate so far.
+simulated time reached (flow time counts from the tilt of the chute, or the
+start of the drum's rotation: the deck's TILT or ROTATE line), the wall time
+and the time left estimated from the flow's mean rate so far.
 """
 import argparse
 import os
@@ -16,7 +17,7 @@ def parse(log_path, dt):
     try:
         with open(log_path, errors="replace") as f:
             for line in f:
-                if line.startswith("TILT"):
+                if line.startswith(("TILT", "ROTATE")):
                     phase, step = "flow", 0
                 elif line.startswith("FINISHED"):
                     phase = "finished"
