@@ -1,67 +1,75 @@
 """DEM of the rotating drum (cases/demDrum): wall geometry and post-processing.
 
-Frame: the drum axis is the y axis through x = z = 0, gravity along -z; all
-maps are in the x-z plane (origin on the axis, x and z in mm, seen with x
-to the right and z up, i.e. looking from -y towards +y).  The wall turns
-with the angular velocity vector (0, omega_y, 0) (right-hand rule); the
-deck's default omega_y = +2 pi rad/s (1 revolution per second), which in
-this x-right z-up view is clockwise: the wall at the bottom moves towards
--x, the bed is lifted on the -x side and the free surface flows down towards
-+x.
+Frame: the drum axis is the y axis through x = z = 0, gravity along -z.  All
+maps are in the x-z plane with the origin on the axis, in mm, drawn with x to
+the right and z up (seen from -y).  The wall turns with the angular velocity
+vector (0, omega_y, 0) (right-hand rule); the deck's default is
+omega_y = +2 pi rad/s (one revolution per second, counter-clockwise seen from
++y), clockwise in the x-right, z-up view: the wall at the bottom moves
+towards -x (wall velocity omega x r = (omega_y z, 0, -omega_y x)), the bed is
+lifted on the -x side and the surface flows down towards +x.
 
-Input: a run folder of cases/demDrum/Allrun (``run.json``, ``dumps/
-dump.<step>.txt`` with ``id type radius x y z vx vy vz``; type 1 flowing
-grains, type 2 the glued wall spheres).
+Input: a run folder of cases/demDrum/Allrun (``run.json``; ``dumps/
+dump.<step>.txt`` with the columns ``id type radius x y z vx vy vz``, type 1
+the flowing grains, type 2 the glued wall spheres; step 0 = the start of the
+rotation, after settling at rest).
 
-Bins: squares of ``BIN`` = 2 mm in x and z, edges on multiples of 2 mm from
-the axis (bin (i, k) covers [i b, (i + 1) b) x [k b, (k + 1) b), centre
-((i + 1/2) b, (k + 1/2) b)), over the whole depth Ly; a grain counts with its
-whole volume in the bin of its centre.  Solid fraction of a bin = the grains'
-volume / (b^2 Ly), averaged over the dumps.
+Bins: squares of side b = BIN = 2 mm in x and z over the whole depth Ly, edges
+on multiples of b from the axis: bin (i, k) covers x in [i b, (i + 1) b),
+z in [k b, (k + 1) b), centre ((i + 1/2) b, (k + 1/2) b).  A grain counts
+with its whole volume V = pi d^3 / 6 in the bin of its centre.  The solid
+fraction of a bin is the grains' volume / (b^2 Ly).
 
-Definitions (each also computed by the CFD on the same bins or its cells):
+Definitions (for the CFD to compute the same on these bins or its cells):
 
 - Local mean diameter of bin j: the volume-weighted mean diameter
   d_j = sum_i V_i d_i / sum_i V_i over the grains i in j (M1/M0 of the
-  volume-based moments; V_i the grain's volume, d_i its diameter).  Over
-  several dumps the sums are accumulated first (a volume-weighted time
-  average).
+  volume-based moments).  Time averages accumulate both sums over the dumps
+  first (a volume-weighted average).
 - Segregation index at one time: the volume-weighted relative standard
   deviation of the local mean diameters over the bins holding grains,
       S = sqrt( sum_j W_j (d_j - d_bar)^2 / sum_j W_j ) / d_bar,
-      d_bar = sum_j W_j d_j / sum_j W_j = sum_i V_i d_i / sum_i V_i,
-  W_j = sum_i V_i the grains' volume in bin j (on CFD cells: W_j = alpha_s
-  times the cell volume, d_j the cell's M1/M0).  A perfectly mixed bed has
-  S -> 0 (up to the sampling noise of a few grains per bin); complete
-  segregation of two sizes d_a, d_b in volume fractions f, 1 - f gives
-  S = sqrt(f (1 - f)) |d_a - d_b| / (f d_a + (1 - f) d_b).  Bins whose
-  solid fraction is below MIN_SOLID_FRACTION (saltating grains above the
-  bed) are left out.
-- Free surface: per column of bins (|x_centre| < SURFACE_X_FRACTION R) the
-  top edge of the highest bin whose solid fraction is at least half the bulk
-  value (the bulk value: the volume-weighted mean solid fraction of the
-  bins whose centres lie deeper than 2 bins below the surface... taken
-  simply as the median solid fraction of the bins fully inside r < R/2 and
-  below the axis); a least-squares line z = a + s x through these points;
-  the dynamic angle of repose is beta = atan(-s) in degrees for omega_y > 0
-  (the surface falls towards +x), atan(s) for omega_y < 0: positive either
-  way.
-- Surface velocity: the unit vector t along the fitted surface pointing
-  downhill; grains within SURFACE_DEPTH_D mean diameters (volume-weighted
-  mean, M1/M0) below the fitted line, binned by their position s along the
-  surface (s measured from the point of the line above the axis, positive
-  downhill) in bins of ``BIN``: the volume-weighted mean of v . t.
-- Flowing layer: along the normal n (into the bed) through the axis, grains
-  within |s| < BIN of the line's point above the axis, binned by the depth
-  h below the surface in ``BIN_DEPTH`` steps: the volume-weighted mean of
-  v . t; the flowing-layer thickness is the depth where it first crosses
-  zero (linear interpolation between bins).
+      d_bar = sum_j W_j d_j / sum_j W_j  (= sum_i V_i d_i / sum_i V_i),
+  W_j = sum_i V_i the grains' volume in bin j (on CFD cells: W_j = the
+  solid volume fraction times the cell volume, d_j the cell's M1/M0).
+  Complete segregation of two sizes d_a, d_b in volume fractions f, 1 - f
+  gives S = sqrt(f (1 - f)) |d_a - d_b| / (f d_a + (1 - f) d_b); a random mix
+  gives a small positive S from the few grains per bin, estimated by the
+  same S after shuffling the diameters among the grains (``S_shuffled``).
+- Free surface: the bulk solid fraction phi_b is the median solid fraction
+  of the occupied bins whose centres lie at r < R - 2 b.  In each column of
+  bins with |x_centre| < SURFACE_X_FRACTION R, k_top is the highest bin with
+  solid fraction >= phi_b / 2; the surface height is the equivalent height
+  z_s = z_low(k_top - 1) + b sum_{k = k_top - 1}^{k_top + 3} phi_k / phi_b
+  (the bin below k_top is inside the bed; a plane surface over a uniform bed
+  gives its height at the column's centre).  A least-squares line
+  z = a + s x through the columns' (x_centre, z_s) gives the dynamic angle of
+  repose beta = atan(-sign(omega_y) s) (positive when the surface rises
+  against the flow).
+- Surface frame: the point (0, a) of the line above the axis, the downhill
+  tangent t = sign(omega_y) (1, s) / sqrt(1 + s^2) and the depth
+  h = (a + s x - z) / sqrt(1 + s^2) of a grain's centre below the line;
+  its position along the surface is sigma = t . (x, z - a).
+- Surface velocity: the volume-weighted mean of v . t of the grains with
+  h < SURFACE_DEPTH_D d_bar (the top ~2 grain diameters and anything above
+  the line), in bins of b along sigma.
+- Flowing layer: the grains with |sigma| < STRIP_HALF_WIDTH (a strip
+  normal to the surface through the point above the axis), binned by h in
+  steps of DEPTH_BIN from h = -DEPTH_BIN: the volume-weighted mean of v . t;
+  the flowing-layer thickness is the depth h where it first crosses zero
+  going down (linear interpolation between bin centres).
+- Time averages over the last AVERAGE_REVOLUTIONS revolutions: the dumps
+  with t >= t_end - AVERAGE_REVOLUTIONS period; a scalar's spread is the
+  standard deviation over those dumps.
 """
 
+import json
 import math
 import os
 
 import numpy as np
+
+from granseg import dem, dem_psd
 
 
 D_WALL = 1.25e-3          # glued wall sphere diameter [m]
@@ -135,6 +143,475 @@ def wall_include(radius, d_wall, depth):
     for x, y, z in pos:
         lines.append("create_atoms 2 single %.10g %.10g %.10g units box" % (x, y, z))
     return "\n".join(lines) + "\n"
+
+
+# ---- bins and per-dump observables -----------------------------------------------------
+
+BIN = 2e-3                 # bin side in x and z [m]
+SURFACE_X_FRACTION = 0.6   # surface columns within |x| < 0.6 R
+SURFACE_DEPTH_D = 2.0      # surface velocity: grains within 2 d_bar of the surface
+STRIP_HALF_WIDTH = 2.5e-3  # flowing layer: the strip |sigma| < 2.5 mm
+DEPTH_BIN = 1e-3           # flowing layer: depth bins [m]
+AVERAGE_REVOLUTIONS = 2
+
+
+class Grid:
+    """The square bins of side b covering [-n b, n b]^2 in x and z (n b >= extent)."""
+
+    def __init__(self, extent, b=BIN):
+        self.b = float(b)
+        self.n = int(math.ceil(extent / self.b - 1e-9))
+        self.size = 2 * self.n
+        self.centres = (np.arange(self.size) - self.n + 0.5) * self.b
+        self.edges = (np.arange(self.size + 1) - self.n) * self.b
+
+    def index(self, x, z):
+        """Flat bin index of points (x, z); -1 outside the grid."""
+        i = np.floor(np.asarray(x) / self.b).astype(int) + self.n
+        k = np.floor(np.asarray(z) / self.b).astype(int) + self.n
+        ok = (i >= 0) & (i < self.size) & (k >= 0) & (k < self.size)
+        return np.where(ok, i * self.size + k, -1)
+
+    def sums(self, x, z, weights):
+        """Per-bin sums of weights (array of shape (size, size), [i, k] = x, z)."""
+        idx = self.index(x, z)
+        ok = idx >= 0
+        out = np.bincount(idx[ok], weights=np.asarray(weights, dtype=float)[ok],
+                          minlength=self.size * self.size)
+        return out.reshape(self.size, self.size)
+
+
+def grains(snap):
+    """Flowing grains of a dump: dict of x, z, d, V, vx, vz (SI units)."""
+    f = snap["type"] == FLOW_TYPE
+    if not np.any(f):
+        raise DrumError("%s: no flowing grains (type %d)" % (snap.get("path", "dump"), FLOW_TYPE))
+    d = 2.0 * snap["radius"][f]
+    return {"x": snap["x"][f], "z": snap["z"][f], "d": d, "V": math.pi / 6.0 * d ** 3,
+            "vx": snap["vx"][f], "vz": snap["vz"][f]}
+
+
+def segregation_index(W, WD):
+    """(S, d_bar) of per-bin volumes W and volume-weighted diameter sums WD (see above)."""
+    W = np.asarray(W, dtype=float).ravel()
+    WD = np.asarray(WD, dtype=float).ravel()
+    m = W > 0
+    if not np.any(m):
+        raise DrumError("no bin holds grains")
+    dj = WD[m] / W[m]
+    d_bar = float(np.sum(WD[m]) / np.sum(W[m]))
+    return float(math.sqrt(np.sum(W[m] * (dj - d_bar) ** 2) / np.sum(W[m])) / d_bar), d_bar
+
+
+def bulk_solid_fraction(phi, grid, radius):
+    """Median solid fraction of the occupied bins with centres at r < R - 2 b."""
+    xc, zc = np.meshgrid(grid.centres, grid.centres, indexing="ij")
+    m = (np.hypot(xc, zc) < radius - 2.0 * grid.b) & (phi > 0)
+    if not np.any(m):
+        raise DrumError("no occupied bins inside the drum")
+    return float(np.median(phi[m]))
+
+
+def surface_points(phi, grid, radius, phi_b, x_fraction=SURFACE_X_FRACTION):
+    """(x, z_s) of the free surface per column (equivalent height, see above)."""
+    xs, zs = [], []
+    for i, xc in enumerate(grid.centres):
+        if abs(xc) >= x_fraction * radius:
+            continue
+        col = phi[i]
+        above = np.nonzero(col >= 0.5 * phi_b)[0]
+        if above.size == 0 or above[-1] < 1:
+            continue
+        k0 = above[-1] - 1
+        k1 = min(grid.size, above[-1] + 4)
+        xs.append(xc)
+        zs.append(grid.edges[k0] + grid.b * float(np.sum(col[k0:k1])) / phi_b)
+    return np.array(xs), np.array(zs)
+
+
+def fit_line(x, z):
+    """Least squares z = a + s x: (a, s, rms residual)."""
+    if len(x) < 3:
+        raise DrumError("fewer than 3 free-surface columns")
+    A = np.stack([np.ones_like(x), x], axis=1)
+    (a, s), *_ = np.linalg.lstsq(A, z, rcond=None)
+    return float(a), float(s), float(np.sqrt(np.mean((z - a - s * x) ** 2)))
+
+
+def surface_frame(g, a, s, omega_y):
+    """(h, sigma, u_t) of grains g in the frame of the line z = a + s x (see above)."""
+    norm = math.sqrt(1.0 + s * s)
+    sign = 1.0 if omega_y >= 0 else -1.0
+    tx, tz = sign / norm, sign * s / norm
+    h = (a + s * g["x"] - g["z"]) / norm
+    sigma = tx * g["x"] + tz * (g["z"] - a)
+    return h, sigma, tx * g["vx"] + tz * g["vz"]
+
+
+def analyse_snapshot(snap, radius, depth, omega_y, d_classes_mm, grid, sigma_edges, h_edges,
+                     rng=None):
+    """Every per-dump observable of one dump (a dict; sums for the time averages)."""
+    g = grains(snap)
+    W = grid.sums(g["x"], g["z"], g["V"])
+    WD = grid.sums(g["x"], g["z"], g["V"] * g["d"])
+    N = grid.sums(g["x"], g["z"], np.ones_like(g["V"]))
+    phi = W / (grid.b ** 2 * depth)
+    S, d_bar = segregation_index(W, WD)
+    out = {"W": W, "WD": WD, "N": N, "S": S, "d_bar": d_bar,
+           "bins": int(np.count_nonzero(W))}
+    if rng is not None:
+        d_sh = rng.permutation(g["d"])
+        v_sh = math.pi / 6.0 * d_sh ** 3
+        out["S_shuffled"] = segregation_index(grid.sums(g["x"], g["z"], v_sh),
+                                              grid.sums(g["x"], g["z"], v_sh * d_sh))[0]
+    phi_b = bulk_solid_fraction(phi, grid, radius)
+    xs, zs = surface_points(phi, grid, radius, phi_b)
+    a, s, rms = fit_line(xs, zs)
+    sign = 1.0 if omega_y >= 0 else -1.0
+    out.update(phi_b=phi_b, surface_x=xs, surface_z=zs, a=a, slope=s, rms=rms,
+               angle=math.degrees(math.atan(-sign * s)))
+    h, sigma, ut = surface_frame(g, a, s, omega_y)
+    top = h < SURFACE_DEPTH_D * d_bar
+    out["sv_V"] = np.histogram(sigma[top], sigma_edges, weights=g["V"][top])[0]
+    out["sv_Vu"] = np.histogram(sigma[top], sigma_edges, weights=(g["V"] * ut)[top])[0]
+    out["sv_N"] = np.histogram(sigma[top], sigma_edges)[0]
+    strip = np.abs(sigma) < STRIP_HALF_WIDTH
+    out["fl_V"] = np.histogram(h[strip], h_edges, weights=g["V"][strip])[0]
+    out["fl_Vu"] = np.histogram(h[strip], h_edges, weights=(g["V"] * ut)[strip])[0]
+    out["fl_N"] = np.histogram(h[strip], h_edges)[0]
+    try:
+        cls = dem_psd.classify(1e3 * g["d"], d_classes_mm)
+    except dem_psd.PsdError as e:
+        raise DrumError("%s: %s" % (snap.get("path", "dump"), e))
+    out["class_V"] = np.bincount(cls, weights=g["V"], minlength=len(d_classes_mm))
+    out["class_N"] = np.bincount(cls, minlength=len(d_classes_mm))
+    return out
+
+
+def zero_crossing(h, u):
+    """First depth where u (positive at the top) crosses zero going down; nan if none."""
+    ok = np.isfinite(u)
+    h, u = np.asarray(h)[ok], np.asarray(u)[ok]
+    start = np.nonzero(u > 0)[0]
+    if start.size == 0:
+        return float("nan")
+    for j in range(start[0], len(u) - 1):
+        if u[j] > 0 >= u[j + 1]:
+            return float(h[j] + (h[j + 1] - h[j]) * u[j] / (u[j] - u[j + 1]))
+    return float("nan")
+
+
+def _ratio(num, den):
+    num = np.asarray(num, dtype=float)
+    den = np.asarray(den, dtype=float)
+    return np.where(den > 0, num / np.where(den > 0, den, 1.0), np.nan)
+
+
+def _std(rows):
+    """Standard deviation (ddof 1) over dumps of per-dump values, ignoring nan (nan if < 2)."""
+    a = np.array(rows, dtype=float)
+    ok = np.isfinite(a)
+    n = ok.sum(axis=0)
+    v = np.where(ok, a, 0.0)
+    mean = v.sum(axis=0) / np.maximum(n, 1)
+    ss = np.sum(np.where(ok, (a - mean) ** 2, 0.0), axis=0)
+    return np.where(n >= 2, np.sqrt(ss / np.maximum(n - 1, 1)), np.nan)
+
+
+# ---- a run folder ------------------------------------------------------------------------
+
+def read_run(run_dir):
+    """run.json of a cases/demDrum/Allrun run folder."""
+    path = os.path.join(run_dir, "run.json")
+    if not os.path.isfile(path):
+        raise DrumError("'%s' not found: not a run folder of cases/demDrum/Allrun" % path)
+    try:
+        with open(path) as f:
+            info = json.load(f)
+        for key in ("dt_s", "dump_every_s", "drum_radius_m", "depth_m", "period_s"):
+            float(info[key])
+        float(info["omega_rad_s"][1])
+    except (ValueError, KeyError, TypeError, IndexError):
+        raise DrumError("'%s' lacks dt_s, dump_every_s, drum_radius_m, depth_m, period_s "
+                        "or omega_rad_s" % path)
+    return info
+
+
+def _write_csv(path, header, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(",".join(header) + "\n")
+        for row in rows:
+            f.write(",".join(dem._fmt(v) for v in row) + "\n")
+    return tmp
+
+
+def process_run(run_dir, psd_path, out_dir=None, upto=None, revolutions=AVERAGE_REVOLUTIONS,
+                seed=20261223):
+    """Every CSV and summary.json of a run folder (written atomically).
+
+    Averages over the last ``revolutions`` revolutions (default the module's 2;
+    a short check run may use less); the shuffled index uses ``seed``.  Returns
+    (paths written, summary dict).
+    """
+    if not revolutions > 0:
+        raise DrumError("the revolutions averaged must be positive, got %g" % revolutions)
+    info = read_run(run_dir)
+    dt, every = float(info["dt_s"]), float(info["dump_every_s"])
+    radius, depth = float(info["drum_radius_m"]), float(info["depth_m"])
+    period, omega_y = float(info["period_s"]), float(info["omega_rad_s"][1])
+    d_mm, _ = dem_psd.read_psd(psd_path)
+    try:
+        dumps = dem.list_dumps(os.path.join(run_dir, "dumps"))
+    except dem.DemError as e:
+        raise DrumError(str(e))
+    if upto is not None:
+        dumps = [(st, p) for st, p in dumps if st * dt <= upto + 1e-9]
+        if not dumps:
+            raise DrumError("no dumps up to t = %g s" % upto)
+    # every dump of the interval must be there (a gap would bias the averages)
+    stride = int(round(every / dt))
+    expected = list(range(dumps[0][0], dumps[-1][0] + 1, stride))
+    have = {st for st, _ in dumps}
+    missing = [st for st in expected if st not in have]
+    if missing:
+        raise DrumError("dump.%09d.txt is missing (%d of %d dumps missing in %s)"
+                        % (missing[0], len(missing), len(expected),
+                           os.path.join(run_dir, "dumps")))
+    grid = Grid(radius + 2.0 * D_WALL)
+    L = grid.n * grid.b
+    sigma_edges = grid.b * np.arange(-grid.n, grid.n + 1)
+    h_edges = DEPTH_BIN * np.arange(-1, int(math.ceil(2.0 * radius / DEPTH_BIN)) + 1)
+    rng = np.random.default_rng(seed)
+    res, times = [], []
+    for step, path in dumps:
+        try:
+            snap = dem.read_dump(path)
+        except dem.DemError as e:
+            raise DrumError(str(e))
+        res.append(analyse_snapshot(snap, radius, depth, omega_y, d_mm, grid, sigma_edges,
+                                    h_edges, rng))
+        times.append(step * dt)
+    times = np.array(times)
+    t_end = times[-1]
+    avg = [j for j, t in enumerate(times) if t >= t_end - revolutions * period - 1e-9]
+    if t_end - times[0] < revolutions * period - 1e-9 or len(avg) < 2:
+        raise DrumError("the dumps span %g s: less than the %g revolutions (%g s) averaged"
+                        % (t_end - times[0], revolutions, revolutions * period))
+    A = [res[j] for j in avg]
+    n_avg = len(A)
+
+    # mean-diameter map
+    W = sum(r["W"] for r in A)
+    WD = sum(r["WD"] for r in A)
+    N = sum(r["N"] for r in A)
+    map_rows = []
+    b_mm = 1e3 * grid.b
+    for i in range(grid.size):
+        for k in range(grid.size):
+            if W[i, k] > 0:
+                map_rows.append([1e3 * grid.centres[i], 1e3 * grid.centres[k],
+                                 1e3 * grid.edges[i], 1e3 * grid.edges[i + 1],
+                                 1e3 * grid.edges[k], 1e3 * grid.edges[k + 1],
+                                 1e3 * WD[i, k] / W[i, k],
+                                 W[i, k] / (n_avg * grid.b ** 2 * depth), N[i, k] / n_avg])
+    S_map, d_bar_map = segregation_index(W, WD)
+
+    # segregation index, angle, class volumes against time
+    seg_rows = [[t, r["S"], r["S_shuffled"], 1e3 * r["d_bar"], r["bins"]]
+                for t, r in zip(times, res)]
+    ang_rows = [[t, r["angle"], r["slope"], 1e3 * r["a"], len(r["surface_x"]), r["phi_b"],
+                 1e3 * r["rms"]] for t, r in zip(times, res)]
+    cls_rows = [[t, int(np.sum(r["class_N"])), 1e9 * float(np.sum(r["class_V"]))]
+                + list(1e9 * r["class_V"]) + [int(n) for n in r["class_N"]]
+                for t, r in zip(times, res)]
+
+    # surface profile (columns present in every averaged dump)
+    cols = sorted(set.intersection(*[set(np.round(1e3 * r["surface_x"], 6)) for r in A]))
+    prof_rows = []
+    for xc in cols:
+        zz = [float(r["surface_z"][np.argmin(np.abs(1e3 * r["surface_x"] - xc))]) for r in A]
+        prof_rows.append([xc, 1e3 * np.mean(zz), 1e3 * np.std(zz, ddof=1), n_avg])
+
+    # surface velocity along the surface
+    sv = _ratio(sum(r["sv_Vu"] for r in A), sum(r["sv_V"] for r in A))
+    sv_sd = _std([_ratio(r["sv_Vu"], r["sv_V"]) for r in A])
+    sv_n = sum(r["sv_N"] for r in A) / n_avg
+    a_mean = float(np.mean([r["a"] for r in A]))
+    s_mean = float(np.mean([r["slope"] for r in A]))
+    sign = 1.0 if omega_y >= 0 else -1.0
+    norm = math.sqrt(1.0 + s_mean ** 2)
+    sv_rows = []
+    for j in range(len(sigma_edges) - 1):
+        if sv_n[j] <= 0:
+            continue
+        sc = 0.5 * (sigma_edges[j] + sigma_edges[j + 1])
+        sv_rows.append([1e3 * sc, 1e3 * sigma_edges[j], 1e3 * sigma_edges[j + 1],
+                        1e3 * sign * sc / norm, 1e3 * (a_mean + sign * s_mean * sc / norm),
+                        sv[j], sv_sd[j], sv_n[j]])
+
+    # flowing layer at the axis
+    fl = _ratio(sum(r["fl_Vu"] for r in A), sum(r["fl_V"] for r in A))
+    fl_sd = _std([_ratio(r["fl_Vu"], r["fl_V"]) for r in A])
+    fl_n = sum(r["fl_N"] for r in A) / n_avg
+    fl_phi = sum(r["fl_V"] for r in A) / (n_avg * 2 * STRIP_HALF_WIDTH * DEPTH_BIN * depth)
+    h_c = 0.5 * (h_edges[:-1] + h_edges[1:])
+    thickness = zero_crossing(h_c, fl)
+    per_dump_thickness = [zero_crossing(h_c, _ratio(r["fl_Vu"], r["fl_V"])) for r in A]
+    fl_rows = [[1e3 * h_c[j], 1e3 * h_edges[j], 1e3 * h_edges[j + 1], fl[j], fl_sd[j],
+                fl_phi[j], fl_n[j]] for j in range(len(h_c)) if fl_n[j] > 0]
+    centre = np.abs(0.5 * (sigma_edges[:-1] + sigma_edges[1:])) < grid.b
+    u_axis = float(np.sum(sum(r["sv_Vu"] for r in A)[centre])
+                   / np.sum(sum(r["sv_V"] for r in A)[centre]))
+
+    angles = np.array([r["angle"] for r in A])
+    S_avg = np.array([r["S"] for r in A])
+    S_sh = np.array([r["S_shuffled"] for r in A])
+    class_V = np.array([np.sum(r["class_V"]) for r in res])
+    summary = {
+        "run": os.path.abspath(run_dir),
+        "dumps": len(res), "t_first_s": float(times[0]), "t_last_s": float(t_end),
+        "average_from_s": float(times[avg[0]]), "averaged_dumps": n_avg,
+        "averaged_revolutions": float(revolutions),
+        "omega_rad_s": [0.0, omega_y, 0.0], "drum_radius_m": radius, "depth_m": depth,
+        "bin_m": grid.b, "grid_m": [-L, L],
+        "d_bar_mm": 1e3 * d_bar_map,
+        "angle_of_repose_deg": {"mean": float(np.mean(angles)),
+                                "std": float(np.std(angles, ddof=1)),
+                                "min": float(np.min(angles)), "max": float(np.max(angles))},
+        "segregation_index": {"mean": float(np.mean(S_avg)), "std": float(np.std(S_avg, ddof=1)),
+                              "of_time_averaged_map": S_map,
+                              "shuffled_mean": float(np.mean(S_sh)),
+                              "at_rest_t0": float(res[0]["S"]),
+                              "at_rest_t0_shuffled": float(res[0]["S_shuffled"])},
+        "surface_velocity_m_s": {"at_axis": u_axis,
+                                 "max": float(np.nanmax(sv)) if sv_rows else float("nan")},
+        "flowing_layer_thickness_mm": {
+            "of_mean_profile": 1e3 * thickness,
+            "per_dump_mean": 1e3 * float(np.nanmean(per_dump_thickness)),
+            "per_dump_std": 1e3 * float(np.nanstd(per_dump_thickness, ddof=1))},
+        "surface_at_rest_t0": {"height_at_axis_mm": 1e3 * res[0]["a"],
+                               "angle_deg": res[0]["angle"]},
+        "bulk_solid_fraction": float(np.mean([r["phi_b"] for r in A])),
+        "class_volume_relative_change_max": float(np.max(np.abs(class_V / class_V[0] - 1.0))),
+        "grains": [int(np.sum(res[0]["class_N"])), int(np.sum(res[-1]["class_N"]))],
+    }
+
+    out_dir = out_dir or os.path.join(run_dir, "post")
+    os.makedirs(out_dir, exist_ok=True)
+    files = [
+        ("dmean_map.csv", ["x_mm", "z_mm", "x_low_mm", "x_high_mm", "z_low_mm", "z_high_mm",
+                           "dMean_mm", "solid_fraction", "grains_per_dump"], map_rows),
+        ("segregation.csv", ["t_s", "segregation_index", "segregation_index_shuffled",
+                             "d_bar_mm", "bins"], seg_rows),
+        ("angle.csv", ["t_s", "angle_deg", "slope", "intercept_mm", "columns",
+                       "bulk_solid_fraction", "rms_mm"], ang_rows),
+        ("surface_profile.csv", ["x_mm", "z_surface_mm", "z_surface_std_mm", "dumps"],
+         prof_rows),
+        ("surface_velocity.csv", ["s_mm", "s_low_mm", "s_high_mm", "x_mm", "z_mm", "u_t_m_s",
+                                  "u_t_std_m_s", "grains_per_dump"], sv_rows),
+        ("flowing_layer.csv", ["h_mm", "h_low_mm", "h_high_mm", "u_t_m_s", "u_t_std_m_s",
+                               "solid_fraction", "grains_per_dump"], fl_rows),
+        ("class_volumes.csv", ["t_s", "grains", "V_total_mm3"]
+         + ["V_%gmm_mm3" % d for d in d_mm] + ["n_%gmm" % d for d in d_mm], cls_rows),
+    ]
+    tmps, targets = [], []
+    for name, head, rows in files:
+        targets.append(os.path.join(out_dir, name))
+        tmps.append(_write_csv(targets[-1], head, rows))
+    targets.append(os.path.join(out_dir, "summary.json"))
+    with open(targets[-1] + ".tmp", "w") as f:
+        json.dump(summary, f, indent=1)
+        f.write("\n")
+    tmps.append(targets[-1] + ".tmp")
+    for tmp, target in zip(tmps, targets):
+        os.replace(tmp, target)
+    return targets, summary
+
+
+# ---- figures -------------------------------------------------------------------------------
+
+def plot_results(out_dir, radius):
+    """dmean_map.png and observables.png from the CSVs in out_dir (matplotlib, Agg)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    M = dem.read_csv(os.path.join(out_dir, "dmean_map.csv"))
+    with open(os.path.join(out_dir, "summary.json")) as f:
+        summ = json.load(f)
+    b = float(M["x_high_mm"][0] - M["x_low_mm"][0])
+    R = 1e3 * radius
+    n = int(math.ceil((R + 2.5) / b))
+    img = np.full((2 * n, 2 * n), np.nan)
+    for x, z, d, phi in zip(M["x_mm"], M["z_mm"], M["dMean_mm"], M["solid_fraction"]):
+        if phi >= 0.1:
+            img[int(math.floor(z / b)) + n, int(math.floor(x / b)) + n] = d
+    fig, ax = plt.subplots(figsize=(5.6, 4.6))
+    mesh = ax.pcolormesh(b * (np.arange(2 * n + 1) - n), b * (np.arange(2 * n + 1) - n), img,
+                         cmap="coolwarm", shading="flat")
+    fig.colorbar(mesh, ax=ax, label="volume-weighted mean diameter [mm]")
+    th = np.linspace(0, 2 * math.pi, 300)
+    ax.plot(R * np.cos(th), R * np.sin(th), "k-", lw=0.8)
+    P = dem.read_csv(os.path.join(out_dir, "surface_profile.csv"))
+    ax.plot(P["x_mm"], P["z_surface_mm"], "k.", ms=3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("z [mm]")
+    ax.set_title("mean diameter, t = %.2f-%.2f s (bins of solid fraction >= 0.1)"
+                 % (summ["average_from_s"], summ["t_last_s"]), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "dmean_map.png"), dpi=120)
+    plt.close(fig)
+
+    S = dem.read_csv(os.path.join(out_dir, "segregation.csv"))
+    A = dem.read_csv(os.path.join(out_dir, "angle.csv"))
+    V = dem.read_csv(os.path.join(out_dir, "surface_velocity.csv"))
+    F = dem.read_csv(os.path.join(out_dir, "flowing_layer.csv"))
+    C = dem.read_csv(os.path.join(out_dir, "class_volumes.csv"))
+    fig, axs = plt.subplots(2, 3, figsize=(13, 7))
+    ax = axs[0, 0]
+    ax.plot(S["t_s"], S["segregation_index"], "b-", label="DEM")
+    ax.plot(S["t_s"], S["segregation_index_shuffled"], "k:", label="sizes shuffled")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("segregation index S")
+    ax.legend(fontsize=8)
+    ax = axs[0, 1]
+    ax.plot(A["t_s"], A["angle_deg"], "b-")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("dynamic angle of repose [deg]")
+    ax = axs[0, 2]
+    cols = [k for k in C if k.startswith("V_") and k != "V_total_mm3"]
+    for k in cols:
+        ax.plot(C["t_s"], C[k] / C[k][0], label=k[2:-4])
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("class volume / initial")
+    ax.legend(fontsize=6, ncol=2)
+    ax = axs[1, 0]
+    ax.errorbar(V["s_mm"], V["u_t_m_s"], yerr=V["u_t_std_m_s"], fmt="b.-", ms=3, lw=0.8)
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlabel("position along the surface s [mm] (downhill)")
+    ax.set_ylabel("surface velocity u_t [m/s]")
+    ax = axs[1, 1]
+    ax.plot(F["u_t_m_s"], F["h_mm"], "b.-", ms=3)
+    ax.axvline(0, color="k", lw=0.5)
+    th = summ["flowing_layer_thickness_mm"]["of_mean_profile"]
+    ax.axhline(th, color="r", lw=0.8, label="thickness %.1f mm" % th)
+    ax.invert_yaxis()
+    ax.set_xlabel("u_t [m/s] in the strip |s| < %.1f mm" % (1e3 * STRIP_HALF_WIDTH))
+    ax.set_ylabel("depth below the surface h [mm]")
+    ax.legend(fontsize=8)
+    ax = axs[1, 2]
+    ax.plot(F["solid_fraction"], F["h_mm"], "k.-", ms=3)
+    ax.invert_yaxis()
+    ax.set_xlabel("solid fraction in the strip")
+    ax.set_ylabel("h [mm]")
+    fig.suptitle("rotating drum DEM, omega_y = %.3f rad/s: profiles averaged over t = %.2f-%.2f s"
+                 % (summ["omega_rad_s"][1], summ["average_from_s"], summ["t_last_s"]),
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "observables.png"), dpi=110)
+    plt.close(fig)
+    return [os.path.join(out_dir, "dmean_map.png"), os.path.join(out_dir, "observables.png")]
 
 
 # ---- command line -----------------------------------------------------------------------
