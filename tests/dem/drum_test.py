@@ -2,9 +2,10 @@
 """Tests of the rotating-drum DEM (cases/demDrum) and its post-processing (granseg.drum).
 
   wall         the glued wall spheres of the R = 25 mm, 3.75 mm deep drum:
-               every centre at r = R + d/2 (inner surface at R exactly), an
-               even number of rows of 3, neighbours in a row touching, no two
-               spheres overlapping (periodic along y), and no gap between
+               every centre at r = R + d/2 (inner surface at R exactly), the
+               densest even number of rows of 3 (two more would overlap),
+               neighbours in a row touching, no two spheres overlapping
+               (periodic along y), and no gap between
                neighbouring rows wide enough for the smallest grain (0.5 mm):
                the largest sphere that fits between three mutual neighbours
                is below 0.2 mm; the include file has one create_atoms per
@@ -28,7 +29,8 @@
                (0.2 mm grains for x < 0, 0.232 mm ones on a 0.25 mm
                lattice of the same solid fraction for x >= 0): the
                CSVs' columns and bin edges (2 mm, on multiples of 2 mm),
-               dmean_map.csv gives each size in its half, the angle, the
+               dmean_map.csv gives each size in its half and the solid
+               fraction pi/6 of the whole bins, the angle, the
                flowing-layer thickness and the segregation index in
                summary.json, constant class volumes, the two PNGs.
   tiny         Allrun: a 10 mm drum of 340 grains, 0.1 s of rotation (about
@@ -53,6 +55,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tarfile
@@ -88,6 +91,12 @@ def test_wall(drum, args):
     R, d, Ly = 0.025, 1.25e-3, 3.75e-3
     n_rows, n_y, pitch = drum.wall_layout(R, d, Ly)
     check(n_rows % 2 == 0 and n_y == 3, "rows %d (even?), per row %d (3?)" % (n_rows, n_y))
+    # the densest even number of rows: two more would overlap neighbouring rows' spheres
+    rc = R + 0.5 * d
+    for n, want in ((n_rows, True), (n_rows + 2, False)):
+        gap = math.hypot(2 * rc * math.sin(math.pi / n), 0.5 * pitch)
+        check((gap >= d * (1 - 1e-12)) == want, "%d rows: neighbouring rows %.6g mm apart"
+              % (n, 1e3 * gap))
     p = drum.wall_positions(R, d, Ly)
     check(p.shape == (n_rows * n_y, 3), "positions shape %s" % (p.shape,))
     r = np.hypot(p[:, 0], p[:, 2])
@@ -299,6 +308,9 @@ def test_run(drum, args):
           np.allclose(M["dMean_mm"][right], 1e3 * D_BIG),
           "mean diameters of the halves: %s / %s"
           % (np.unique(M["dMean_mm"][left]), np.unique(M["dMean_mm"][right])))
+    # whole bins hold 10 x 10 grains of 0.2 mm or 8 x 8 of D_BIG: solid fraction pi/6
+    close(float(np.median(M["solid_fraction"])), math.pi / 6, 1e-9, "solid fraction of full bins")
+    close(float(np.max(M["solid_fraction"])), math.pi / 6, 1e-9, "largest solid fraction")
     with open(os.path.join(post, "summary.json")) as f:
         summ = json.load(f)
     V = math.pi / 6 * (2 * s["radius"]) ** 3
@@ -384,6 +396,21 @@ def one_line_error(p, what):
     return lines[0]
 
 
+def run_limited(cmd, timeout=60):
+    """subprocess.run in its own session; on timeout the whole session is ended (a bad
+    option accepted by mistake would otherwise start a long LIGGGHTS run)."""
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True)
+    try:
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGTERM)
+        p.communicate()
+        raise Failure("%s still running after %d s: the bad option was accepted"
+                      % (" ".join(cmd), timeout))
+    return subprocess.CompletedProcess(cmd, p.returncode, out, err)
+
+
 def test_bad(drum, args):
     case = os.path.join(args.top, "cases", "demDrum")
     out = os.path.join(args.work, "badDrum")
@@ -392,8 +419,7 @@ def test_bad(drum, args):
                        (["-depth", "3"], "-depth"), (["-particles", "0"], "-particles"),
                        (["-radius", "-25"], "-radius"), (["-average", "0"], "-average"),
                        (["-dt", "5e-6"], "Rayleigh time")):
-        p = subprocess.run([os.path.join(case, "Allrun")] + opts + ["-out", out],
-                           capture_output=True, text=True)
+        p = run_limited([os.path.join(case, "Allrun")] + opts + ["-out", out])
         line = one_line_error(p, "Allrun %s" % " ".join(opts))
         check(word in line, "Allrun %s: message '%s' does not name %s" % (opts, line, word))
         check(not os.path.exists(out), "Allrun %s created %s" % (opts, out))
