@@ -36,6 +36,14 @@ Definitions (for the CFD to compute the same on these bins or its cells):
   gives S = sqrt(f (1 - f)) |d_a - d_b| / (f d_a + (1 - f) d_b); a random mix
   gives a small positive S from the few grains per bin, estimated by the
   same S after shuffling the diameters among the grains (``S_shuffled``).
+  With ~14 grains per bin this noise is about 0.08 per dump: the index of
+  the time-averaged map (sums over the dumps first) is much less noisy:
+  segregation.csv also gives, at each t, the index of the map summed over
+  the dumps of the revolution up to t, (t - period, t] (``_rev``), its
+  shuffled value and the two combined as below; the
+  summary also gives its shuffled value and sqrt(S^2 - S_shuffled^2), an
+  estimate of the index without the sampling noise (independent noise adds
+  in quadrature), the figure to compare with a noise-free CFD.
 - Free surface: the bulk solid fraction phi_b is the median solid fraction
   of the occupied bins whose centres lie at r < R - 2 b.  In each column of
   bins with |x_centre| < SURFACE_X_FRACTION R, k_top is the highest bin with
@@ -262,8 +270,9 @@ def analyse_snapshot(snap, radius, depth, omega_y, d_classes_mm, grid, sigma_edg
     if rng is not None:
         d_sh = rng.permutation(g["d"])
         v_sh = math.pi / 6.0 * d_sh ** 3
-        out["S_shuffled"] = segregation_index(grid.sums(g["x"], g["z"], v_sh),
-                                              grid.sums(g["x"], g["z"], v_sh * d_sh))[0]
+        out["W_sh"] = grid.sums(g["x"], g["z"], v_sh)
+        out["WD_sh"] = grid.sums(g["x"], g["z"], v_sh * d_sh)
+        out["S_shuffled"] = segregation_index(out["W_sh"], out["WD_sh"])[0]
     phi_b = bulk_solid_fraction(phi, grid, radius)
     xs, zs = surface_points(phi, grid, radius, phi_b)
     a, s, rms = fit_line(xs, zs)
@@ -416,10 +425,18 @@ def process_run(run_dir, psd_path, out_dir=None, upto=None, revolutions=AVERAGE_
                                  1e3 * WD[i, k] / W[i, k],
                                  W[i, k] / (n_avg * grid.b ** 2 * depth), N[i, k] / n_avg])
     S_map, d_bar_map = segregation_index(W, WD)
+    S_map_sh = segregation_index(sum(r["W_sh"] for r in A), sum(r["WD_sh"] for r in A))[0]
 
     # segregation index, angle, class volumes against time
-    seg_rows = [[t, r["S"], r["S_shuffled"], 1e3 * r["d_bar"], r["bins"]]
-                for t, r in zip(times, res)]
+    seg_rows = []
+    for j, (t, r) in enumerate(zip(times, res)):
+        win = [res[i] for i in range(j + 1) if times[i] > t - period + 1e-9]
+        s_rev = segregation_index(sum(q["W"] for q in win), sum(q["WD"] for q in win))[0]
+        s_rev_sh = segregation_index(sum(q["W_sh"] for q in win),
+                                     sum(q["WD_sh"] for q in win))[0]
+        seg_rows.append([t, r["S"], r["S_shuffled"], s_rev, s_rev_sh,
+                         math.sqrt(max(s_rev ** 2 - s_rev_sh ** 2, 0.0)), len(win),
+                         1e3 * r["d_bar"], r["bins"]])
     ang_rows = [[t, r["angle"], r["slope"], 1e3 * r["a"], len(r["surface_x"]), r["phi_b"],
                  1e3 * r["rms"]] for t, r in zip(times, res)]
     cls_rows = [[t, int(np.sum(r["class_N"])), 1e9 * float(np.sum(r["class_V"]))]
@@ -481,6 +498,9 @@ def process_run(run_dir, psd_path, out_dir=None, upto=None, revolutions=AVERAGE_
                                 "min": float(np.min(angles)), "max": float(np.max(angles))},
         "segregation_index": {"mean": float(np.mean(S_avg)), "std": float(np.std(S_avg, ddof=1)),
                               "of_time_averaged_map": S_map,
+                              "of_time_averaged_map_shuffled": S_map_sh,
+                              "of_time_averaged_map_noise_removed":
+                                  math.sqrt(max(S_map ** 2 - S_map_sh ** 2, 0.0)),
                               "shuffled_mean": float(np.mean(S_sh)),
                               "at_rest_t0": float(res[0]["S"]),
                               "at_rest_t0_shuffled": float(res[0]["S_shuffled"])},
@@ -503,7 +523,9 @@ def process_run(run_dir, psd_path, out_dir=None, upto=None, revolutions=AVERAGE_
         ("dmean_map.csv", ["x_mm", "z_mm", "x_low_mm", "x_high_mm", "z_low_mm", "z_high_mm",
                            "dMean_mm", "solid_fraction", "grains_per_dump"], map_rows),
         ("segregation.csv", ["t_s", "segregation_index", "segregation_index_shuffled",
-                             "d_bar_mm", "bins"], seg_rows),
+                             "segregation_index_rev", "segregation_index_rev_shuffled",
+                             "segregation_index_rev_noise_removed", "rev_dumps", "d_bar_mm",
+                             "bins"], seg_rows),
         ("angle.csv", ["t_s", "angle_deg", "slope", "intercept_mm", "columns",
                        "bulk_solid_fraction", "rms_mm"], ang_rows),
         ("surface_profile.csv", ["x_mm", "z_surface_mm", "z_surface_std_mm", "dumps"],
@@ -572,9 +594,13 @@ def plot_results(out_dir, radius):
     ax = axs[0, 0]
     ax.plot(S["t_s"], S["segregation_index"], "b-", label="DEM")
     ax.plot(S["t_s"], S["segregation_index_shuffled"], "k:", label="sizes shuffled")
+    ax.plot(S["t_s"], S["segregation_index_rev"], "r-", label="map of the last revolution")
+    ax.plot(S["t_s"], S["segregation_index_rev_shuffled"], "r:", label="  sizes shuffled")
+    ax.plot(S["t_s"], S["segregation_index_rev_noise_removed"], "g-",
+            label="  noise removed")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("segregation index S")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     ax = axs[0, 1]
     ax.plot(A["t_s"], A["angle_deg"], "b-")
     ax.set_xlabel("t [s]")
