@@ -195,7 +195,15 @@ def main():
             failures.append("%s:%d: key `%s`: too short (at least %d characters with a space)"
                             % (os.path.relpath(doc, args.top), line, k, MIN_KEY))
     covered = {k: 0 for _, k in ks}
+    relayed = 0
     for where, text in msgs:
+        if text and len(text.replace("\u2026", "").replace(":", "").strip()) == 0 \
+                or text in ("\u2026 mm:",):
+            # values and another message only ("FLAG VALUE: " + why, where
+            # why is a message of its own, e.g. core/src/ranges.cpp's
+            # rangeViolation): its own text is the relayed message's
+            relayed += 1
+            continue
         by = [k for _, k in ks if text.startswith(k)]
         for k in by:
             covered[k] += 1
@@ -212,8 +220,8 @@ def main():
                             % (os.path.relpath(doc, args.top), line, k))
     for f in failures:
         print("FAIL " + f)
-    print("docs.troubleshooting: %d messages, %d keys: %s"
-          % (len(msgs), len(ks), "PASS" if not failures else "FAIL (%d)" % len(failures)))
+    print("docs.troubleshooting: %d messages (%d relaying another), %d keys: %s"
+          % (len(msgs), relayed, len(ks), "PASS" if not failures else "FAIL (%d)" % len(failures)))
     return 1 if failures else 0
 
 

@@ -345,6 +345,30 @@ ExecutionTime = 1.25 s  ClockTime = 2 s
 """
 
 
+class DrumCompare(unittest.TestCase):
+    """granseg.drumcompare's binning against hand-made cells."""
+
+    def test_bin_sums_and_index_of_a_two_size_map(self):
+        import numpy as np
+        from granseg import demdrum, drumcompare
+        xe = np.array([-2e-3, 0.0, 2e-3])
+        ze = np.array([0.0, 2e-3])
+        # four cells per bin; the left bin all 1 mm, the right all 2 mm,
+        # one cell outside the grid (ignored)
+        x = np.array([-1.5e-3, -0.5e-3, -1.5e-3, -0.5e-3, 0.5e-3, 1.5e-3, 0.5e-3, 1.5e-3, 5e-3])
+        z = np.array([0.5e-3, 0.5e-3, 1.5e-3, 1.5e-3, 0.5e-3, 0.5e-3, 1.5e-3, 1.5e-3, 1e-3])
+        W = np.array([1.0, 1, 1, 1, 3, 3, 3, 3, 7])
+        d = np.array([1e-3] * 4 + [2e-3] * 4 + [9e-3])
+        sw, swd, _ = drumcompare.bin_sums(x, z, W, W * d, xe, ze)
+        self.assertEqual(sw.tolist(), [[4.0], [12.0]])
+        np.testing.assert_allclose(swd[:, 0] / sw[:, 0], [1e-3, 2e-3], rtol=1e-14)
+        # complete segregation of 1 and 2 mm in volume fractions 1/4, 3/4:
+        # S = sqrt(f (1 - f)) |d_a - d_b| / (f d_a + (1 - f) d_b)
+        f = 0.25
+        expected = math.sqrt(f * (1 - f)) * 1.0 / (f * 1.0 + (1 - f) * 2.0)
+        self.assertAlmostEqual(demdrum.segregation_index(sw, swd)[0], expected, places=12)
+
+
 class RunCase(unittest.TestCase):
     def test_solver_cost(self):
         c = runcase.solver_cost(LOG)

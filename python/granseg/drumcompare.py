@@ -1,0 +1,189 @@
+"""The rotating drum's CFD (cases/rotatingDrum, granseg.drum) against its
+DEM (cases/demDrum, granseg.demdrum) on the DEM's own bins and definitions.
+
+- Mean-diameter map: the DEM's 2 mm bins (edges from its dmean_map.csv).
+  A CFD cell counts with its granular volume W = alpha V and W dMean in the
+  bin of its centre; sums over the write times of the window first, then
+  d = sum W dMean / sum W per bin: the DEM's volume-weighted mean
+  diameter, with the cells in place of the grains.
+- Bed bins: the bins where the DEM's solid fraction is at least half its
+  bulk value and the CFD's mean phase fraction at least 0.5 (both sides
+  see bed there); the map's RMS difference is over these.
+- Segregation index: granseg.demdrum.segregation_index (the
+  volume-weighted relative standard deviation of the bins' mean
+  diameter) of the CFD's time-summed bin map over the window, against the
+  DEM's index of its window map with the sampling noise removed
+  (summary.json of the DEM's post-processing of the same window); and at
+  each write time against the DEM's per-revolution index.
+- Angle, surface speed along the surface, flowing layer: granseg.drum's
+  CFD observables against the DEM's summary and surface_velocity.csv (the
+  CFD's stations interpolated to the DEM's positions along the surface).
+"""
+
+import csv
+import json
+import math
+import os
+
+import numpy as np
+
+from granseg import demdrum, drum, foamcase
+
+
+class CompareError(Exception):
+    """Missing or inconsistent inputs; str() is one line."""
+
+
+def read_csv(path):
+    if not os.path.isfile(path):
+        raise CompareError("%s: missing" % path)
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise CompareError("%s: no rows" % path)
+    return rows
+
+
+def dem_grid(dem_dir):
+    """(x edges, z edges [m], rows) of the DEM's dmean_map.csv."""
+    rows = read_csv(os.path.join(dem_dir, "dmean_map.csv"))
+    xs = sorted({float(r["x_low_mm"]) for r in rows} | {float(r["x_high_mm"]) for r in rows})
+    zs = sorted({float(r["z_low_mm"]) for r in rows} | {float(r["z_high_mm"]) for r in rows})
+    return 1e-3 * np.array(xs), 1e-3 * np.array(zs), rows
+
+
+def bin_sums(x, z, W, WD, xe, ze):
+    """Sums of W and WD per bin (nx, nz) of the cell centres (x, z)."""
+    i = np.searchsorted(xe, x, side="right") - 1
+    k = np.searchsorted(ze, z, side="right") - 1
+    ok = (i >= 0) & (i < len(xe) - 1) & (k >= 0) & (k < len(ze) - 1)
+    sw = np.zeros((len(xe) - 1, len(ze) - 1))
+    swd = np.zeros_like(sw)
+    sv = np.zeros_like(sw)
+    np.add.at(sw, (i[ok], k[ok]), W[ok])
+    np.add.at(swd, (i[ok], k[ok]), WD[ok])
+    return sw, swd, sv
+
+
+def cfd_window(case, t_from, t_to, xe, ze):
+    """The CFD's bin sums over its write times in [t_from, t_to], the bins'
+    mean phase fraction, and the index of each write time's map."""
+    mesh = drum.Mesh.read(case)
+    SW = np.zeros((len(xe) - 1, len(ze) - 1))
+    SWD = np.zeros_like(SW)
+    SA = np.zeros_like(SW)
+    SV = np.zeros_like(SW)
+    per_time = []
+    used = []
+    for t, name in drum.write_times(case, 0.0):
+        path = os.path.join(case, name, "dMean")
+        if not os.path.isfile(path):
+            continue
+        alpha = drum.expand(foamcase.read_field(case, name, "alpha.solid"), len(mesh.x))
+        d = drum.expand(foamcase.read_field(case, name, "dMean"), len(mesh.x))
+        W = alpha * mesh.V
+        sw, swd, _ = bin_sums(mesh.x, mesh.z, W, W * d, xe, ze)
+        per_time.append((t, demdrum.segregation_index(sw, swd)[0]))
+        if t_from - 1e-9 <= t <= t_to + 1e-9:
+            SW += sw
+            SWD += swd
+            sa, _, _ = bin_sums(mesh.x, mesh.z, alpha * mesh.V, alpha * mesh.V, xe, ze)
+            sv, _, _ = bin_sums(mesh.x, mesh.z, mesh.V, mesh.V, xe, ze)
+            SA += sa
+            SV += sv
+            used.append(t)
+    if not used:
+        raise CompareError("%s: no write time with dMean in [%g, %g] s" % (case, t_from, t_to))
+    alpha_bin = np.divide(SA, SV, out=np.zeros_like(SA), where=SV > 0)
+    return SW, SWD, alpha_bin, per_time, used
+
+
+def compare(case, dem_dir, t_from, t_to):
+    """Every comparison of the window [t_from, t_to] (the DEM post-processed
+    over the same window in dem_dir): a dict of the numbers and per-bin rows."""
+    xe, ze, dem_rows = dem_grid(dem_dir)
+    summary = json.load(open(os.path.join(dem_dir, "summary.json")))
+    if abs(summary["t_last_s"] - t_to) > 1e-6 or abs(summary["average_from_s"] - t_from) > 1e-6:
+        raise CompareError("%s: the DEM window is [%g, %g] s, expected [%g, %g] s (postProcess.py "
+                           "--upto %g --revolutions ...)"
+                           % (dem_dir, summary["average_from_s"], summary["t_last_s"], t_from,
+                              t_to, t_to))
+    SW, SWD, alpha_bin, per_time, used = cfd_window(case, t_from, t_to, xe, ze)
+    d_cfd = np.divide(SWD, SW, out=np.full_like(SW, np.nan), where=SW > 0)
+    phi_b = summary["bulk_solid_fraction"]
+    rows, diff = [], []
+    nx = len(xe) - 1
+    for r in dem_rows:
+        i = int(np.searchsorted(xe, 1e-3 * float(r["x_mm"]))) - 1
+        k = int(np.searchsorted(ze, 1e-3 * float(r["z_mm"]))) - 1
+        if not (0 <= i < nx and 0 <= k < len(ze) - 1):
+            continue
+        dd = float(r["dMean_mm"]) if r["dMean_mm"] not in ("", "nan") else math.nan
+        bed = float(r["solid_fraction"]) >= 0.5 * phi_b and alpha_bin[i, k] >= 0.5
+        dc = 1e3 * d_cfd[i, k]
+        rows.append([r["x_mm"], r["z_mm"], dd, dc, alpha_bin[i, k], float(r["solid_fraction"]),
+                     int(bed)])
+        if bed and math.isfinite(dd) and math.isfinite(dc):
+            diff.append(dc - dd)
+    diff = np.array(diff)
+    mesh, results = drum.analyse_run(case, t_from)
+    results = [(t, res) for t, res in results if t <= t_to + 1e-9]
+    angle = float(np.mean([res["angle_deg"] for _, res in results]))
+    us_mean, _, _ = drum.average(results, "u_s")
+    delta_mean, _, _ = drum.average(results, "delta")
+    stations = results[0][1]["stations"]
+    centre = drum.centre_index(stations)
+    sv = read_csv(os.path.join(dem_dir, "surface_velocity.csv"))
+    s_dem = 1e-3 * np.array([float(r["s_mm"]) for r in sv])
+    u_dem = np.array([float(r["u_t_m_s"]) for r in sv])
+    keep = (s_dem >= stations.min()) & (s_dem <= stations.max()) & np.isfinite(u_dem)
+    finite = np.isfinite(us_mean)
+    u_cfd_at = np.interp(s_dem[keep], stations[finite], us_mean[finite])
+    rel = math.sqrt(np.mean((u_cfd_at - u_dem[keep]) ** 2)) / math.sqrt(np.mean(u_dem[keep] ** 2))
+    seg = summary["segregation_index"]
+    return {
+        "window_s": [t_from, t_to], "cfd_write_times": used,
+        "angle_deg": {"cfd": angle, "dem": summary["angle_of_repose_deg"]["mean"]},
+        "surface_speed_axis_m_s": {"cfd": float(us_mean[centre]),
+                                   "dem": summary["surface_velocity_m_s"]["at_axis"]},
+        "flowing_layer_mm": {"cfd": 1e3 * float(delta_mean[centre]),
+                             "dem": summary["flowing_layer_thickness_mm"]["of_mean_profile"]},
+        "surface_speed_rms_relative": rel,
+        "surface_speed_points": int(keep.sum()),
+        "segregation_index": {"cfd": demdrum.segregation_index(SW, SWD)[0],
+                              "dem_noise_removed": seg["of_time_averaged_map_noise_removed"],
+                              "dem": seg["of_time_averaged_map"]},
+        "map_rms_mm": float(math.sqrt(np.mean(diff ** 2))) if len(diff) else math.nan,
+        "map_mean_difference_mm": float(diff.mean()) if len(diff) else math.nan,
+        "map_bed_bins": int(len(diff)),
+        "per_time_index": per_time,
+        "map_rows": rows,
+    }
+
+
+TARGETS = (("angle", "dynamic angle of repose", "within 2 deg"),
+           ("speed", "surface velocity profile", "within 15 % RMS"),
+           ("index", "segregation index of the window", "within 25 %"),
+           ("map", "mean-diameter map over the bed's bins", "within 0.04 mm RMS"))
+
+
+def verdicts(c):
+    """[(name, description, target, value text, met)]"""
+    a = c["angle_deg"]
+    si = c["segregation_index"]
+    rel_si = abs(si["cfd"] - si["dem_noise_removed"]) / si["dem_noise_removed"]
+    values = {
+        "angle": ("CFD %.1f, DEM %.1f deg (%+.1f)" % (a["cfd"], a["dem"], a["cfd"] - a["dem"]),
+                  abs(a["cfd"] - a["dem"]) <= 2.0),
+        "speed": ("%.0f %% RMS over %d positions" % (100 * c["surface_speed_rms_relative"],
+                                                     c["surface_speed_points"]),
+                  c["surface_speed_rms_relative"] <= 0.15),
+        "index": ("CFD %.3f, DEM %.3f (noise removed; %+.0f %%)"
+                  % (si["cfd"], si["dem_noise_removed"],
+                     100 * (si["cfd"] - si["dem_noise_removed"]) / si["dem_noise_removed"]),
+                  rel_si <= 0.25),
+        "map": ("%.3f mm RMS over %d bins (mean CFD - DEM %+.3f mm)"
+                % (c["map_rms_mm"], c["map_bed_bins"], c["map_mean_difference_mm"]),
+                c["map_rms_mm"] <= 0.04),
+    }
+    return [(k, d, t) + values[k] for k, d, t in TARGETS]
