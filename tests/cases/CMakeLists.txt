@@ -40,7 +40,7 @@ add_test(NAME case.shippedSchemes
 set_tests_properties(case.shippedSchemes PROPERTIES TIMEOUT 120 LABELS case)
 
 # Further case suites, each in its own folder
-foreach(suite chute dqmom inclinedPlane)
+foreach(suite chute dqmom inclinedPlane siloFilling)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
         add_subdirectory(${suite})
     endif()
