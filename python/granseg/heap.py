@@ -174,6 +174,18 @@ def deposit_profile(alpha, weights, diameters, y, h):
     return ff, dm, vol
 
 
+def deposit_alpha(x, y, alpha, h, window):
+    """Mean alpha of the deposit (cells with alpha >= 0.05 below the
+    surface) in the fit window's columns: 1 for a packed bed; lower where
+    the VOF solution mixed air into it. interFoam's mixture viscosity is
+    alpha rho_s nu_s, so such a deposit holds a slope of atan(alpha mu_s)
+    only."""
+    cols = np.nonzero((x >= window[0]) & (x <= window[1]))[0]
+    values = [alpha[(y < h[i]) & (alpha[:, i] >= 0.05), i] for i in cols if np.isfinite(h[i])]
+    values = np.concatenate(values) if values else np.zeros(0)
+    return float(np.mean(values)) if len(values) else float("nan")
+
+
 def zone_means(x, values, weights, zones):
     """Weighted means of values over x ranges: {name: mean or nan}."""
     out = {}
@@ -307,6 +319,7 @@ def analyse(case, inlet_margin=0.01, wall_margin=0.01):
         fit = fit_angle(grid.x, h, window, 2 * grid.dy)
         ff, dm, vol = deposit_profile(alpha, weights, diameters, grid.y, h)
         times.append({"t": t, "alpha": alpha, "weights": weights, "surface": h, "fit": fit,
+                      "deposit_alpha": deposit_alpha(grid.x, grid.y, alpha, h, window),
                       "fine": ff, "dmean": dm, "deposit": vol,
                       "fine_zones": zone_means(grid.x, ff, vol, zones),
                       "dmean_zones": zone_means(grid.x, dm, vol, zones)})
@@ -493,9 +506,19 @@ def write_report(case, out, tool="makeReport.py"):
         rows = []
         for s in result["times"]:
             f = s["fit"]
+            a = s["deposit_alpha"]
             rows.append(["%g" % s["t"], fmt(f[0], "%.2f") if f else "(toe in the window)",
-                         fmt(f[3] * 1e3, "%.2f") if f else "-", "%d" % f[4] if f else "-"])
-        r.table(["t [s]", "heap angle [deg]", "RMS about the line [mm]", "columns"], rows)
+                         fmt(f[3] * 1e3, "%.2f") if f else "-", "%d" % f[4] if f else "-",
+                         fmt(a, "%.3f"),
+                         fmt(math.degrees(math.atan(a * p["muS"])), "%.1f")
+                         if np.isfinite(a) else "-"])
+        r.table(["t [s]", "heap angle [deg]", "RMS about the line [mm]", "columns",
+                 "mean alpha of the deposit", "atan(alpha mu_s) [deg]"], rows)
+        r.paragraph(
+            "The deposit's mean alpha (cells with alpha >= 0.05 below the surface in the fit "
+            "window) is below 1 where the VOF solution mixed air into the bed (the surges of "
+            "the impact, the wave at the far wall): interFoam's mixture viscosity is alpha "
+            "rho_s nu_s, so a deposit at alpha holds atan(alpha mu_s) only, the last column.")
         r.figure(figure_angle(result), "heap_angle.png",
                  "Heap angle against time, with the expected band")
 
