@@ -49,6 +49,7 @@ def read_parameters(case):
     for k in ("nuMax",):
         if k in entries:
             out[k] = float(entries[k])
+    out["bedHeight"] = float(entries.get("bedHeight", 0.0))
     return out
 
 
@@ -138,12 +139,13 @@ def fit_window(params, inlet_margin, wall_margin):
 
 def fit_angle(x, h, window, min_height):
     """(angle [deg], intercept, slope, RMS residual [m], columns) of the
-    line h = intercept + slope x through the columns in window; None
-    unless every one of them (at least 4) has a surface at least
-    min_height above the base (before that the heap's toe is inside the
-    window: no angle of repose yet)."""
-    sel = (x >= window[0]) & (x <= window[1])
-    if sel.sum() < 4 or not np.all(np.isfinite(h[sel]) & (h[sel] >= min_height)):
+    line h = intercept + slope x through the columns in window whose
+    surface lies at least min_height above the base (the new deposit,
+    clear of the toe); None with fewer than 4 such columns or when they
+    do not reach from the window's start (no heap slope yet)."""
+    sel = (x >= window[0]) & (x <= window[1]) & np.isfinite(h) & (h >= min_height)
+    first = np.nonzero((x >= window[0]) & (x <= window[1]))[0]
+    if sel.sum() < 4 or not len(first) or not sel[first[0]]:
         return None
     slope, intercept = np.polyfit(x[sel], h[sel], 1)
     resid = h[sel] - (intercept + slope * x[sel])
@@ -151,12 +153,12 @@ def fit_angle(x, h, window, min_height):
             float(np.sqrt(np.mean(resid ** 2))), int(sel.sum()))
 
 
-def deposit_profile(alpha, weights, diameters, y, h):
+def deposit_profile(alpha, weights, diameters, y, h, bed=0.0):
     """Per column: (fine fraction, mean diameter [m], deposit volume per
-    unit width and thickness [m]) of the cells below the surface h with
-    alpha >= 0.5, weighted by alpha (uniform cells in a column); nan where
-    a column has no deposit. The fine fraction is the first (smallest)
-    class's."""
+    unit width and thickness [m]) of the cells between the initial bed's
+    height bed and the surface h with alpha >= 0.5, weighted by alpha
+    (uniform cells in a column); nan where a column has no new deposit.
+    The fine fraction is the smallest class's."""
     order = np.argsort(diameters)
     fine = weights[order[0]]
     dmean = sum(w * d for w, d in zip(weights, diameters))
@@ -164,7 +166,7 @@ def deposit_profile(alpha, weights, diameters, y, h):
     ff, dm, vol = np.full(n, np.nan), np.full(n, np.nan), np.zeros(n)
     dy = float(np.median(np.diff(y))) if len(y) > 1 else 1.0
     for i in range(n):
-        sel = (y < (h[i] if np.isfinite(h[i]) else np.inf)) & (alpha[:, i] >= 0.5)
+        sel = (y < (h[i] if np.isfinite(h[i]) else np.inf)) & (y > bed) & (alpha[:, i] >= 0.5)
         wsum = float(np.sum(alpha[sel, i]))
         if wsum <= 0:
             continue
@@ -196,13 +198,24 @@ def zone_means(x, values, weights, zones):
     return out
 
 
-def stratification_zones(params, fraction=0.25):
-    """'inlet': from the left wall to a quarter of the run-out beyond the
-    inlet (the impact point and the deposit under it); 'far wall': the last
-    quarter of the run-out, next to the far wall."""
-    run_out = params["width"] - params["inletEnd"]
+def toe(x, h, bed, dy, width):
+    """The x of the new deposit's far end: the last column whose surface
+    is at least two cells above the initial bed (width when it reaches
+    the far wall, nan with no new deposit)."""
+    new = np.nonzero(np.isfinite(h) & (h >= bed + 2 * dy))[0]
+    if not len(new):
+        return float("nan")
+    return width if new[-1] == len(x) - 1 else float(x[new[-1]])
+
+
+def stratification_zones(params, x_toe, fraction=0.25):
+    """'inlet': from the left wall to a quarter of the run-out (inlet to
+    the deposit's toe) beyond the inlet: the impact point and the deposit
+    under it; 'far end': the run-out's last quarter, at the toe (the far
+    wall once the deposit reaches it)."""
+    run_out = x_toe - params["inletEnd"]
     return {"inlet": (0.0, params["inletEnd"] + fraction * run_out),
-            "far wall": (params["width"] - fraction * run_out, params["width"])}
+            "far end": (x_toe - fraction * run_out, x_toe)}
 
 
 # ---------------------------------------------------------------- mixing.dat
@@ -311,22 +324,25 @@ def analyse(case, inlet_margin=0.01, wall_margin=0.01):
                         "needed)" % (diameters * 1e3, d_psd * 1e3))
     grid = Grid(case, params["height"])
     window = fit_window(params, inlet_margin, wall_margin)
-    zones = stratification_zones(params)
+    bed = params["bedHeight"]
     times = []
     for t, folder in write_times(case):
         alpha, weights = read_state(case, folder, grid, len(diameters))
         h = surface_heights(alpha, grid.y)
-        fit = fit_angle(grid.x, h, window, 2 * grid.dy)
-        ff, dm, vol = deposit_profile(alpha, weights, diameters, grid.y, h)
+        fit = fit_angle(grid.x, h, window, bed + 3 * grid.dy)
+        ff, dm, vol = deposit_profile(alpha, weights, diameters, grid.y, h, bed)
+        x_toe = toe(grid.x, h, bed, grid.dy, params["width"])
+        zones = stratification_zones(params, x_toe) if np.isfinite(x_toe) else \
+            {"inlet": (0.0, 0.0), "far end": (0.0, 0.0)}
         times.append({"t": t, "alpha": alpha, "weights": weights, "surface": h, "fit": fit,
                       "deposit_alpha": deposit_alpha(grid.x, grid.y, alpha, h, window),
-                      "fine": ff, "dmean": dm, "deposit": vol,
+                      "fine": ff, "dmean": dm, "deposit": vol, "toe": x_toe, "zones": zones,
                       "fine_zones": zone_means(grid.x, ff, vol, zones),
                       "dmean_zones": zone_means(grid.x, dm, vol, zones)})
     order = np.argsort(d_psd)
     f_mixing = np.array([f_psd[int(np.argmin(np.abs(d_psd - d)))] for d in diameters])
     balance = class_balance(case, params["D"], f_mixing)
-    return {"params": params, "grid": grid, "window": window, "zones": zones,
+    return {"params": params, "grid": grid, "window": window,
             "times": times, "mixing": mixing, "diameters": diameters, "balance": balance,
             "fine_diameter": float(d_psd[order[0]]), "fine_fraction_in": float(f_psd[order[0]])}
 
@@ -524,23 +540,24 @@ def write_report(case, out, tool="makeReport.py"):
 
         r.add("## Stratification")
         r.add()
-        zones = result["zones"]
         r.paragraph(
             "Fines percolate down through the flowing layer and are deposited first, under the "
-            "impact point; coarse grains ride on top to the far wall (Fan et al. 2014). "
-            "Columns averaged over the deposit (alpha >= 0.5 below the surface, weighted by "
-            "alpha); zones: 'inlet' x = %.0f-%.0f mm, 'far wall' x = %.0f-%.0f mm. Feed fine "
-            "fraction %.3g." % (zones["inlet"][0] * 1e3, zones["inlet"][1] * 1e3,
-                                zones["far wall"][0] * 1e3, zones["far wall"][1] * 1e3,
-                                result["fine_fraction_in"]))
+            "impact point; coarse grains ride on top to the deposit's far end (Fan et al. "
+            "2014). Columns averaged over the new deposit (alpha >= 0.5 between the initial "
+            "bed, %g mm, and the surface, weighted by alpha); zones: 'inlet' from the left "
+            "wall to a quarter of the run-out (inlet to the deposit's toe) beyond the inlet, "
+            "'far end' the run-out's last quarter (the toe: the last column two cells above "
+            "the bed, the far wall once the deposit reaches it). Feed fine fraction %.3g."
+            % (p["bedHeight"] * 1e3, result["fine_fraction_in"]))
         rows = []
         for s in result["times"]:
             fz, dz = s["fine_zones"], s["dmean_zones"]
-            rows.append(["%g" % s["t"], fmt(fz["inlet"], "%.4f"), fmt(fz["far wall"], "%.4f"),
-                         fmt(fz["inlet"] - fz["far wall"], "%.4f"),
-                         fmt(dz["inlet"] * 1e3, "%.4f"), fmt(dz["far wall"] * 1e3, "%.4f")])
-        r.table(["t [s]", "fine fraction, inlet", "fine fraction, far wall", "difference",
-                 "mean d, inlet [mm]", "mean d, far wall [mm]"], rows)
+            rows.append(["%g" % s["t"], fmt(s["toe"] * 1e3, "%.0f"),
+                         fmt(fz["inlet"], "%.4f"), fmt(fz["far end"], "%.4f"),
+                         fmt(fz["inlet"] - fz["far end"], "%.4f"),
+                         fmt(dz["inlet"] * 1e3, "%.4f"), fmt(dz["far end"] * 1e3, "%.4f")])
+        r.table(["t [s]", "toe x [mm]", "fine fraction, inlet", "fine fraction, far end",
+                 "difference", "mean d, inlet [mm]", "mean d, far end [mm]"], rows)
         r.figure(figure_maps(result, states), "fine_fraction_maps.png",
                  "Fine fraction of the deposit (blue: fines, red: coarse) with the alpha = 0.5 "
                  "line and the fitted slope")

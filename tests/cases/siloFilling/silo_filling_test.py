@@ -130,14 +130,14 @@ def check_fines(result):
     fz = last["fine_zones"]
     f_in = result["fine_fraction_in"]
     print("  t = %g s: fine fraction of the deposit: inlet zone %.4f, far wall %.4f (feed %.3g):"
-          " difference %.4f (margin %g)" % (last["t"], fz["inlet"], fz["far wall"], f_in,
-                                            fz["inlet"] - fz["far wall"], FINES_MARGIN))
-    check(np.isfinite(fz["far wall"]), "no deposit at the far wall at %g s" % last["t"])
-    expect(fz["inlet"] - fz["far wall"] >= FINES_MARGIN,
+          " difference %.4f (margin %g)" % (last["t"], fz["inlet"], fz["far end"], f_in,
+                                            fz["inlet"] - fz["far end"], FINES_MARGIN))
+    check(np.isfinite(fz["far end"]), "no deposit at the far wall at %g s" % last["t"])
+    expect(fz["inlet"] - fz["far end"] >= FINES_MARGIN,
            "fine fraction at the inlet %.4f not above the far wall's %.4f by %g"
-           % (fz["inlet"], fz["far wall"], FINES_MARGIN))
-    expect(fz["inlet"] > f_in > fz["far wall"], "fines not under the inlet and coarse grains not "
-           "at the far wall: %.4f / feed %.3g / %.4f" % (fz["inlet"], f_in, fz["far wall"]))
+           % (fz["inlet"], fz["far end"], FINES_MARGIN))
+    expect(fz["inlet"] > f_in > fz["far end"], "fines not under the inlet and coarse grains not "
+           "at the far wall: %.4f / feed %.3g / %.4f" % (fz["inlet"], f_in, fz["far end"]))
 
 
 def main():
