@@ -17,19 +17,21 @@ results):
            The bin is closed to grains (the vent is a filter, alpha 0) and
            the feed's spout keeps the classes from diffusing back through
            the inlet, so what is left is the solvers' tolerances (alpha
-           1e-12, class fractions 1e-13 per step): measured 1.1e-8 at
-           most. A class lost through the vent (inletOutlet there: 5e-4 in
+           1e-12, class fractions 1e-13 per step): measured 2.3e-8 at
+           most (1 mm cells, 2 s: 4.0e-8). A class lost through the vent (inletOutlet there: 5e-4 in
            1.5 s) or diffusing through an inlet flush with the lid (3e-4 in
            1 s) fails it by two orders of magnitude.
   fines    the deposit's fine fraction in the inlet zone (from the left
            wall to a quarter of the run-out beyond the inlet) exceeds the
-           far-wall zone's (the last quarter) by at least FINES_MARGIN, and
-           the inlet zone is finer than the feed and the far wall coarser.
-           Measured at END = 0.75 s: 0.514 against 0.458 (difference
-           0.056); FINES_MARGIN is a fifth of that, well above what no
-           segregation gives (0: the feed is well mixed and every class
-           moves with the bulk) and below the measured difference whatever
-           the machine (the run is deterministic on one rank).
+           far end's (the run-out's last quarter: the far wall, which the
+           deposit reaches by 0.5 s) by at least FINES_MARGIN, and the
+           inlet zone is finer than the feed and the far end coarser.
+           Measured at END = 0.75 s: 0.5141 against 0.4573 (difference
+           0.0569). FINES_MARGIN is a fifth of that: far above what no
+           segregation gives (0 to round-off: the feed is well mixed and
+           every class moves with the bulk) and far below the measured
+           difference (the run is deterministic on one rank; the 1 mm mesh
+           gives 0.093 at 0.75 s, so a finer or coarser mesh keeps it).
 
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   silo_filling_test.py --top REPO --work DIR [--end T]
@@ -129,15 +131,15 @@ def check_fines(result):
     last = result["times"][-1]
     fz = last["fine_zones"]
     f_in = result["fine_fraction_in"]
-    print("  t = %g s: fine fraction of the deposit: inlet zone %.4f, far wall %.4f (feed %.3g):"
+    print("  t = %g s: fine fraction of the deposit: inlet zone %.4f, far end %.4f (feed %.3g):"
           " difference %.4f (margin %g)" % (last["t"], fz["inlet"], fz["far end"], f_in,
                                             fz["inlet"] - fz["far end"], FINES_MARGIN))
-    check(np.isfinite(fz["far end"]), "no deposit at the far wall at %g s" % last["t"])
+    check(np.isfinite(fz["far end"]), "no deposit at the far end at %g s" % last["t"])
     expect(fz["inlet"] - fz["far end"] >= FINES_MARGIN,
-           "fine fraction at the inlet %.4f not above the far wall's %.4f by %g"
+           "fine fraction at the inlet %.4f not above the far end's %.4f by %g"
            % (fz["inlet"], fz["far end"], FINES_MARGIN))
     expect(fz["inlet"] > f_in > fz["far end"], "fines not under the inlet and coarse grains not "
-           "at the far wall: %.4f / feed %.3g / %.4f" % (fz["inlet"], f_in, fz["far end"]))
+           "at the far end: %.4f / feed %.3g / %.4f" % (fz["inlet"], f_in, fz["far end"]))
 
 
 def main():
