@@ -415,9 +415,16 @@ def figure_angle(result):
     ax.axhline(static, color="tab:green", lw=1.5, label="static: atan(mu_s) = %.1f deg" % static)
     if fits:
         ax.plot([t for t, _ in fits], [f[0] for _, f in fits], "ko-", label="measured (fit)")
+    diluted = [(s["t"], math.degrees(math.atan(s["deposit_alpha"] * result["params"]["muS"])))
+               for s in result["times"] if np.isfinite(s["deposit_alpha"])]
+    if diluted:
+        ax.plot([t for t, _ in diluted], [a for _, a in diluted], "--", color="tab:olive",
+                label="atan(alpha mu_s), the deposit's mean alpha")
+    ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("heap angle [deg]")
-    ax.set_ylim(0, max(40, limit + 5))
+    lowest = min([0.0] + [f[0] for _, f in fits])
+    ax.set_ylim(lowest - 5 if lowest < 0 else 0, max(40, limit + 5))
     ax.set_xlim(0, result["params"]["endTime"] * 1.02)
     ax.legend(fontsize=8, loc="lower right")
     ax.grid(alpha=0.3)
