@@ -253,17 +253,36 @@ def _series(case, name):
     return s
 
 
+def initial_solid_volume(case):
+    """The grains in the bin at the start, sum of alpha V over 0/ (after
+    setFields; 0/V from 'postProcess -func writeCellVolumes'); 0 for an
+    empty bin."""
+    alpha = foamcase.read_internal_field(os.path.join(case, "0", "alpha.solid"))
+    if not np.any(alpha):
+        return 0.0
+    path = os.path.join(case, "0", "V")
+    if not os.path.isfile(path):
+        raise HeapError("%s missing: run 'postProcess -func writeCellVolumes -time 0'" % path)
+    volume = foamcase.read_internal_field(path)
+    if len(volume) == 1:
+        volume = np.repeat(volume, len(alpha))
+    return float(np.sum(alpha * volume))
+
+
 def class_balance(case, D, psd_fractions, name="segregation"):
     """Each class's volume in the bin against its inflow at mixing.dat's
     times. Returns a dict of arrays over those times:
-      t, volume [time, class] (mixing.dat), inflow_psd (the PSD fraction
-      times the integrated alphaPhi0 over the inlet), inflow (the inlet's
+      t, volume [time, class] (mixing.dat), initial (the PSD fraction
+      times the grains in the bin at the start: well mixed), inflow_psd
+      (the PSD fraction times the integrated alphaPhi0 over the inlet),
+      inflow (the inlet's
       weighted sum of the class fractions: the same while the inlet fixes
       them), out_atmosphere (carried out with the air), diffusion_in (D
       alpha_f grad(w).S into the bin through the inlet, alpha_f = 1),
-      residual_psd = (volume - inflow_psd) / volume and residual (volume -
-      inflow + out_atmosphere - diffusion_in) / volume, solid_residual
-      (the same for the solid's volume, per step)."""
+      residual_psd = (volume - initial - inflow_psd) / volume and residual
+      (volume - initial - inflow + out_atmosphere - diffusion_in) /
+      volume, solid_residual (the same for the solid's volume, per
+      step)."""
     mixing, diameters = read_mixing(case, name)
     n = len(diameters)
     if n != len(psd_fractions):
@@ -287,7 +306,9 @@ def class_balance(case, D, psd_fractions, name="segregation"):
     out_atm = np.cumsum(dt[:, None] * class_out[:, :n], axis=0)
     diffusion = D * np.cumsum(dt[:, None] * grad_in[:, :n], axis=0)
     solid_out_c = np.cumsum(dt * solid_out[:, 0])
-    solid_res = (solid_v[:, 0] - inflow_total + solid_out_c) / np.maximum(solid_v[:, 0], 1e-300)
+    v0 = initial_solid_volume(case)
+    solid_res = (solid_v[:, 0] - v0 - inflow_total + solid_out_c) \
+        / np.maximum(solid_v[:, 0], 1e-300)
     tm = mixing["t_s"]
     idx = np.array([int(np.argmin(np.abs(t_in - t))) for t in tm], dtype=int)
     if len(idx) and np.max(np.abs(t_in[idx] - tm)) > 1e-9 * max(1.0, float(tm.max())):
@@ -296,14 +317,16 @@ def class_balance(case, D, psd_fractions, name="segregation"):
         if len(tm) else np.zeros((0, n))
     psd = np.asarray(psd_fractions)[None, :]
     out = {"t": tm, "diameters": diameters, "volume": volume,
+           "initial": psd * v0 * np.ones((len(tm), 1)),
            "inflow_psd": psd * inflow_total[idx, None], "inflow": inflow[idx],
            "out_atmosphere": out_atm[idx], "diffusion_in": diffusion[idx],
            "solid_out": solid_out_c[idx], "solid_inflow": inflow_total[idx],
-           "solid_residual_max": float(np.max(np.abs(solid_res[inflow_total > 0])))
-           if (inflow_total > 0).any() else float("nan")}
+           "solid_residual_max": float(np.max(np.abs(solid_res[(inflow_total + v0) > 0])))
+           if ((inflow_total + v0) > 0).any() else float("nan")}
     safe = np.maximum(np.abs(volume), 1e-300)
-    out["residual_psd"] = (volume - out["inflow_psd"]) / safe
-    out["residual"] = (volume - out["inflow"] + out["out_atmosphere"] - out["diffusion_in"]) / safe
+    out["residual_psd"] = (volume - out["initial"] - out["inflow_psd"]) / safe
+    out["residual"] = (volume - out["initial"] - out["inflow"] + out["out_atmosphere"]
+                       - out["diffusion_in"]) / safe
     return out
 
 
@@ -344,7 +367,8 @@ def analyse(case, inlet_margin=0.01, wall_margin=0.01):
     balance = class_balance(case, params["D"], f_mixing)
     return {"params": params, "grid": grid, "window": window,
             "times": times, "mixing": mixing, "diameters": diameters, "balance": balance,
-            "fine_diameter": float(d_psd[order[0]]), "fine_fraction_in": float(f_psd[order[0]])}
+            "fine_diameter": float(d_psd[order[0]]), "fine_fraction_in": float(f_psd[order[0]]),
+            "feed_dmean": float(np.sum(d_psd * f_psd))}
 
 
 def expected_angles(params):
@@ -441,10 +465,7 @@ def figure_profiles(result, states):
         axs[0].plot((grid.x[ok] - x0) * 1e3, s["fine"][ok], ".-", label="t = %g s" % s["t"])
         axs[1].plot((grid.x[ok] - x0) * 1e3, s["dmean"][ok] * 1e3, ".-", label="t = %g s" % s["t"])
     axs[0].axhline(result["fine_fraction_in"], color="k", ls=":", label="feed")
-    d_in = float(np.sum(result["diameters"] * result["balance"]["inflow_psd"][-1])
-                 / np.sum(result["balance"]["inflow_psd"][-1])) \
-        if len(result["balance"]["t"]) else float("nan")
-    axs[1].axhline(d_in * 1e3, color="k", ls=":", label="feed")
+    axs[1].axhline(result["feed_dmean"] * 1e3, color="k", ls=":", label="feed")
     axs[0].set_ylabel("fine fraction of the deposit's column")
     axs[1].set_ylabel("mean diameter of the column [mm]")
     for ax in axs:
@@ -586,19 +607,22 @@ def write_report(case, out, tool="makeReport.py"):
         r.add()
         r.paragraph(
             "mixing.dat's volume of each class in the bin against the PSD fraction times the "
-            "integrated inlet flux (alphaPhi0.solid over the inlet, every time step); the terms "
+            "grains in the bin at the start (%.6g m^3, well mixed) plus the integrated inlet "
+            "flux (alphaPhi0.solid over the inlet, every time step); the terms "
             "that would make them differ, measured by the same bookkeeping: grains carried "
             "out through the vent, classes diffusing through the inlet. Largest relative "
             "residual of the solid's own volume balance over all steps: %.2g."
-            % b["solid_residual_max"])
+            % (initial_solid_volume(case), b["solid_residual_max"]))
         rows = []
         for k in range(len(b["t"])):
             for a, d in enumerate(b["diameters"]):
                 rows.append(["%g" % b["t"][k], "%s mm" % _mm(d), "%.9g" % b["volume"][k, a],
-                             "%.9g" % b["inflow_psd"][k, a], "%.2e" % b["residual_psd"][k, a],
+                             "%.9g" % (b["initial"][k, a] + b["inflow_psd"][k, a]),
+                             "%.2e" % b["residual_psd"][k, a],
                              "%.2e" % b["out_atmosphere"][k, a],
                              "%.2e" % b["diffusion_in"][k, a]])
-        r.table(["t [s]", "class", "volume in the bin [m^3]", "PSD fraction x inflow [m^3]",
+        r.table(["t [s]", "class", "volume in the bin [m^3]",
+                 "PSD fraction x (initial + inflow) [m^3]",
                  "relative difference", "out through the vent [m^3]",
                  "diffused in at the inlet [m^3]"], rows)
 

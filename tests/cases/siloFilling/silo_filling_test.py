@@ -116,7 +116,7 @@ def check_balance(result):
     for k, t in enumerate(b["t"]):
         print("  t = %g s: class volumes %s m^3, PSD x inflow %s m^3, relative difference %s"
               % (t, " ".join("%.9g" % v for v in b["volume"][k]),
-                 " ".join("%.9g" % v for v in b["inflow_psd"][k]),
+                 " ".join("%.9g" % v for v in b["initial"][k] + b["inflow_psd"][k]),
                  " ".join("%.2e" % v for v in b["residual_psd"][k])))
     print("  largest |relative difference| %.2e (tolerance %g); out through the vent %.2e m^3,"
           " diffused in at the inlet %.2e m^3; solid's own balance %.2e"
