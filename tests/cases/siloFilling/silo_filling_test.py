@@ -17,7 +17,7 @@ results):
            The bin is closed to grains (the vent is a filter, alpha 0) and
            the feed's spout keeps the classes from diffusing back through
            the inlet, so what is left is the solvers' tolerances (alpha
-           1e-12, class fractions 1e-13 per step): measured 2.3e-8 at
+           1e-12, class fractions 1e-13 per step): measured 2.1e-8 at
            most (1 mm cells, 2 s: 4.0e-8). A class lost through the vent (inletOutlet there: 5e-4 in
            1.5 s) or diffusing through an inlet flush with the lid (3e-4 in
            1 s) fails it by two orders of magnitude.
@@ -26,8 +26,9 @@ results):
            far end's (the run-out's last quarter: the far wall, which the
            deposit reaches by 0.5 s) by at least FINES_MARGIN, and the
            inlet zone is finer than the feed and the far end coarser.
-           Measured at END = 0.75 s: 0.5141 against 0.4573 (difference
-           0.0569). FINES_MARGIN is a fifth of that: far above what no
+           Measured at END = 0.75 s: 0.5127 against 0.4585 (difference
+           0.0542; 0.0569 with the template's looser U and p_rgh
+           solvers). FINES_MARGIN is a fifth of that: far above what no
            segregation gives (0 to round-off: the feed is well mixed and
            every class moves with the bulk) and far below the measured
            difference (the run is deterministic on one rank; the 1 mm mesh
