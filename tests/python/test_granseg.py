@@ -17,6 +17,11 @@
               equals the closed-form profile to 1e-9; p linear
   foamcase    internalField write/read round trip; time folders in order
   bench       csv_text quotes a field with a comma or a quote (csv reads it back)
+  heap        on a synthetic bin (alpha smeared linearly over 4 cells about
+              a known straight surface): the alpha = 0.5 surface and the
+              fitted angle equal the line's to 1e-9; trapped air under the
+              surface does not move it; the deposit's fine fraction is the
+              alpha-weighted mean of the cells below it
   runcase     solver_cost and per_step of a synthetic log; run-parallel.sh on
               2 ranks: rank 0's output in the log, empty rank files removed,
               a failing rank's output kept and shown, a bad rank count refused
@@ -34,10 +39,12 @@ import sys
 import tempfile
 import unittest
 
+import numpy as np
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
-from granseg import bagnold, bench, foamcase, foamdict, layers, quadrature, runcase  # noqa: E402
+from granseg import bagnold, bench, foamcase, foamdict, heap, layers, quadrature, runcase  # noqa: E402,E501
 
 # reduced1d to test as a writer of layers.csv: --reduced1d EXE or $REDUCED1D
 REDUCED1D = os.environ.get("REDUCED1D")
@@ -329,6 +336,51 @@ class RunCase(unittest.TestCase):
                                  check=False)
                 self.assertEqual(rc, 2, bad)
                 self.assertIn("NP must be a positive integer", read(os.path.join(d, "log.y")))
+
+
+class Heap(unittest.TestCase):
+    """granseg.heap on a synthetic bin of 1 mm cells."""
+
+    dy = 1e-3
+    x = (np.arange(80) + 0.5) * 1e-3
+    y = (np.arange(60) + 0.5) * 1e-3
+
+    def field(self, angle, top=0.045):
+        h = top - self.x * math.tan(math.radians(angle))
+        yy, hh = np.meshgrid(self.y, h, indexing="ij")
+        return np.clip(0.5 + (hh - yy) / (4 * self.dy), 0, 1), h
+
+    def test_surface_and_angle(self):
+        alpha, h = self.field(23.0)
+        found = heap.surface_heights(alpha, self.y)
+        self.assertLess(float(np.max(np.abs(found - h))), 1e-12)
+        fit = heap.fit_angle(self.x, found, (0.02, 0.07), 3 * self.dy)
+        self.assertAlmostEqual(fit[0], 23.0, delta=1e-9)
+        self.assertLess(fit[3], 1e-12)
+        self.assertEqual(fit[4], int(np.sum((self.x >= 0.02) & (self.x <= 0.07))))
+
+    def test_trapped_air_below_the_surface(self):
+        alpha, h = self.field(15.0)
+        alpha[2:5, 30:40] = 0.0
+        found = heap.surface_heights(alpha, self.y)
+        self.assertLess(float(np.max(np.abs(found - h))), 1e-12)
+
+    def test_no_angle_while_the_toe_is_in_the_window(self):
+        alpha, h = self.field(30.0, top=0.03)
+        found = heap.surface_heights(alpha, self.y)
+        self.assertIsNotNone(heap.fit_angle(self.x, found, (0.0, 0.04), 3 * self.dy))
+        self.assertIsNone(heap.fit_angle(self.x, found, (0.06, 0.08), 3 * self.dy))
+
+    def test_deposit_fine_fraction(self):
+        alpha, h = self.field(20.0)
+        fine = np.where(self.y[:, None] < 0.01, 0.8, 0.3) * np.ones_like(alpha)
+        ff, dm, vol = heap.deposit_profile(alpha, [fine, 1 - fine], np.array([1e-3, 2e-3]),
+                                           self.y, h)
+        i = 10
+        sel = (self.y < h[i]) & (alpha[:, i] >= 0.5)
+        expected = float(np.sum(alpha[sel, i] * fine[sel, i]) / np.sum(alpha[sel, i]))
+        self.assertAlmostEqual(ff[i], expected, delta=1e-12)
+        self.assertAlmostEqual(dm[i], 1e-3 * expected + 2e-3 * (1 - expected), delta=1e-15)
 
 
 class Bench(unittest.TestCase):
