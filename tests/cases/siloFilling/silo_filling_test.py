@@ -34,6 +34,10 @@ results):
            difference (the run is deterministic on one rank; the 1 mm mesh
            gives 0.093 at 0.75 s, so a finer or coarser mesh keeps it).
 
+Broken on purpose (2026-12-23): with an inletOutlet vent the balance
+check fails (4.8e-4 > 1e-6); with c = 1e12 (no segregation) the fines
+check fails (0.5000 against 0.5000; the balance then closes to 8.9e-11).
+
 Usage (OpenFOAM environment of scripts/foam-env.sh):
   silo_filling_test.py --top REPO --work DIR [--end T]
 Exit status 0 when every check passes, 1 otherwise (one line per failure).
