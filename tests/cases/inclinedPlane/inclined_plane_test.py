@@ -309,7 +309,8 @@ def check_log(case, log):
                   "muI (nu1): granular pressure p - pRef from field p",
                   "muI (nu1): mean diameter from field dMean"):
         expect(proof in log, "log.interFoam: no '%s'" % proof)
-    check(re.search(r"^dqmomSegregation segregation:\s*$", log, flags=re.M),
+    check(re.search(r"^dqmomSegregation segregation:( granularSegregation \S+)?\s*$", log,
+                    flags=re.M),
           "log.interFoam: dqmomSegregation 'segregation' was not constructed")
     m = re.search(r"chute: normal \(([^)]*)\), flow direction \(([^)]*)\), theta (\S+) deg", log)
     check(m, "log.interFoam: no 'chute: normal ... theta ...' line of dqmomSegregation")
