@@ -509,8 +509,9 @@ def fv_option(key, value):
 
 def inflow_state(args):
     """The column's inflow weights and nodes [m] (2 nodes), from the
-    start-up report of a one-step run: (weights, nodes)."""
-    case = dq.prepare(args, "inflowState", 0.001)
+    start-up report of a one-step run: (weights, nodes). The run's folder
+    is the test's own (ctest runs the tests that call this in parallel)."""
+    case = dq.prepare(args, "inflowState_" + args.test, 0.001)
     interfoam(case)
     log = log_text(case)
 
