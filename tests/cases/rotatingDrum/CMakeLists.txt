@@ -1,7 +1,7 @@
 # Case test of cases/rotatingDrum (drum_test.py): its own Allrun, serial,
 # on a clean copy in this build folder. rolling: 1 s at 1 rev/s, a steady
 # angle between atan(mu_s) and atan(mu_2), a flowing layer, the granular
-# volume within 2 %; about 50 s of one core. Added from
+# volume within 2 %; about 65 s of one core. Added from
 # tests/cases/CMakeLists.txt, which defines SEG_TOP and SEG_PYTHON.
 if(NOT DEFINED SEG_TOP)
     set(SEG_TOP "${PROJECT_SOURCE_DIR}")
