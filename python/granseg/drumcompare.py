@@ -52,17 +52,18 @@ def dem_grid(dem_dir):
     return 1e-3 * np.array(xs), 1e-3 * np.array(zs), rows
 
 
-def bin_sums(x, z, W, WD, xe, ze):
-    """Sums of W and WD per bin (nx, nz) of the cell centres (x, z)."""
+def bin_sums(x, z, values, xe, ze):
+    """The sums of each array of values over the cells whose centres
+    (x, z) lie in each bin of the edges xe, ze: a list of (nx, nz) arrays."""
     i = np.searchsorted(xe, x, side="right") - 1
     k = np.searchsorted(ze, z, side="right") - 1
     ok = (i >= 0) & (i < len(xe) - 1) & (k >= 0) & (k < len(ze) - 1)
-    sw = np.zeros((len(xe) - 1, len(ze) - 1))
-    swd = np.zeros_like(sw)
-    sv = np.zeros_like(sw)
-    np.add.at(sw, (i[ok], k[ok]), W[ok])
-    np.add.at(swd, (i[ok], k[ok]), WD[ok])
-    return sw, swd, sv
+    sums = []
+    for v in values:
+        s = np.zeros((len(xe) - 1, len(ze) - 1))
+        np.add.at(s, (i[ok], k[ok]), np.asarray(v)[ok])
+        sums.append(s)
+    return sums
 
 
 def cfd_window(case, t_from, t_to, xe, ze):
@@ -71,7 +72,6 @@ def cfd_window(case, t_from, t_to, xe, ze):
     mesh = drum.Mesh.read(case)
     SW = np.zeros((len(xe) - 1, len(ze) - 1))
     SWD = np.zeros_like(SW)
-    SA = np.zeros_like(SW)
     SV = np.zeros_like(SW)
     per_time = []
     used = []
@@ -82,19 +82,16 @@ def cfd_window(case, t_from, t_to, xe, ze):
         alpha = drum.expand(foamcase.read_field(case, name, "alpha.solid"), len(mesh.x))
         d = drum.expand(foamcase.read_field(case, name, "dMean"), len(mesh.x))
         W = alpha * mesh.V
-        sw, swd, _ = bin_sums(mesh.x, mesh.z, W, W * d, xe, ze)
+        sw, swd, sv = bin_sums(mesh.x, mesh.z, (W, W * d, mesh.V), xe, ze)
         per_time.append((t, demdrum.segregation_index(sw, swd)[0]))
         if t_from - 1e-9 <= t <= t_to + 1e-9:
             SW += sw
             SWD += swd
-            sa, _, _ = bin_sums(mesh.x, mesh.z, alpha * mesh.V, alpha * mesh.V, xe, ze)
-            sv, _, _ = bin_sums(mesh.x, mesh.z, mesh.V, mesh.V, xe, ze)
-            SA += sa
             SV += sv
             used.append(t)
     if not used:
         raise CompareError("%s: no write time with dMean in [%g, %g] s" % (case, t_from, t_to))
-    alpha_bin = np.divide(SA, SV, out=np.zeros_like(SA), where=SV > 0)
+    alpha_bin = np.divide(SW, SV, out=np.zeros_like(SW), where=SV > 0)
     return SW, SWD, alpha_bin, per_time, used
 
 

@@ -364,7 +364,7 @@ class DrumCompare(unittest.TestCase):
         z = np.array([0.5e-3, 0.5e-3, 1.5e-3, 1.5e-3, 0.5e-3, 0.5e-3, 1.5e-3, 1.5e-3, 1e-3])
         W = np.array([1.0, 1, 1, 1, 3, 3, 3, 3, 7])
         d = np.array([1e-3] * 4 + [2e-3] * 4 + [9e-3])
-        sw, swd, _ = drumcompare.bin_sums(x, z, W, W * d, xe, ze)
+        sw, swd = drumcompare.bin_sums(x, z, (W, W * d), xe, ze)
         self.assertEqual(sw.tolist(), [[4.0], [12.0]])
         np.testing.assert_allclose(swd[:, 0] / sw[:, 0], [1e-3, 2e-3], rtol=1e-14)
         # complete segregation of 1 and 2 mm in volume fractions 1/4, 3/4:
