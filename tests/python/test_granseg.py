@@ -374,6 +374,63 @@ class DrumCompare(unittest.TestCase):
         self.assertAlmostEqual(demdrum.segregation_index(sw, swd)[0], expected, places=12)
 
 
+class DrumRheology(unittest.TestCase):
+    """granseg.drumrheology on a synthetic Bagnold layer: a uniform layer on
+    a slope theta whose law is the Jop law holds mu(I) = tan(theta), i.e. a
+    constant I_theta, at every depth (gammaDot = I_theta sqrt(p / rho_p) / d,
+    p = rho_p phi g cos(theta) h), so the profile built from it must give
+    back I_theta and a zero angle deficit for its own law."""
+
+    LAW = {"muS": 0.347, "mu2": 0.7, "I0": 0.332}
+
+    def layer(self, theta, phi=0.55, rho_p=2000.0, d=1.25e-3, H=0.01, n=401):
+        from granseg import drumrheology  # noqa: F401
+        mu = math.tan(math.radians(theta))
+        I_t = self.LAW["I0"] * (mu - self.LAW["muS"]) / (self.LAW["mu2"] - mu)
+        h = np.linspace(0.0, H, n)
+        p = rho_p * phi * 9.81 * math.cos(math.radians(theta)) * h
+        gamma = I_t * np.sqrt(p / rho_p) / d
+        # u(h) = int_h^H gamma dh' (zero at the layer's base), exactly:
+        # gamma = k sqrt(h) => u = (2/3) k (H^1.5 - h^1.5)
+        k = I_t * math.sqrt(phi * 9.81 * math.cos(math.radians(theta))) / d
+        u = 2.0 / 3.0 * k * (H ** 1.5 - h ** 1.5)
+        np.testing.assert_allclose(gamma, k * np.sqrt(h), rtol=1e-12)
+        return h, u, np.full(n, phi), I_t
+
+    def test_gives_back_the_layers_inertial_number_and_no_deficit(self):
+        from granseg import drumrheology
+        theta = 27.0
+        h, u, phi, I_t = self.layer(theta)
+        st = drumrheology.local_rheology(h, u, phi, theta, 2000.0, 1.25e-3)
+        # central differences of u ~ h^1.5 on 400 intervals: below 1e-3 of
+        # gammaDot away from the two ends (one-sided there, h^0.5 singular
+        # at h = 0); the median over the layer is the interior's
+        self.assertAlmostEqual(float(np.median(st["I"])) / I_t, 1.0, delta=1e-3)
+        self.assertAlmostEqual(st["stress_ratio"], math.tan(math.radians(theta)), places=14)
+        deficit, _ = drumrheology.law_angle_deficit(self.LAW, st)
+        # the ends' O(dh) errors move the depth-mean mu by < 0.01 deg here
+        self.assertLess(abs(deficit), 0.02)
+
+    def test_a_weaker_law_has_the_deficit_of_its_friction_at_I_theta(self):
+        from granseg import drumrheology
+        theta = 30.0
+        h, u, phi, I_t = self.layer(theta)
+        st = drumrheology.local_rheology(h, u, phi, theta, 2000.0, 1.25e-3)
+        weaker = {"muS": 0.176, "mu2": 0.643, "I0": 0.279}
+        expected = theta - math.degrees(math.atan(bagnold.jop_mu(0.176, 0.643, 0.279, I_t)))
+        deficit, _ = drumrheology.law_angle_deficit(weaker, st)
+        self.assertAlmostEqual(deficit, expected, delta=0.05)
+        self.assertGreater(deficit, 3.0)   # a real difference, not round-off
+
+    def test_refuses_a_profile_that_does_not_flow(self):
+        from granseg import drumrheology
+        h = np.linspace(0, 0.01, 11)
+        with self.assertRaises(drumrheology.RheologyError):
+            drumrheology.local_rheology(h, -np.ones(11), np.full(11, 0.6), 30, 2000, 1e-3)
+        with self.assertRaises(drumrheology.RheologyError):
+            drumrheology.local_rheology(h[::-1], np.ones(11), np.full(11, 0.6), 30, 2000, 1e-3)
+
+
 class RunCase(unittest.TestCase):
     def test_solver_cost(self):
         c = runcase.solver_cost(LOG)

@@ -13,6 +13,23 @@ does not stay at rest with this coupling, README.md "The drum at rest".)
             alpha.solid, every step) stays within 2 % of its start (the
             staircase wall's flux gains solid: 0.2-0.8 % in the first
             second, README.md "Granular volume")
+  closedBox the drum's square (40 x 40 cells of 1.25 mm, no circle cut
+            out) turned at 1 rev/s by rotatingWallVelocity, which moves
+            every face along itself (no flux through the wall: the
+            domain is closed), with the segregation on (system/segregation:
+            gravity direction, 2 nodes), 0.4 s: the granular volume and
+            both node volumes of mixing.dat stay constant to 1e-8 relative
+            (conservation: MULES' alpha flux and the function object's
+            node fluxes sum to zero over a closed domain; 1e-8 leaves room
+            for the alpha and weight solvers' tolerances), while the bed
+            moves (mean |U| of the granular phase above 0.01 m/s) and
+            segregates (segregation index grows). Measured: classes 2e-10
+            to 6e-9, growing linearly in time; the cause is MULESCorr's
+            undershoots (alpha down to -8e-6), which the transport clips
+            at zero to keep its matrix an M-matrix
+  closedBoxBounded  the same with MULESCorr no (explicit MULES, undershoots
+            below 1e-7): every class to 1e-10 (measured 3e-12), which
+            shows that the class transport itself is conservative
 The log proves muI was selected and read the pressure field p; the
 wall's rigid velocity was written (log.setWallVelocity); checkMesh passed.
 
@@ -22,8 +39,11 @@ Exit status 0 when every check passes, 1 otherwise (one line per failure).
 """
 
 import argparse
+import csv
 import math
 import os
+import re
+import shutil
 import subprocess
 import sys
 
@@ -87,15 +107,87 @@ def test_rolling(top, work):
         expect(drift < 0.02, "rolling: granular volume changes by %.2e >= 0.02" % drift)
 
 
+def test_closed_box(top, work, name="closedBox", mules_corr=True, bound=1e-8):
+    case = foamcase.copy_case(os.path.join(top, "cases", "rotatingDrum"),
+                              os.path.join(work, name))
+    with open(os.path.join(case, "constant", "runVariant"), "w") as f:
+        f.write("nCells 40;\nendTime 0.4;\nwriteInterval 0.1;\nsegregation true;\n"
+                "nProcs 1;\n")
+
+    def run(*cmd):
+        log = os.path.join(case, "log." + cmd[0])
+        with open(log, "w") as f:
+            rc = subprocess.call(list(cmd), cwd=case, stdout=f, stderr=subprocess.STDOUT)
+        if rc != 0:
+            raise runcase.RunError("%s: %s failed (exit %d), see %s" % (name, cmd[0], rc, log))
+
+    run("blockMesh")
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    run("setFields")
+    run("foamDictionary", "-entry", "boundaryField.wall", "-set",
+        "{ type rotatingWallVelocity; origin (0 0 0); axis (0 1 0); omega 6.283185307; "
+        "value uniform (0 0 0); }", "0/U")
+    # the classes method: each class volume is a conserved quantity (DQMOM's
+    # node volumes are not: its diffusion sources move volume between nodes)
+    run("foamDictionary", "-entry", "segregation.method", "-set", "classes", "system/segregation")
+    run("foamDictionary", "-entry", "segregation.nodes", "-remove", "system/segregation")
+    # mixing.dat's default 8 digits would round the volumes at ~1e-9 relative
+    run("foamDictionary", "-entry", "segregation.writePrecision", "-set", "15",
+        "system/segregation")
+    # MULES' implicit predictor (MULESCorr) and the flux converged to
+    # round-off, so that alpha itself is conserved to better than the 1e-8
+    # asked of the classes (at the case's tolerances the granular volume
+    # drifts by 2-3e-7 in 0.4 s)
+    path = os.path.join(case, "system", "fvSolution")
+    text = foamcase.read_text(path)
+    for block in ('"alpha.solid.*"', "p_rgh"):
+        head = text.index("    %s\n    {" % block)
+        end = text.index("}", head)
+        body = re.sub(r"tolerance\s+[^;]+;", "tolerance       1e-14;", text[head:end])
+        if not mules_corr:
+            body = body.replace("MULESCorr       yes;", "MULESCorr       no;")
+        expect(body != text[head:end], "%s: no tolerance in solvers.%s" % (name, block))
+        text = text[:head] + body + text[end:]
+    with open(path, "w") as f:
+        f.write(text)
+    run("interFoam")
+    text = runcase.read_log(case)
+    expect("segregationDirection gravity: a_s = -g" in text,
+           "%s: no gravity direction in the log" % name)
+    path = os.path.join(case, "postProcessing", "segregation", "0", "mixing.dat")
+    rows = list(csv.DictReader(open(path)))
+    expect(len(rows) >= 4, "%s: %d rows in mixing.dat, expected >= 4" % (name, len(rows)))
+    keys = [k for k in rows[0] if k.startswith("volume_")]
+    expect(len(keys) == 10, "%s: %d class volume columns, expected 10" % (name, len(keys)))
+    for key in keys:
+        v = np.array([float(r[key]) for r in rows])
+        drift = np.max(np.abs(v / v[0] - 1))
+        print("%s: %s relative drift %.2e" % (name, key, drift))
+        expect(drift < bound, "%s: %s drifts by %.2e >= %g" % (name, key, drift, bound))
+    series = drum.read_series(case, "solidVolume")
+    drift = np.max(np.abs(series[1] / series[1][0] - 1))
+    print("%s: granular volume relative drift %.2e" % (name, drift))
+    expect(drift < bound, "%s: granular volume drifts by %.2e >= %g" % (name, drift, bound))
+    speed = drum.read_series(case, "bedSpeed")
+    print("%s: granular mean |U| at the end %.3g m/s" % (name, speed[1][-1]))
+    expect(speed[1][-1] > 0.01, "%s: the bed does not move (%.3g m/s)" % (name, speed[1][-1]))
+    si = [float(r["segregationIndex"]) for r in rows]
+    print("%s: segregation index %s" % (name, ["%.3g" % v for v in si]))
+    expect(si[-1] > si[0], "%s: the segregation index does not grow (%s)" % (name, si))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--top", required=True, help="the repository")
     parser.add_argument("--work", required=True, help="folder for the case copies")
-    parser.add_argument("test", choices=("rolling",))
+    tests = {"rolling": test_rolling, "closedBox": test_closed_box,
+             "closedBoxBounded": lambda top, work: test_closed_box(
+                 top, work, "closedBoxBounded", mules_corr=False, bound=1e-10)}
+    parser.add_argument("test", choices=sorted(tests))
     args = parser.parse_args()
     os.makedirs(args.work, exist_ok=True)
     try:
-        {"rolling": test_rolling}[args.test](args.top, args.work)
+        tests[args.test](args.top, args.work)
     except (runcase.RunError, OSError, ValueError) as err:
         FAILURES.append(str(err))
     for f in FAILURES:

@@ -1,0 +1,200 @@
+#!/usr/bin/python3
+"""Can a mu(I) law hold the drum's flowing layer at its angle? The DEM's
+(and the CFD runs') layer through the axis: inertial number I(h) and the
+stress ratio tan(theta) it must carry, against mu(I) laws.
+
+  rheologyCheck.py --dem DEMPOST [--case RUN ...] [--from T0 --to T1]
+                   [--law NAME:MUS,MU2,I0 ...] --out DIR
+
+DEMPOST: cases/demDrum/postProcess.py's output (flowing_layer.csv and
+summary.json: the layer |s| < 2.5 mm through the axis in 1 mm bins, and the
+mean angle). RUN: cases/rotatingDrum runs; their profile through the axis
+(granseg.drum, the station nearest s = 0) is averaged over the write times
+of [T0, T1], phi = alpha.solid rhoBulk / rhoP. The laws default to the
+drum case's own (constant/drumParameters of the repository) and the chute
+DEM's mu(I) fit (cases/demChute/calibration/table.txt, first line).
+Writes DIR/README.md (the verdict per law and profile), layers.csv (every
+flowing depth: source, h, gammaDot, p, I, each law's mu) and rheology.png.
+The method and what it neglects: python/granseg/drumrheology.py.
+"""
+
+import argparse
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "python"))
+import granseg  # noqa: E402
+from granseg import drum, drumcompare, drumrheology, foamcase, outdir  # noqa: E402
+
+G = 9.81
+
+
+def default_laws():
+    params = drum.read_parameters(HERE)
+    laws = [("drum case (the paper's)", {"muS": float(params["muS"]), "mu2": float(params["mu2"]),
+                                          "I0": float(params["I0"])})]
+    path = os.path.join(TOP, "cases", "demChute", "calibration", "table.txt")
+    with open(path) as f:
+        first = f.readline()
+    m = re.search(r"--mu-s (\S+) --mu-2 (\S+) --I0 (\S+)", first)
+    if not m:
+        raise SystemExit("rheologyCheck.py: no '--mu-s A --mu-2 B --I0 C' on the first line of "
+                         + path)
+    laws.append(("chute DEM fit", {"muS": float(m.group(1)), "mu2": float(m.group(2)),
+                                   "I0": float(m.group(3))}))
+    return laws, params
+
+
+def parse_law(text):
+    name, sep, values = text.rpartition(":")
+    try:
+        muS, mu2, I0 = (float(v) for v in values.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError("--law expects NAME:MUS,MU2,I0, got '%s'" % text)
+    if not sep or not name:
+        raise argparse.ArgumentTypeError("--law expects NAME:MUS,MU2,I0, got '%s'" % text)
+    return name, {"muS": muS, "mu2": mu2, "I0": I0}
+
+
+def dem_state(dem_dir, params):
+    rows = drumcompare.read_csv(os.path.join(dem_dir, "flowing_layer.csv"))
+    with open(os.path.join(dem_dir, "summary.json")) as f:
+        summary = json.load(f)
+    theta = summary["angle_of_repose_deg"]["mean"]
+    h = np.array([float(r["h_mm"]) for r in rows]) * 1e-3
+    ut = np.array([float(r["u_t_m_s"]) for r in rows])
+    phi = np.array([float(r["solid_fraction"]) for r in rows])
+    d = 1e-3 * float(summary["d_bar_mm"])
+    return theta, drumrheology.local_rheology(h, ut, phi, theta, float(params["rhoP"]), d, G)
+
+
+def cfd_state(case, t_from, t_to):
+    params = drum.read_parameters(case)
+    mesh, results = drum.analyse_run(case, t_from)
+    results = [(t, r) for t, r in results if t <= t_to + 1e-9]
+    if not results:
+        raise SystemExit("rheologyCheck.py: %s has no write time in [%g, %g] s"
+                         % (case, t_from, t_to))
+    k = drum.centre_index(results[0][1]["stations"])
+    h = results[0][1]["h"]
+    alpha = np.nanmean([r["alpha_profiles"][k] for _, r in results], axis=0)
+    ut = np.nanmean([r["ut_profiles"][k] for _, r in results], axis=0)
+    theta = float(np.mean([r["angle_deg"] for _, r in results]))
+    # mu(I) of the run used the local mean diameter where dMean exists
+    # (meanDiameterField), the constant d elsewhere: the same here
+    d = np.full(len(h), float(params["d"]))
+    names = dict((t, n) for t, n in drum.write_times(case, t_from))
+    dm = []
+    for t, r in results:
+        path = os.path.join(case, names[t], "dMean")
+        if os.path.isfile(path):
+            field = drum.expand(foamcase.read_field(case, names[t], "dMean"), len(mesh.x))
+            x, z = r["surface"].point(np.full(len(h), r["stations"][k]), h)
+            dm.append(np.ma.filled(mesh.interpolator(field)(x, z), np.nan))
+    if dm:
+        d = np.nanmean(dm, axis=0)
+    keep = np.isfinite(alpha) & np.isfinite(ut) & np.isfinite(d) & (h >= -1e-3)
+    phi = alpha[keep] * float(params["rhoBulk"]) / float(params["rhoP"])
+    state = drumrheology.local_rheology(h[keep], ut[keep], phi, theta, float(params["rhoP"]),
+                                        d[keep], G)
+    law = {"muS": float(params["muS"]), "mu2": float(params["mu2"]), "I0": float(params["I0"])}
+    return theta, state, law, len(results), bool(dm)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dem", required=True, help="cases/demDrum/postProcess.py output folder")
+    ap.add_argument("--case", action="append", default=[], help="a rotatingDrum run (repeatable)")
+    ap.add_argument("--from", dest="t_from", type=float, default=1.0, help="[s] (default 1)")
+    ap.add_argument("--to", dest="t_to", type=float, default=3.0, help="[s] (default 3)")
+    ap.add_argument("--law", action="append", type=parse_law, default=[],
+                    help="an extra law NAME:MUS,MU2,I0 (repeatable)")
+    ap.add_argument("--out", required=True, help="result folder (owned: .granseg-output)")
+    args = ap.parse_args(argv)
+    laws, params = default_laws()
+    laws += args.law
+    theta, state = dem_state(args.dem, params)
+    profiles = [("DEM " + args.dem, theta, state, None, None)]
+    for case in args.case:
+        th, st, law, n, local_d = cfd_state(case, args.t_from, args.t_to)
+        profiles.append(("CFD " + case, th, st, law,
+                         "%d write times, %s" % (n, "local dMean" if local_d else "constant d")))
+
+    try:
+        folder = outdir.OwnedFolder(args.out, "cases/rotatingDrum/rheologyCheck.py")
+        with folder as tmp:
+            write(tmp, profiles, laws, args)
+    except (outdir.OutputError, OSError) as e:
+        sys.stderr.write("rheologyCheck.py: error: %s\n" % e)
+        return 1
+    for note in folder.notes:
+        print("rheologyCheck.py: " + note)
+    print("rheologyCheck.py: wrote %s" % args.out)
+    return 0
+
+
+def write(folder, profiles, laws, args):
+    lines = ["# The drum's flowing layer: can a mu(I) law hold it at its angle?", "",
+             "granularSegregation %s. `cases/rotatingDrum/rheologyCheck.py --dem %s%s "
+             "--from %g --to %g`. Method: `python/granseg/drumrheology.py` (the layer "
+             "through the axis is uniform along the surface, so its stress ratio is "
+             "tan(theta) at every depth)." % (granseg.version(), args.dem,
+                                              "".join(" --case " + c for c in args.case),
+                                              args.t_from, args.t_to), "",
+             "| profile | angle [deg] | flowing depths | I range | mean I | law | mean mu_law(I) "
+             "| atan of it [deg] | deficit [deg] |", "|---|---|---|---|---|---|---|---|---|"]
+    csv = ["source,h_mm,gamma_dot_1_s,p_Pa,I," + ",".join("mu_" + re.sub(r"\W+", "_", n)
+                                                         for n, _ in laws)]
+    for name, theta, st, own, n in profiles:
+        cases = list(laws) + ([("its own", own)] if own else [])
+        for lname, law in cases:
+            deficit, mu = drumrheology.law_angle_deficit(law, st)
+            lines.append("| %s | %.2f | %d | %.3f-%.3f | %.3f | %s (%g, %g, %g) | %.3f | %.2f | %.2f |"
+                         % (name + ("" if n is None else " (%s)" % n), theta,
+                            len(st["h"]), st["I"].min(), st["I"].max(),
+                            drumrheology.depth_weighted_I(st), lname, law["muS"], law["mu2"],
+                            law["I0"], mu, math.degrees(math.atan(mu)), deficit))
+        for i in range(len(st["h"])):
+            csv.append("%s,%.4g,%.5g,%.5g,%.5g,%s" % (
+                name.split()[0], 1e3 * st["h"][i], st["gamma_dot"][i], st["p"][i], st["I"][i],
+                ",".join("%.5g" % drumrheology.law_mu(l, st["I"][i]) for _, l in laws)))
+    lines += ["", "deficit = angle - atan(mean mu_law(I(h))): positive where the law, at the "
+              "layer's own inertial numbers, carries less than tan(angle), i.e. would let the "
+              "layer flow at a lower angle.", "", "![rheology](rheology.png)", ""]
+    with open(os.path.join(folder, "README.md"), "w") as f:
+        f.write("\n".join(lines))
+    with open(os.path.join(folder, "layers.csv"), "w") as f:
+        f.write("\n".join(csv) + "\n")
+    figure(folder, profiles, laws)
+
+
+def figure(folder, profiles, laws):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    I = np.logspace(-3, 0.3, 200)
+    for lname, law in laws:
+        ax.plot(I, drumrheology.law_mu(law, I), label="%s (%g, %g, %g)"
+                % (lname, law["muS"], law["mu2"], law["I0"]))
+    for (name, theta, st, _, _), mk in zip(profiles, "os^vD<>"):
+        ax.plot(st["I"], np.full(len(st["I"]), st["stress_ratio"]), mk, ls="none",
+                label="%s layer: tan %.1f deg" % (name.split()[0], theta))
+    ax.set_xscale("log")
+    ax.set_xlabel("inertial number I")
+    ax.set_ylabel("stress ratio mu")
+    ax.legend(fontsize=7)
+    fig.savefig(os.path.join(folder, "rheology.png"), dpi=100, bbox_inches="tight")
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
