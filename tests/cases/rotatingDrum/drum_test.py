@@ -29,7 +29,10 @@ does not stay at rest with this coupling, README.md "The drum at rest".)
             at zero to keep its matrix an M-matrix
   closedBoxBounded  the same with MULESCorr no (explicit MULES, undershoots
             below 1e-7): every class to 1e-10 (measured 3e-12), which
-            shows that the class transport itself is conservative
+            shows that the class transport itself is conservative;
+            closedBox also runs the stock samplers of the case's
+            system/sampling (a cellZone mean, probes, a line: see
+            docs/sampling.md) and checks them against numpy
 The log proves muI was selected and read the pressure field p; the
 wall's rigid velocity was written (log.setWallVelocity); checkMesh passed.
 
@@ -174,6 +177,58 @@ def test_closed_box(top, work, name="closedBox", mules_corr=True, bound=1e-8):
     si = [float(r["segregationIndex"]) for r in rows]
     print("%s: segregation index %s" % (name, ["%.3g" % v for v in si]))
     expect(si[-1] > si[0], "%s: the segregation index does not grow (%s)" % (name, si))
+    if mules_corr:
+        check_sampling(case, run)
+
+
+def check_sampling(case, run):
+    """The stock samplers of system/sampling (docs/sampling.md) on the last
+    write time, against numpy on the written fields: the cellZone's
+    alpha-weighted mean diameter, the probes' and the line's cell values
+    (interpolationScheme cell: the value of the cell holding the point;
+    the mesh is Cartesian, so that is the cell with the nearest centre).
+    8 written digits: 1e-7 relative."""
+    run("topoSet", "-dict", "system/topoSetDict.core")
+    run("postProcess", "-dict", "system/sampling", "-fields", "(dMean alpha.solid U)",
+        "-time", "0.4")
+    run("postProcess", "-funcs", "(writeCellCentres writeCellVolumes)", "-time", "0.4")
+    C = foamcase.read_field(case, "0.4", "C")
+    V = foamcase.read_field(case, "0.4", "V")
+    alpha = foamcase.read_field(case, "0.4", "alpha.solid")
+    dmean = foamcase.read_field(case, "0.4", "dMean")
+    core = np.hypot(C[:, 0], C[:, 2]) < 0.01
+    expected = (alpha * V * dmean)[core].sum() / (alpha * V)[core].sum()
+    path = os.path.join(case, "postProcessing", "coreMeanDiameter", "0.4", "volFieldValue.dat")
+    last = [line.split() for line in open(path) if line.strip() and not line.startswith("#")][-1]
+    got = float(last[1])
+    print("sampling: core mean diameter %.8g m, numpy %.8g m" % (got, expected))
+    expect(abs(got / expected - 1) < 1e-7, "sampling: coreMeanDiameter %.8g, numpy %.8g"
+           % (got, expected))
+
+    def cell_of(x, z):
+        return int(np.argmin((C[:, 0] - x) ** 2 + (C[:, 2] - z) ** 2))
+
+    path = os.path.join(case, "postProcessing", "bedProbes", "0.4", "dMean")
+    if not os.path.isfile(path):
+        path = os.path.join(case, "postProcessing", "bedProbes", "0.1", "dMean")
+    rows = [line.split() for line in open(path) if line.strip() and not line.startswith("#")]
+    probes = ((2e-4, -0.0051), (2e-4, -0.0151), (-0.0149, -0.0101))
+    values = [float(v) for v in rows[-1][1:]]
+    expect(abs(float(rows[-1][0]) - 0.4) < 1e-9, "sampling: last probe row at t = %s" % rows[-1][0])
+    for (x, z), v in zip(probes, values):
+        ref = dmean[cell_of(x, z)]
+        expect(abs(v / ref - 1) < 1e-7, "sampling: probe (%g, %g) dMean %.8g, cell %.8g"
+               % (x, z, v, ref))
+    path = os.path.join(case, "postProcessing", "axisLine", "0.4",
+                        "vertical_alpha.solid_dMean.csv")
+    line = list(csv.DictReader(open(path)))
+    expect(len(line) == 100, "sampling: %d points on the line, expected 100" % len(line))
+    # relative to the largest dMean (air cells may hold dMean 0)
+    worst = max(abs(float(r["dMean"]) - dmean[cell_of(2e-4, float(r["z"]))])
+                for r in line) / np.abs(dmean).max()
+    print("sampling: %d probes and %d line points match their cells to %.1e"
+          % (len(values), len(line), worst))
+    expect(worst < 1e-7, "sampling: line dMean differs from its cells by %.2e" % worst)
 
 
 def main():
