@@ -4,6 +4,8 @@
 #   docs.troubleshooting  every fatal message of lib/, core/, reduced1d/ has an
 #                         entry in docs/troubleshooting.md, and no entry is stale
 #   docs.runnable         the ```sh runnable blocks of README.md and docs/*.md run
+#   docs.links            every relative link and anchor of README.md,
+#                         CHANGELOG.md and docs/**/*.md resolves in the repository
 #   docs.version          VERSION is what reduced1d, reduced1d-calibrate,
 #                         granseg and the dqmomSegregation banner print
 # Each takes seconds. The Python is Debian's, with python/ on PYTHONPATH
@@ -14,6 +16,10 @@ set(docs_env "source '${SEG_TOP}/scripts/foam-env.sh' && exec ${docs_python} \"$
 add_test(NAME docs.troubleshooting
     COMMAND ${docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/troubleshooting_test.py --top ${SEG_TOP})
 set_tests_properties(docs.troubleshooting PROPERTIES TIMEOUT 60 LABELS docs)
+
+add_test(NAME docs.links
+    COMMAND ${docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/links_test.py --top ${SEG_TOP})
+set_tests_properties(docs.links PROPERTIES TIMEOUT 60 LABELS docs)
 
 if(TARGET reduced1d AND TARGET reduced1d-calibrate)
     add_test(NAME docs.reference
