@@ -110,7 +110,8 @@ def check_link(top, held, path, target):
             is_file, is_dir = os.path.isfile(resolved), os.path.isdir(resolved)
         if not is_file and not is_dir:
             if os.path.exists(resolved):
-                return "%s exists here but is not a file of the repository (generated or ignored)" % rel
+                return ("%s exists here but is not a file of the repository"
+                        " (generated or ignored)" % rel)
             return "no file or folder %s" % rel
         if is_dir and anchor:
             return "an anchor on a folder (%s)" % rel
