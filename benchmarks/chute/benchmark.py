@@ -48,7 +48,7 @@ from granseg import bench, foamcase, foamdict, runcase  # noqa: E402
 
 # glibc's heap policy of the function object's mallocTuning, given to a run
 # without it through the environment: timings then compare like with like
-# (README "How fast", heap trimming)
+# (docs/performance.md, "Heap trimming")
 MALLOC_ENV = {"MALLOC_TRIM_THRESHOLD_": "1073741824", "MALLOC_TOP_PAD_": "67108864",
               "MALLOC_MMAP_THRESHOLD_": "1073741824"}
 SAME_HEAP = "same heap policy (MALLOC_*)"

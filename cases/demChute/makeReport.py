@@ -22,7 +22,7 @@ mu_2 0.643, I0 0.279), with --method classes and with --method dqmom
   cfd_layers_M1.png         the CFD's layer M1 (compareCFD.py results in
                             results/cfd/) against the DEM and reduced1d
                             (copied to results/cfd/layers_M1.png for the
-                            top-level README)
+                            README and docs/validation.md)
   cfd_velocity.png          the CFD's velocity profiles at the end
   sensitivity_bottom.png    bottom layer for several D and c (the paper's
                             Figs. 13-14) with the DEM line
@@ -771,7 +771,7 @@ def write_report(tmp_out, results, main_run, models, runs, target, sensitivity):
     if cfd:
         cfd_figures(tmp_out, cfd)
         lines.extend(cfd_lines(cfd))
-        # the copy the top-level README shows (report/ is not committed)
+        # the copy docs/validation.md shows (report/ is not committed)
         shutil.copyfile(os.path.join(tmp_out, "cfd_layers_M1.png"),
                         os.path.join(results, "cfd", "layers_M1.png"))
     w("## Velocity profiles against the paper's mu(I)")

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The shipped cases' 'uncorrected' Laplacian and snGrad schemes are exact
-only on an orthogonal mesh (README, "Settings that make it fast"): for each
+only on an orthogonal mesh (docs/performance.md, "Settings that make it fast"): for each
 case whose system/fvSchemes uses them, build its mesh (blockMesh on a copy)
 and require checkMesh's "Mesh non-orthogonality Max" to be below 1e-6
 degrees, and system/fvSolution to cache grad(U). A case whose mesh is made

@@ -105,7 +105,7 @@ Note
     The phase continuity of a step of several flow steps holds exactly
     (transportIntervalAccumulator). The bulk transport's Courant number is
     not part of the budget: the bulk transport is implicit, and on the
-    shipped chutes the layers do not change with it (README, the
+    shipped chutes the layers do not change with it (docs/performance.md, the
     transportInterval table); maxTransportInterval bounds it.
 
 SourceFiles
