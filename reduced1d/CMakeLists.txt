@@ -20,11 +20,14 @@ add_library(reduced1dlib STATIC
     src/prediction.cpp
     src/output.cpp
     src/stagedOutput.cpp
+    src/material.cpp
+    src/fitFile.cpp
     src/commandLine.cpp)
 target_include_directories(reduced1dlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reduced1dlib PUBLIC segcore)
 target_compile_definitions(reduced1dlib PUBLIC
-    R1D_DEFAULT_PSD="${PROJECT_SOURCE_DIR}/data/seed_psd_10class.csv")
+    R1D_DEFAULT_PSD="${PROJECT_SOURCE_DIR}/data/seed_psd_10class.csv"
+    R1D_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 
 # Figures of the command-line programs (reduced1d, reduced1d-bench)
 add_library(reduced1dfigures STATIC src/figures.cpp)

@@ -45,6 +45,9 @@ const std::vector<ParameterRange>& parameterRanges()
         {"rhoP", "a grain density", "kg/m^3", 1.0, 30000.0,
          "grains lighter than air (1.2 kg/m^3) do not settle into a bed; the densest element, osmium, is "
          "22590 kg/m^3"},
+        {"phi", "a solid fraction", "", 0.2, 1.0,
+         "below 0.2 the grains are a granular gas, not a dense mu(I) flow; no packing fills more than all of the "
+         "space"},
         {"d", "a grain diameter", "m", 1e-6, 1.0,
          "below a micrometre powders are cohesive, not free-flowing; above 1 m grains are boulders, not a "
          "continuum"},

@@ -8,6 +8,7 @@
 
 #include "r1d/calibrateCommand.hpp"
 #include "r1d/figures.hpp"
+#include "r1d/fitFile.hpp"
 #include "r1d/output.hpp"
 
 int main(int argc, char** argv)
@@ -43,6 +44,8 @@ int main(int argc, char** argv)
             {
                 out->write(f.first, f.second);
             }
+            // the machine-readable fit (reduced1d --fit-file)
+            out->write("fitParameters", r1d::fitFileText(r, cl.options, cl.data, SEG_VERSION));
             if (cl.plots)
             {
                 figures = r1d::makeFigures(R1D_PYTHON, R1D_CALIBRATION_PLOT_SCRIPT, out->path());
@@ -58,7 +61,7 @@ int main(int argc, char** argv)
         if (out)
         {
             const std::string& dir = out->target();
-            std::cout << "  wrote " << dir << "/fit.csv, correlation.csv, fit_layers.csv, fit_velocity.csv\n";
+            std::cout << "  wrote " << dir << "/fit.csv, correlation.csv, fit_layers.csv, fit_velocity.csv, fitParameters\n";
             if (cl.plots)
             {
                 std::cout << "  " << (figures.empty() ? "figures written to " + dir : figures) << "\n";

@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "seg/errors.hpp"
+#include "r1d/fitFile.hpp"
 #include "r1d/kinematics.hpp"
+#include "r1d/material.hpp"
 #include "seg/numberText.hpp"
 #include "seg/psd.hpp"
 #include "seg/ranges.hpp"
@@ -32,6 +34,13 @@ namespace
 {
 
 const double degree = M_PI / 180.0;
+
+// flag, the value it sets (a range name, or a closure's type), ..., null
+const char* const materialFlagNames[] = {
+    "--mu-s", "muS", "--mu-2", "mu2", "--I0", "I0", "--rho-p", "rhoP", "--phi", "phi",
+    "--segregation-velocity", "segregationVelocity", "--drag", "drag", "--c", "c", "--c0", "c0",
+    "--p0", "p0", "--beta-p", "betaP", "--I-r", "Ir", "--beta-I", "betaI", "--diffusivity", "diffusivity",
+    "--D", "D", "--D-a", "a", "--D0", "D0", "--g", "g", nullptr};
 const double maxEndTime = 1e6;   // s: 11 days of flow
 
 class Arguments
@@ -159,6 +168,17 @@ std::string helpText(const std::string& defaultPsd)
           "                   (default " << defaultPsd << ")\n"
           "  --theta DEG      inclination [degrees], atan(mu_s) < theta < atan(mu_2)  (30)\n"
           "  --depth M        flow depth H [m], above the largest grain, <= 10  (0.015)\n"
+          "  --material NAME|FILE  mu(I), grain density, solid fraction and segregation\n"
+          "                   set from a material dictionary: NAME in the repository's\n"
+          "                   materials/ (or $GRANSEG_MATERIALS), FILE any path; flags\n"
+          "                   given override its values; the run prints each value's origin\n"
+          "  --segregation-set NAME  a segregation set of the --material other than its\n"
+          "                   default (segregation/default)\n"
+          "  --fit-file FILE  predict with reduced1d-calibrate's fit (its --out DIR/\n"
+          "                   fitParameters: closures, values, covariance) and print 95 %\n"
+          "                   intervals of the layer means and the surface velocity\n"
+          "                   (linearised: central differences over +-1 standard error,\n"
+          "                   Student's t); flags override its other values\n"
           "\n"
           "Closures (the function object's dictionary names in brackets):\n"
           "  --segregation-velocity NAME  [segregationVelocity]                (marks2012)\n"
@@ -252,11 +272,19 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     double thetaDeg = 30.0;
     bool steadyGiven = false, tEndGiven = false, depthGiven = false, flowGiven = false;
     bool toleranceGiven = false, layerGiven = false;
-    std::string cGiven, powerGiven, dGiven, shearGiven, kinematicsPath;
+    std::string cGiven, powerGiven, dGiven, shearGiven, kinematicsPath, materialArg, setArg, fitArg;
+    std::vector<std::string> given;   // the values given as flags (range names), for --material
     Arguments a(args);
     while (!a.done())
     {
         const std::string f = a.next();
+        for (int k = 0; materialFlagNames[k]; k += 2)
+        {
+            if (f == materialFlagNames[k])
+            {
+                given.push_back(materialFlagNames[k + 1]);
+            }
+        }
         if (f == "--help" || f == "-h")
         {
             cl.help = true;
@@ -397,12 +425,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         }
         else if (f == "--phi")
         {
-            o.model.chute.phi = a.number(f, "a solid fraction");
             // a granular gas below 0.2 (no enduring contacts: no mu(I)
             // friction); no packing fills more than all of the space
-            require(o.model.chute.phi >= 0.2 && o.model.chute.phi <= 1.0, f, o.model.chute.phi,
-                    "a solid fraction in [0.2, 1]: below 0.2 the grains are a granular gas, not a "
-                    "dense mu(I) flow");
+            o.model.chute.phi = ranged(f, "phi", a.number(f, "a solid fraction"));
         }
         else if (f == "--g")
         {
@@ -504,6 +529,26 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         {
             cl.version = true;
         }
+        else if (f == "--material")
+        {
+            materialArg = a.value(f, "a material name (materials/) or a material file");
+            if (materialArg.empty())
+            {
+                throw seg::InputError("--material: empty name, expected a material name or a file");
+            }
+        }
+        else if (f == "--fit-file")
+        {
+            fitArg = a.value(f, "a fit file of reduced1d-calibrate (DIR/fitParameters)");
+            if (fitArg.empty())
+            {
+                throw seg::InputError("--fit-file: empty file name, expected a fit file of reduced1d-calibrate");
+            }
+        }
+        else if (f == "--segregation-set")
+        {
+            setArg = a.value(f, "a segregation set of the --material");
+        }
         else
         {
             throw seg::InputError("unknown option " + f + " (see reduced1d --help)");
@@ -512,6 +557,44 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     if (cl.help || cl.version)
     {
         return cl;
+    }
+    if (!setArg.empty() && materialArg.empty())
+    {
+        throw seg::InputError("--segregation-set " + setArg + ": a set of a --material, expected --material NAME");
+    }
+    if (!materialArg.empty())
+    {
+        const std::string folder = materialsFolder(R1D_MATERIALS_DIR);
+        const std::string path = resolveMaterial(materialArg, folder);
+        const Material mat = readMaterial(path, materialArg, setArg);
+        cl.valueSources = applyMaterial(mat, given, o.model);
+        cl.materialText = "material " + materialArg + " (" + path + ")"
+                          + (mat.setName.empty() ? std::string(", no segregation set")
+                                                 : ", segregation set " + mat.setName);
+        cl.materialSources = {"mu(I): " + mat.muISource};
+        if (!mat.grainsSource.empty())
+        {
+            cl.materialSources.push_back("grains: " + mat.grainsSource);
+        }
+        if (!mat.setSource.empty())
+        {
+            cl.materialSources.push_back("segregation set " + mat.setName + ": " + mat.setSource);
+        }
+        cl.inputs.push_back({"--material", path});
+    }
+    if (!fitArg.empty())
+    {
+        if (!materialArg.empty())
+        {
+            throw seg::InputError("--fit-file and --material exclude each other: the fit file holds the fitted "
+                                  "material's model, expected one of them");
+        }
+        cl.fit = std::make_shared<FitFile>(readFitFile(fitArg));
+        cl.valueSources = applyFitFile(*cl.fit, given, flowGiven || !kinematicsPath.empty(), o.model);
+        cl.materialText = "fit file " + fitArg + " (" + std::to_string(cl.fit->names.size())
+                          + " fitted parameters, " + std::to_string(cl.fit->degreesOfFreedom)
+                          + " degrees of freedom, reduced chi^2 " + seg::numberText(cl.fit->reducedChi2, 4) + ")";
+        cl.inputs.push_back({"--fit-file", fitArg});
     }
     if (steadyGiven && tEndGiven)
     {

@@ -32,6 +32,21 @@ int main(int argc, char** argv)
             std::cout << r1d::dictionaryEntries(cl.options.model);
             return 0;
         }
+        if (!cl.materialText.empty())
+        {
+            // where each value came from: the material, a flag or the default
+            std::cout << "reduced1d: " << cl.materialText << "\n  values:";
+            for (std::size_t k = 0; k < cl.valueSources.size(); ++k)
+            {
+                const r1d::ValueSource& v = cl.valueSources[k];
+                std::cout << (k == 0 ? " " : ", ") << v.name << " " << v.value << " (" << v.source << ")";
+            }
+            std::cout << "\n";
+            for (const std::string& s : cl.materialSources)
+            {
+                std::cout << "  source of " << s << "\n";
+            }
+        }
         // the output folder checked before the solve, written whole after it
         std::unique_ptr<r1d::StagedOutput> out;
         if (!cl.outDir.empty())
@@ -43,10 +58,19 @@ int main(int argc, char** argv)
             }
         }
         const r1d::Prediction p = r1d::predict(cl.options);
+        r1d::IntervalResult iv;
+        if (cl.fit)
+        {
+            iv = r1d::predictionIntervals(cl.options, *cl.fit);
+        }
         std::string figures;
         if (out)
         {
             r1d::writeOutputs(p, *out);
+            if (cl.fit)
+            {
+                out->write("intervals.csv", r1d::intervalsCsv(iv));
+            }
             if (cl.plots)
             {
                 figures = r1d::makeFigures(R1D_PYTHON, R1D_PLOT_SCRIPT, out->path());
@@ -59,10 +83,15 @@ int main(int argc, char** argv)
             }
         }
         r1d::printSummary(p, std::cout);
+        if (cl.fit)
+        {
+            r1d::printIntervals(iv, std::cout);
+        }
         if (out)
         {
             const std::string& dir = out->target();
-            std::cout << "  wrote " << dir << "/layers.csv, profile.csv, case.csv, input_psd.csv\n";
+            std::cout << "  wrote " << dir << "/layers.csv, profile.csv, case.csv, input_psd.csv"
+                      << (cl.fit ? ", intervals.csv" : "") << "\n";
             if (cl.plots)
             {
                 std::cout << "  " << (figures.empty() ? "figures written to " + dir : figures) << "\n";

@@ -39,6 +39,7 @@ const std::vector<FlagOf> flags = {
     {"mu2", "--mu-2", {"--mu-s", "0.001"}, 1.0},
     {"I0", "--I0", {}, 1.0},
     {"rhoP", "--rho-p", {}, 1.0},
+    {"phi", "--phi", {}, 1.0},
     {"d", "--fixed-d", {"--depth", "10", "--layer-thickness", "1"}, 1e3},
 };
 

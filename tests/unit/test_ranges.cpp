@@ -25,6 +25,9 @@ namespace
 // the parameters the issue lists: every one has a range
 const std::vector<std::string> closureParameters = {"D",   "a",    "D0",  "c",   "c0",  "p0",   "betaP",
                                                     "Ir",  "betaI", "muS", "mu2", "I0", "rhoP", "d"};
+// the parameters of reduced1d alone (the CFD's solid fraction is its alpha
+// field): in the table for reduced1d's flags and the materials/ files
+const std::vector<std::string> reduced1dParameters = {"phi"};
 
 std::string readSource(const std::string& relative)
 {
@@ -54,7 +57,12 @@ TEST_CASE("ranges: every closure parameter has one range, with a unit and a reas
         INFO(n);
         CHECK(names.count(n) == 1);
     }
-    CHECK(names.size() == closureParameters.size());
+    for (const std::string& n : reduced1dParameters)
+    {
+        INFO(n);
+        CHECK(names.count(n) == 1);
+    }
+    CHECK(names.size() == closureParameters.size() + reduced1dParameters.size());
 }
 
 TEST_CASE("ranges: the paper's values lie inside, the issue's extremes outside", "[ranges]")
@@ -63,7 +71,7 @@ TEST_CASE("ranges: the paper's values lie inside, the issue's extremes outside",
     const std::vector<std::pair<std::string, double>> paper = {
         {"D", 1.2e-5}, {"a", 0.108}, {"D0", 0.0},   {"c", 6e4},      {"c0", 6e4},   {"p0", 100.0}, {"betaP", 0.0},
         {"Ir", 1.0},   {"betaI", 0.0}, {"muS", 0.176}, {"mu2", 0.643}, {"I0", 0.279}, {"rhoP", 2000.0},
-        {"d", 1.25e-3}};
+        {"d", 1.25e-3}, {"phi", 0.63}};
     for (const auto& p : paper)
     {
         INFO(p.first);

@@ -2,9 +2,12 @@
 #ifndef R1D_COMMAND_LINE_HPP
 #define R1D_COMMAND_LINE_HPP
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "r1d/fitFile.hpp"
+#include "r1d/material.hpp"
 #include "r1d/prediction.hpp"
 #include "r1d/stagedOutput.hpp"
 
@@ -22,6 +25,12 @@ struct CommandLine
     bool version = false;           // --version: print the release (VERSION) and exit
     bool printEntries = false;      // --print-entries: the closures as dictionary entries
     bool timeSchemeGiven = false;   // --time-scheme on the command line
+    // --material: "material NAME (FILE), segregation set S", each value's
+    // origin and the material's sources (printed before the run)
+    std::string materialText;
+    std::vector<ValueSource> valueSources;
+    std::vector<std::string> materialSources;
+    std::shared_ptr<FitFile> fit;   // --fit-file: predict with intervals
 };
 
 // Throws seg::InputError with a one-line message naming the flag (or the
