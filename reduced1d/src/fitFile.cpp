@@ -72,8 +72,8 @@ std::string fitFileText(const CalibrationResult& r, const CalibrationOptions& o,
     os << "// data sets:\n";
     for (const DataSet& d : data)
     {
-        os << "//   " << d.name << ": theta " << num(d.options.model.chute.theta * 180.0 / M_PI) << " deg, depth "
-           << num(d.options.model.chute.depth) << " m, PSD " << d.options.psdSource << "\n";
+        os << "//   " << d.name << ": theta " << numberText(d.options.model.chute.theta * 180.0 / M_PI)
+           << " deg, depth " << numberText(d.options.model.chute.depth) << " m, PSD " << d.options.psdSource << "\n";
     }
     os << "\nclosures\n{\n    segregationVelocity " << m.segregationVelocity << ";\n    dragCoefficient     "
        << m.drag << ";\n    diffusivityModel    " << m.diffusivityModel << ";\n    flow                "

@@ -11,6 +11,7 @@ add_executable(segUnitTests
     test_bagnold.cpp
     test_bad_input.cpp
     test_ranges.cpp
+    test_dictionary.cpp
 )
 target_link_libraries(segUnitTests PRIVATE segcore Catch2::Catch2)
 target_compile_definitions(segUnitTests PRIVATE
