@@ -308,9 +308,8 @@ std::string Dictionary::getWord(const std::string& key) const
     const Entry& e = entry(key);
     if (e.dict || e.value.size() != 1)
     {
-        throw InputError(where(key) + ": " + entryName(key) + " is "
-                         + (e.dict ? std::string("a sub-dictionary") : std::to_string(e.value.size()) + " values")
-                         + ", expected one word or \"string\"");
+        const std::string got = e.dict ? std::string("a sub-dictionary") : std::to_string(e.value.size()) + " values";
+        throw InputError(where(key) + ": " + entryName(key) + " is " + got + ", expected one word or \"string\"");
     }
     return e.value[0].text;
 }

@@ -271,7 +271,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     PredictionOptions& o = cl.options;
     double thetaDeg = 30.0;
     bool steadyGiven = false, tEndGiven = false, depthGiven = false, flowGiven = false;
-    bool toleranceGiven = false, layerGiven = false;
+    bool toleranceGiven = false, layerGiven = false, materialGiven = false;
     std::string cGiven, powerGiven, dGiven, shearGiven, kinematicsPath, materialArg, setArg, fitArg;
     std::vector<std::string> given;   // the values given as flags (range names), for --material
     Arguments a(args);
@@ -532,10 +532,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         else if (f == "--material")
         {
             materialArg = a.value(f, "a material name (materials/) or a material file");
-            if (materialArg.empty())
-            {
-                throw seg::InputError("--material: empty name, expected a material name or a file");
-            }
+            materialGiven = true;   // an empty name: resolveMaterial says so
         }
         else if (f == "--fit-file")
         {
@@ -558,11 +555,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     {
         return cl;
     }
-    if (!setArg.empty() && materialArg.empty())
+    if (!setArg.empty() && !materialGiven)
     {
         throw seg::InputError("--segregation-set " + setArg + ": a set of a --material, expected --material NAME");
     }
-    if (!materialArg.empty())
+    if (materialGiven)
     {
         const std::string folder = materialsFolder(R1D_MATERIALS_DIR);
         const std::string path = resolveMaterial(materialArg, folder);
@@ -584,7 +581,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     }
     if (!fitArg.empty())
     {
-        if (!materialArg.empty())
+        if (materialGiven)
         {
             throw seg::InputError("--fit-file and --material exclude each other: the fit file holds the fitted "
                                   "material's model, expected one of them");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include <gsl/gsl_cdf.h>
 
@@ -49,7 +50,7 @@ double& modelValue(ModelParameters& m, const std::string& name)
     if (name == "D") return m.diffusivity;
     if (name == "a") return m.diffusivityA;
     if (name == "D0") return m.diffusivityFloor;
-    throw seg::InputError("fit file: unknown model value '" + name + "'");
+    throw std::logic_error("r1d::modelValue: unknown model value '" + name + "'");
 }
 
 // the model values a fit file holds (c is c0 with the power drag)
@@ -126,10 +127,10 @@ FitFile readFitFile(const std::string& path)
     m.segregationVelocity = cl.getWord("segregationVelocity");
     m.drag = cl.getWord("dragCoefficient");
     m.diffusivityModel = cl.getWord("diffusivityModel");
-    const std::string flow = cl.getWord("flow");
+    const std::string flowKey = "flow", flow = cl.getWord(flowKey);
     if (flow != "bagnold" && flow != "startup" && flow != "kinematics")
     {
-        throw seg::InputError(cl.where("flow") + ": " + cl.entryName("flow") + " " + flow
+        throw seg::InputError(cl.where(flowKey) + ": " + cl.entryName(flowKey) + " " + flow
                               + ", expected bagnold, startup or kinematics");
     }
     m.flow = flow == "bagnold" ? FlowModel::bagnold : (flow == "startup" ? FlowModel::startup : FlowModel::kinematics);
@@ -158,17 +159,17 @@ FitFile readFitFile(const std::string& path)
         const seg::Dictionary& p = fd.subDict(name);
         f.value.push_back(p.getScalar("value"));
         f.standardError.push_back(p.getScalar("standardError"));
-        const std::string scale = p.getWord("scale");
+        const std::string scaleKey = "scale", valueKey = "value", scale = p.getWord(scaleKey);
         if (scale != "log" && scale != "linear")
         {
-            throw seg::InputError(p.where("scale") + ": " + p.entryName("scale") + " " + scale
+            throw seg::InputError(p.where(scaleKey) + ": " + p.entryName(scaleKey) + " " + scale
                                   + ", expected log or linear");
         }
         f.logScale.push_back(scale == "log");
         if (scale == "log" && !(f.value.back() > 0.0))
         {
-            throw seg::InputError(p.where("value") + ": " + p.entryName("value") + " "
-                                  + num(f.value.back()) + ": expected a value > 0 (scale log)");
+            throw seg::InputError(p.where(valueKey) + ": " + p.entryName(valueKey) + " " + num(f.value.back())
+                                  + ": expected a value > 0 (scale log)");
         }
         f.determined.push_back(p.getWord("determined") == "yes");
         f.atBound.push_back(p.getWord("atBound"));
@@ -200,10 +201,11 @@ FitFile readFitFile(const std::string& path)
         }
     }
     const seg::Dictionary& rs = d.subDict("residualScale");
-    const double dof = rs.getScalar("degreesOfFreedom");
+    const std::string dofKey = "degreesOfFreedom";
+    const double dof = rs.getScalar(dofKey);
     if (!(dof >= 1.0 && dof == std::floor(dof)))
     {
-        throw seg::InputError(rs.where("degreesOfFreedom") + ": " + rs.entryName("degreesOfFreedom") + " " + num(dof)
+        throw seg::InputError(rs.where(dofKey) + ": " + rs.entryName(dofKey) + " " + num(dof)
                               + ", expected an integer >= 1");
     }
     f.degreesOfFreedom = static_cast<int>(dof);
@@ -355,7 +357,7 @@ std::string intervalsCsv(const IntervalResult& r)
     for (const Interval& i : r.intervals)
     {
         os << i.key << ',' << num(i.value) << ',' << num(i.standardError) << ',' << num(i.halfWidth) << ','
-           << num(i.value - i.halfWidth) << ',' << num(i.value + i.halfWidth) << ',' << num(r.level) << '\n';
+           << num(i.value - i.halfWidth) << ',' << num(i.value + i.halfWidth) << ',' << numberText(r.level) << '\n';
     }
     return os.str();
 }

@@ -119,9 +119,10 @@ Material readMaterial(const std::string& path, const std::string& name, const st
     {
         m.muI.I0 = ranged(muI, "I0", "I0");
     }
+    const std::string mu2Key = "mu2";
     if (m.hasMuS && m.hasMu2 && !(m.muI.mu2 > m.muI.muS))
     {
-        throw seg::InputError(muI.where("mu2") + ": " + muI.entryName("mu2") + " " + std::to_string(m.muI.mu2)
+        throw seg::InputError(muI.where(mu2Key) + ": " + muI.entryName(mu2Key) + " " + std::to_string(m.muI.mu2)
                               + ": expected a value > muS = " + std::to_string(m.muI.muS));
     }
     if (d.found("grains"))
@@ -160,17 +161,18 @@ Material readMaterial(const std::string& path, const std::string& name, const st
     }
     if (!seg.isDict(chosen))
     {
-        throw seg::InputError((set.empty() ? seg.where("default") + ": segregation/default " + def
-                                           : "--segregation-set " + set + ": " + path)
-                              + ": no such segregation set (" + (list.empty() ? "the file has none" : "sets: " + list)
-                              + "), expected one of them");
+        const std::string what = set.empty() ? seg.where("default") + ": segregation/default " + def
+                                             : "--segregation-set " + set + ": " + path;
+        const std::string sets = list.empty() ? std::string("the file has none") : "sets: " + list;
+        throw seg::InputError(what + ": no such segregation set (" + sets + "), expected one of them");
     }
     const seg::Dictionary& s = seg.subDict(chosen);
     m.setName = chosen;
     m.setSource = sourceOf(s);
     m.segregationVelocity = s.getWord("segregationVelocity");
     const seg::Dictionary& drag = s.subDict("dragCoefficient");
-    m.drag = drag.getWord("type");
+    const std::string typeKey = "type";
+    m.drag = drag.getWord(typeKey);
     if (m.drag == "constant")
     {
         m.c = ranged(drag, "c", "c");
@@ -185,11 +187,11 @@ Material readMaterial(const std::string& path, const std::string& name, const st
     }
     else
     {
-        throw seg::InputError(drag.where("type") + ": " + drag.entryName("type") + " " + m.drag
+        throw seg::InputError(drag.where(typeKey) + ": " + drag.entryName(typeKey) + " " + m.drag
                               + ": unknown dragCoefficient type (valid types: constant, power)");
     }
     const seg::Dictionary& diff = s.subDict("diffusivityModel");
-    m.diffusivityModel = diff.getWord("type");
+    m.diffusivityModel = diff.getWord(typeKey);
     if (m.diffusivityModel == "constant")
     {
         m.D = ranged(diff, "D", "D");
@@ -201,7 +203,7 @@ Material readMaterial(const std::string& path, const std::string& name, const st
     }
     else
     {
-        throw seg::InputError(diff.where("type") + ": " + diff.entryName("type") + " " + m.diffusivityModel
+        throw seg::InputError(diff.where(typeKey) + ": " + diff.entryName(typeKey) + " " + m.diffusivityModel
                               + ": unknown diffusivityModel type (valid types: constant, shearScaled)");
     }
     return m;
@@ -364,11 +366,14 @@ std::vector<ValueSource> applyMaterial(const Material& mat, const std::vector<st
             std::find_if(missing.begin(), missing.end(), [](const std::string& f) {
                 return f == "--c" || f == "--c0" || f == "--D" || f == "--D-a";
             }) != missing.end();
-        throw seg::InputError("--material " + mat.name + " (" + mat.path + "): "
-                              + (segregationMissing && !hasSet ? mat.noSetNote + "; "
-                                                               : std::string("the file has no value for "))
-                              + (segregationMissing && !hasSet ? "missing: " : "") + list
-                              + (segregationMissing && !hasSet ? "" : ", expected them as flags"));
+        if (segregationMissing && !hasSet)
+        {
+            // the file's note says to calibrate or give --c and --D
+            throw seg::InputError("--material " + mat.name + " (" + mat.path + "): " + mat.noSetNote + "; missing: "
+                                  + list);
+        }
+        throw seg::InputError("--material " + mat.name + " (" + mat.path + "): the file has no value for " + list
+                              + ", expected them as flags");
     }
     return out;
 }

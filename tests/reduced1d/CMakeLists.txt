@@ -295,3 +295,31 @@ r1d_cli(calibrate_bound_outside_range fail TOOL reduced1d-calibrate
         ARGS --cells 60 --dt 0.02 --fit c --bound c 0.1 1e9 --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
         --out fit OUT fit
         PATTERN "--bound c 0.1 1e\\+09: bound 0.1 outside the range of c, expected a drag coefficient in \\[1, 1e\\+12\\] s\\^-2")
+
+# issue 21: materials/ (reduced1d --material NAME|FILE) and fit files
+# (reduced1d-calibrate --out DIR/fitParameters, reduced1d --fit-file)
+r1d_cli(material_values ok ARGS --material demChute --method classes --cells 40 --t-end 0.5
+        PATTERN "material demChute \\(.*materials/demChute\\), segregation set allAnglesPowerShearScaled.*muS 0.346702 \\(material\\), mu2 0.700494 \\(material\\), I0 0.332102 \\(material\\), rhoP 2000 \\(material\\), phi 0.551601 \\(material\\).*c0 34752.2 \\(material\\), p0 80 \\(material\\), betaP 0.715547 \\(material\\).*a 0.351314 \\(material\\).*source of mu\\(I\\): this project: cases/demChute/calibration.*drag power \\(c0 34752.2 s\\^-2, p0 80 Pa, betaP 0.715547, Ir 1, betaI 0\\), diffusivity shearScaled \\(a 0.351314.*mu_s 0.346702, mu_2 0.700494, I0 0.332102; rho_p 2000 kg/m\\^3, phi 0.551601")
+r1d_cli(material_override ok ARGS --material demChute --mu-s 0.3 --segregation-set allAnglesConstant --D 2e-5 --cells 40 --steady
+        PATTERN "segregation set allAnglesConstant.*muS 0.3 \\(--mu-s\\), mu2 0.700494 \\(material\\).*c 58775.1 \\(material\\), D 2e-05 \\(--D\\).*mu_s 0.3, mu_2 0.700494")
+r1d_cli(material_unknown fail ARGS --material sand --out run OUT run
+        PATTERN "--material sand: no such material in .*materials \\(available: demChute, glassBeads, paperChute\\), expected one of them or a material file's path \\(GRANSEG_MATERIALS sets the folder\\)")
+r1d_cli(material_no_segregation_set fail ARGS --material glassBeads --theta 25 --rho-p 2500 --phi 0.6 --out run OUT run
+        PATTERN "--material glassBeads \\(.*glassBeads\\): no segregation set \\(c, D\\) has been measured for this material: calibrate one with reduced1d-calibrate .* or give --c and --D; missing: --c and --D")
+r1d_cli(material_no_set_given_cd ok ARGS --material glassBeads --theta 25 --rho-p 2500 --phi 0.6 --c 6e4 --D 1.2e-5 --cells 40 --steady
+        PATTERN "no segregation set.*c 60000 \\(--c\\).*D 1.2e-05 \\(--D\\).*mu_s 0.381863, mu_2 0.643468")
+r1d_cli(material_file_path ok ARGS --material ${PROJECT_SOURCE_DIR}/materials/paperChute --cells 40 --steady
+        PATTERN "material .*materials/paperChute.*segregation set paper.*mu_s 0.176, mu_2 0.643, I0 0.279")
+r1d_cli(calibrate_fit_file ok TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells.csv --depth 0.015
+        --out fit --no-plots OUT fit FILES fitParameters fit.csv
+        FILEPATTERN "fitParameters:FoamFile.*closures.*segregationVelocity marks2012;.*dragCoefficient +constant;.*fitted.*c.*value +60000.*scale +log;.*covariance.*c \\([-0-9.e+]+ [-0-9.e+]+\\);.*residualScale.*degreesOfFreedom 88;")
+r1d_cli(fit_file_intervals ok ARGS --fit-file ${R1D_DATA}/fitParameters_paper_60cells --cells 60 --steady --out run --no-plots
+        OUT run FILES intervals.csv
+        FILEPATTERN "intervals.csv:^quantity,value,standard_error,half_width,lower,upper,level.bottom_M1_mm,0.9195[0-9]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,0.95[0-9]*.middle_M1_mm,.*surface_velocity_m_s,"
+        PATTERN "fit file .*fitParameters_paper_60cells \\(2 fitted parameters, 88 degrees of freedom.*c 60000 \\(fitted\\).*D 1.2e-05 \\(fitted\\).*95 % intervals from the fit's covariance \\(linearised: central differences over \\+-1 standard error, 5 runs; Student's t 1.987\\).*bottom layer M1 \\[mm\\] +0.9196.*surface velocity")
+r1d_cli(fit_file_fitted_flag fail ARGS --fit-file ${R1D_DATA}/fitParameters_paper_60cells --D 1e-5 --out run OUT run
+        PATTERN "--fit-file .*fitParameters_paper_60cells: D is a fitted parameter of the file \\(its interval comes from the fit\\), expected no flag for it")
+r1d_cli(fit_file_missing fail ARGS --fit-file ${R1D_DATA}/no_such_fit --out run OUT run PATTERN "no_such_fit")
+r1d_cli(fit_file_not_a_fit fail ARGS --fit-file ${PROJECT_SOURCE_DIR}/materials/demChute --out run OUT run
+        PATTERN "materials/demChute: no entry 'closures' \\(line 1\\), expected 'closures ...;'")
