@@ -25,6 +25,9 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 set(py /usr/bin/python3)
 if(TARGET reduced1d-bench)
     seg_benchmark(reduced1d 3600 $<TARGET_FILE:reduced1d-bench> --out ${out}/reduced1d)
+    seg_benchmark(predictionCoverage 600 env PYTHONPATH=${SEG_TOP}/python ${py}
+        ${CMAKE_CURRENT_SOURCE_DIR}/predictionCoverage/benchmark.py --build ${CMAKE_BINARY_DIR}
+        --out ${out}/predictionCoverage)
     seg_benchmark(sensitivity 600 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity/benchmark.py
         --reduced1d $<TARGET_FILE:reduced1d> --out ${out}/sensitivity)
 endif()
