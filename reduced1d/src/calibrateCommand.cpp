@@ -89,6 +89,8 @@ std::string calibrateHelpText()
         "  --sigma-u M_S         noise of velocities [m/s]                      (0.02)\n"
         "  --max-iterations N    trust-region iterations                        (100)\n"
         "  --out DIR             fit.csv, fit_layers.csv, fit_velocity.csv, correlation.csv,\n"
+        "                        fitParameters (values, covariance, residual scale,\n"
+        "                        closures: reduced1d --fit-file reads it for intervals),\n"
         "                        figures (written through a temporary folder; an earlier\n"
         "                        reduced1d-calibrate result is replaced, a folder holding\n"
         "                        anything else or the data is refused)\n"
