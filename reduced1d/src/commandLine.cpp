@@ -565,7 +565,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
         const std::string path = resolveMaterial(materialArg, folder);
         const Material mat = readMaterial(path, materialArg, setArg);
         cl.valueSources = applyMaterial(mat, given, o.model);
-        cl.materialText = "material " + materialArg + " (" + path + ")"
+        cl.materialText = "material " + materialArg + (path != materialArg ? " (" + path + ")" : std::string())
                           + (mat.setName.empty() ? std::string(", no segregation set")
                                                  : ", segregation set " + mat.setName);
         cl.materialSources = {"mu(I): " + mat.muISource};

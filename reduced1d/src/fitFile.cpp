@@ -259,7 +259,7 @@ std::vector<ValueSource> applyFitFile(const FitFile& f, const std::vector<std::s
         const bool fitted = std::find(f.names.begin(), f.names.end(), key) != f.names.end();
         if (isGiven(key) || (n == "g" && isGiven("g")))
         {
-            out.push_back({key, numberText(modelValue(m, n)), "flag"});
+            out.push_back({key, numberText(modelValue(m, n)), flagOfValue(key)});
             continue;
         }
         modelValue(m, n) = modelValue(fm, n);

@@ -240,9 +240,12 @@ const Flagged flagOf[] = {{"muS", "--mu-s"},
                           {"diffusivity", "--diffusivity"},
                           {"D", "--D"},
                           {"a", "--D-a"},
-                          {"D0", "--D0"}};
+                          {"D0", "--D0"},
+                          {"g", "--g"}};
 
-std::string flagFor(const std::string& name)
+} // namespace
+
+std::string flagOfValue(const std::string& name)
 {
     for (const Flagged& f : flagOf)
     {
@@ -252,6 +255,14 @@ std::string flagFor(const std::string& name)
         }
     }
     return name;
+}
+
+namespace
+{
+
+std::string flagFor(const std::string& name)
+{
+    return flagOfValue(name);
 }
 
 std::string number(double v)

@@ -42,6 +42,9 @@ struct ValueSource
     std::string source;   // "material", "--mu-s", "default"
 };
 
+// The flag of a value's name ("muS" -> "--mu-s").
+std::string flagOfValue(const std::string& name);
+
 struct Material
 {
     std::string name;          // the argument of --material
