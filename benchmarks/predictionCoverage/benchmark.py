@@ -43,17 +43,21 @@ QUANTITIES = ["bottom_M1_mm", "middle_M1_mm", "top_M1_mm", "surface_velocity_m_s
 
 
 def run(cmd):
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
     if r.returncode != 0:
-        sys.exit("predictionCoverage: %s failed (exit %d): %s" % (" ".join(cmd), r.returncode, r.stdout.strip()))
+        sys.exit("predictionCoverage: %s failed (exit %d): %s"
+                 % (" ".join(cmd), r.returncode, r.stdout.strip()))
     return r.stdout
 
 
 def final_layers(folder):
-    rows = list(csv.DictReader(open(os.path.join(folder, "layers.csv"))))
+    with open(os.path.join(folder, "layers.csv")) as f:
+        rows = list(csv.DictReader(f))
     last = max(float(r["t_s"]) for r in rows)
     m1 = {r["layer"]: float(r["M1_mm"]) for r in rows if float(r["t_s"]) == last}
-    case = {r["key"]: r["value"] for r in csv.DictReader(open(os.path.join(folder, "case.csv")))}
+    with open(os.path.join(folder, "case.csv")) as f:
+        case = {r["key"]: r["value"] for r in csv.DictReader(f)}
     return [m1["bottom"], m1["middle"], m1["top"], float(case["surface_velocity_m_s"])]
 
 
@@ -93,7 +97,8 @@ def main():
         run([r1d] + NUMERICS + ["--t-end", "2", "--out", os.path.join(work, "data"), "--no-plots"])
         run([r1d] + NUMERICS + TARGET + ["--out", os.path.join(work, "truth"), "--no-plots"])
         truth = final_layers(os.path.join(work, "truth"))
-        rows = list(csv.DictReader(open(os.path.join(work, "data", "layers.csv"))))
+        with open(os.path.join(work, "data", "layers.csv")) as f:
+            rows = list(csv.DictReader(f))
         rng = np.random.default_rng(a.seed)
         covered = [0] * len(QUANTITIES)
         z2 = [0.0] * len(QUANTITIES)
@@ -107,13 +112,16 @@ def main():
                     if float(r["t_s"]) > 0:
                         m1 += rng.normal(0.0, 0.005)
                     f.write("%s,%s,%.12g\n" % (r["t_s"], r["layer"], m1))
+            fit = os.path.join(work, "fit")
             run([cal] + NUMERICS + ["--c", "4e4", "--D", "2e-5", "--fit", "c,D", "--data", noisy,
-                                    "--depth", "0.015", "--out", os.path.join(work, "fit"), "--no-plots"])
-            run([r1d] + NUMERICS + TARGET + ["--fit-file", os.path.join(work, "fit", "fitParameters"),
+                                    "--depth", "0.015", "--out", fit, "--no-plots"])
+            run([r1d] + NUMERICS + TARGET + ["--fit-file", os.path.join(fit, "fitParameters"),
                                              "--out", os.path.join(work, "pred"), "--no-plots"])
-            iv = {r["quantity"]: r for r in csv.DictReader(open(os.path.join(work, "pred", "intervals.csv")))}
+            with open(os.path.join(work, "pred", "intervals.csv")) as f:
+                iv = {r["quantity"]: r for r in csv.DictReader(f)}
             for q, name in enumerate(QUANTITIES):
-                v, se, hw = (float(iv[name][c]) for c in ("value", "standard_error", "half_width"))
+                v, se, hw = (float(iv[name][c])
+                             for c in ("value", "standard_error", "half_width"))
                 covered[q] += abs(v - truth[q]) <= hw
                 z2[q] += ((v - truth[q]) / se) ** 2 if se > 0 else float("nan")
                 widths[q].append(hw)
@@ -122,22 +130,25 @@ def main():
     finally:
         shutil.rmtree(work, ignore_errors=True)
     lo, hi = binomial_range(a.draws, 0.95)
-    header = ["quantity", "truth", "covered", "of draws", "coverage", "binomial 95 % range of a true 95 %",
-              "mean z^2", "median 95 % half-width"]
+    header = ["quantity", "truth", "covered", "of draws", "coverage",
+              "binomial 95 % range of a true 95 %", "mean z^2", "median 95 % half-width"]
     table = []
     for q, name in enumerate(QUANTITIES):
         w = sorted(widths[q])
-        table.append([name, "%.6g" % truth[q], covered[q], a.draws, "%.3f" % (covered[q] / a.draws),
-                      "%d-%d (%.3f-%.3f)" % (lo, hi, lo / a.draws, hi / a.draws), "%.3f" % (z2[q] / a.draws),
-                      "%.3g" % w[len(w) // 2]])
+        table.append([name, "%.6g" % truth[q], covered[q], a.draws,
+                      "%.3f" % (covered[q] / a.draws),
+                      "%d-%d (%.3f-%.3f)" % (lo, hi, lo / a.draws, hi / a.draws),
+                      "%.3f" % (z2[q] / a.draws), "%.3g" % w[len(w) // 2]])
     notes = ["Truth c = 6e4 s^-2, D = 1.2e-5 m^2/s; data at 30 deg, layer M1 every 0.1 s to 2 s "
              "(60 values) + N(0, 0.005 mm); fit c, D from 4e4, 2e-5 (reduced1d-calibrate --out); "
-             "prediction at 26 deg, 1 s (reduced1d --fit-file, intervals.csv); numerics %s; seed %d."
+             "prediction at 26 deg, 1 s (reduced1d --fit-file, intervals.csv); numerics %s; "
+             "seed %d."
              % (" ".join(NUMERICS), a.seed),
-             "Intervals: linearised propagation of the fit's data-scaled covariance, central differences "
-             "over +-1 standard error, Student's t (r1d/fitFile.hpp)."]
-    text = bench.write_result(a.out, "Coverage of reduced1d's 95 % intervals (--fit-file)", header, table,
-                              notes=notes, load_before=load, wall=time.time() - start)
+             "Intervals: linearised propagation of the fit's data-scaled covariance, central "
+             "differences over +-1 standard error, Student's t (r1d/fitFile.hpp)."]
+    text = bench.write_result(a.out, "Coverage of reduced1d's 95 % intervals (--fit-file)",
+                              header, table, notes=notes, load_before=load,
+                              wall=time.time() - start)
     print(text)
     return 0
 

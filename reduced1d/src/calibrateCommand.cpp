@@ -579,9 +579,13 @@ std::vector<std::pair<std::string, std::string>> calibrationFiles(const Calibrat
             {
                 for (int L = 0; L < 3; ++L)
                 {
+                    if (std::isnan(data[d].layers.M1[k][L]))
+                    {
+                        continue;   // no data row for this layer and time
+                    }
                     layers << data[d].name << ',' << csvNumber(theta) << ',' << csvNumber(data[d].layers.t[k])
                            << ',' << layerNames[L] << ',' << csvNumber(data[d].layers.M1[k][L]) << ','
-                           << csvNumber(pr.history[k + 1].layers[L].meanDiameter()) << '\n';
+                           << csvNumber(layerRecord(pr, data[d].layers, k).layers[L].meanDiameter()) << '\n';
                 }
             }
         }

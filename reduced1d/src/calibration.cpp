@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -72,14 +73,18 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
     const std::size_t nc = classCols.size();
     // t -> [layer][0: M1, 1: line, 2..: phi]
     std::map<double, std::vector<std::vector<double>>> byTime;
-    std::vector<std::vector<double>> initial(3);
+    std::vector<std::vector<double>> initial(3), steady(3);
+    int steadyRows = 0, firstSteadyLine = 0, firstTimeLine = 0;
     double depthSum = 0.0;
     int depthCount = 0;
     int later = 0;
     double laterFirst = HUGE_VAL;
     for (std::size_t r = 0; r < table.rows(); ++r)
     {
-        const double t = table.number(r, ct);
+        // t_s = inf: a steady profile (reduced1d --steady writes it so)
+        const std::string& tText = table.text(r, ct);
+        const bool isSteady = tText == "inf" || tText == "+inf" || tText == "Inf" || tText == "infinity";
+        const double t = isSteady ? HUGE_VAL : table.number(r, ct);
         const std::string& name = table.text(r, cl);
         int layer = -1;
         for (int k = 0; k < 3; ++k)
@@ -117,12 +122,18 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
             ++depthCount;
         }
         std::vector<double>* rec = nullptr;
-        if (t <= initialTimeTolerance)
+        if (isSteady)
+        {
+            rec = &steady[layer];
+            firstSteadyLine = steadyRows++ == 0 ? table.line(r) : firstSteadyLine;
+        }
+        else if (t <= initialTimeTolerance)
         {
             rec = &initial[layer];
         }
         else if (t <= tMax)
         {
+            firstTimeLine = firstTimeLine == 0 ? table.line(r) : firstTimeLine;
             std::vector<std::vector<double>>& at = byTime[t];
             at.resize(3);
             rec = &at[layer];
@@ -148,16 +159,31 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
             rec->push_back(table.number(r, classCols[c]));
         }
     }
-    for (const auto& kv : byTime)
+    if (steadyRows > 0 && !byTime.empty())
     {
+        std::ostringstream os;
+        os << path << " line " << std::max(firstSteadyLine, firstTimeLine) << ": steady rows (t_s = inf, line "
+           << firstSteadyLine << ") and rows at times (line " << firstTimeLine
+           << ") in one file, expected a steady profile or a time series (two data sets: two files)";
+        throw seg::InputError(os.str());
+    }
+    if (steadyRows > 0)
+    {
+        s.steady = true;
+        byTime[HUGE_VAL] = steady;
+    }
+    int missing = 0;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (auto& kv : byTime)
+    {
+        // a layer without a row (top and bottom samples only): no residual
         for (int k = 0; k < 3; ++k)
         {
             if (kv.second[k].empty())
             {
-                std::ostringstream os;
-                os << path << ": no " << layerNames[k] << " row at t = " << kv.first
-                   << " s, expected the three layers bottom, middle, top at every time";
-                throw seg::InputError(os.str());
+                kv.second[k].assign(2 + nc, nan);
+                kv.second[k][1] = 0;
+                ++missing;
             }
         }
         s.t.push_back(kv.first);
@@ -182,29 +208,39 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
         throw seg::InputError(path + ": no layer rows with 0 < t_s <= " + text(tMax)
                               + " s, expected " + what);
     }
+    if (missing > 0)
+    {
+        int rows[3] = {0, 0, 0};
+        for (const std::vector<double>& m : s.M1)
+        {
+            for (int k = 0; k < 3; ++k)
+            {
+                rows[k] += std::isnan(m[k]) ? 0 : 1;
+            }
+        }
+        std::ostringstream os;
+        os << path << ": " << missing << " layer values absent (rows per layer: bottom " << rows[0] << ", middle "
+           << rows[1] << ", top " << rows[2] << " of " << s.t.size() << (s.steady ? " steady profile" : " times")
+           << "): fitted on the rows given";
+        s.notes.push_back(os.str());
+    }
+    if (s.steady)
+    {
+        s.notes.push_back(path + ": t_s = inf rows: a steady profile, fitted with the steady state (--steady)");
+    }
     int initialLayers = 0;
     for (int k = 0; k < 3; ++k)
     {
         initialLayers += initial[k].empty() ? 0 : 1;
     }
-    if (initialLayers > 0 && initialLayers < 3)
+    if (initialLayers > 0)
     {
-        for (int k = 0; k < 3; ++k)
-        {
-            if (initial[k].empty())
-            {
-                throw seg::InputError(path + ": no " + layerNames[k] + " row at t = 0 s"
-                                      + ", expected the three layers bottom, middle, top at every time");
-            }
-        }
-    }
-    if (initialLayers == 3)
-    {
+        // the layers given (top and bottom only: the middle's NaN)
         s.hasInitial = true;
         for (int k = 0; k < 3; ++k)
         {
-            s.initialM1.push_back(initial[k][0]);
-            s.initialLine.push_back(static_cast<int>(initial[k][1]));
+            s.initialM1.push_back(initial[k].empty() ? nan : initial[k][0]);
+            s.initialLine.push_back(initial[k].empty() ? 0 : static_cast<int>(initial[k][1]));
         }
     }
     if (later > 0)
@@ -390,6 +426,13 @@ std::vector<double> steadyVelocity(const PredictionOptions& o, const std::vector
     return u;
 }
 
+const LayerRecord& layerRecord(const Prediction& p, const LayerSeries& s, std::size_t k)
+{
+    // a steady run's history is its steady state alone; a transient's
+    // starts with t = 0, then the data's times
+    return s.steady ? p.history.front() : p.history[k + 1];
+}
+
 std::vector<double> residuals(const std::vector<DataSet>& data, const CalibrationOptions& o,
                               std::vector<Prediction>* predictions,
                               std::vector<std::vector<double>>* velocities)
@@ -400,9 +443,12 @@ std::vector<double> residuals(const std::vector<DataSet>& data, const Calibratio
         if (ds.hasLayers)
         {
             PredictionOptions p = ds.options;
-            p.steady = false;
-            p.outputTimes = ds.layers.t;
-            p.tEnd = ds.layers.t.back();
+            p.steady = ds.layers.steady;
+            if (!p.steady)
+            {
+                p.outputTimes = ds.layers.t;
+                p.tEnd = ds.layers.t.back();
+            }
             const Prediction pr = predict(p);
             std::vector<int> member;
             if (o.fitFractions)
@@ -422,9 +468,13 @@ std::vector<double> residuals(const std::vector<DataSet>& data, const Calibratio
             }
             for (std::size_t k = 0; k < ds.layers.t.size(); ++k)
             {
-                const LayerRecord& rec = pr.history[k + 1];
+                const LayerRecord& rec = layerRecord(pr, ds.layers, k);
                 for (int L = 0; L < 3; ++L)
                 {
+                    if (std::isnan(ds.layers.M1[k][L]))
+                    {
+                        continue;   // no row for this layer and time
+                    }
                     r.push_back((rec.layers[L].meanDiameter() - ds.layers.M1[k][L]) / o.sigmaM1);
                     for (std::size_t c = 0; c < member.size(); ++c)
                     {
@@ -674,7 +724,7 @@ void checkLayerData(const DataSet& ds, const CalibrationOptions& o, std::vector<
         for (int k = 0; k < 3; ++k)
         {
             const double d = L.initialM1[k] - m1;
-            if (!(std::fabs(d) <= tol))
+            if (!std::isnan(L.initialM1[k]) && !(std::fabs(d) <= tol))
             {
                 std::ostringstream os;
                 os << lineOf(L.path, L.initialLine[k]) << ": the initial (t = 0) " << layerNames[k]
@@ -687,8 +737,9 @@ void checkLayerData(const DataSet& ds, const CalibrationOptions& o, std::vector<
             }
         }
         std::ostringstream os;
+        auto given = [&](int k) { return std::isnan(L.initialM1[k]) ? std::string("-") : text(L.initialM1[k]); };
         os << L.path << ": the t = 0 rows checked against the --psd, not fitted: layer M1 "
-           << text(L.initialM1[0]) << " / " << text(L.initialM1[1]) << " / " << text(L.initialM1[2])
+           << given(0) << " / " << given(1) << " / " << given(2)
            << " mm, the PSD's " << text(m1) << " mm (within " << margin.str() << ")";
         notes.push_back(os.str());
     }
@@ -702,6 +753,10 @@ void checkLayerData(const DataSet& ds, const CalibrationOptions& o, std::vector<
         for (int k = 0; k < 3; ++k)
         {
             const double v = L.M1[i][k];
+            if (std::isnan(v))
+            {
+                continue;
+            }
             if (!(v >= dMin - tol && v <= dMax + tol))
             {
                 std::ostringstream os;
@@ -1233,11 +1288,15 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
             double s = 0.0;
             for (std::size_t k = 0; k < data[d].layers.t.size(); ++k)
             {
-                const double e = pr.history[k + 1].layers[L].meanDiameter() - data[d].layers.M1[k][L];
-                s += e * e;
+                const double v = data[d].layers.M1[k][L];
+                if (!std::isnan(v))
+                {
+                    const double e = layerRecord(pr, data[d].layers, k).layers[L].meanDiameter() - v;
+                    s += e * e;
+                    ++lf.points;
+                }
             }
-            lf.points = static_cast<int>(data[d].layers.t.size());
-            lf.rms = std::sqrt(s / lf.points);
+            lf.rms = lf.points > 0 ? std::sqrt(s / lf.points) : std::numeric_limits<double>::quiet_NaN();
             res.layerFits.push_back(lf);
         }
     }

@@ -323,3 +323,15 @@ r1d_cli(fit_file_fitted_flag fail ARGS --fit-file ${R1D_DATA}/fitParameters_pape
 r1d_cli(fit_file_missing fail ARGS --fit-file ${R1D_DATA}/no_such_fit --out run OUT run PATTERN "no_such_fit")
 r1d_cli(fit_file_not_a_fit fail ARGS --fit-file ${PROJECT_SOURCE_DIR}/materials/demChute --out run OUT run
         PATTERN "materials/demChute: no entry 'closures' \\(line 1\\), expected 'closures ...;'")
+# issue 21: calibration from a steady profile (reduced1d --steady's own
+# layers.csv, t_s = inf: was "t_s = 'inf' is not a finite number") and from
+# top and bottom rows only (was "no middle row"); exact data of c 6e4,
+# D 1.2e-5 (the steady profile fixes D at the known c: only c D is seen)
+r1d_cli(calibrate_steady ok TOOL reduced1d-calibrate
+        ARGS --cells 60 --D 3e-5 --fit D --data ${R1D_DATA}/layers_paper_60cells_steady.csv --depth 0.015
+        PATTERN "note: .*layers_paper_60cells_steady.csv: t_s = inf rows: a steady profile, fitted with the steady state.*D +1.2e-05 ")
+r1d_cli(calibrate_top_bottom ok TOOL reduced1d-calibrate
+        ARGS --cells 60 --dt 0.02 --c 3e4 --D 3e-5 --fit c,D --data ${R1D_DATA}/layers_paper_60cells_top_bottom.csv --depth 0.015
+        --out fit --no-plots OUT fit
+        PATTERN "60 residuals.*layer values absent \\(rows per layer: bottom 30, middle 0, top 30 of 30 times\\): fitted on the rows given.*c +60000 .*D +1.2e-05 "
+        FILEPATTERN "fit_layers.csv:^data_set,theta_deg,t_s,layer,M1_data_mm,M1_fit_mm.*,0.1,bottom,.*,0.1,top,")

@@ -65,6 +65,10 @@ struct LayerSeries
     std::vector<double> classDiameterMm;    // class-fraction columns phi_<d>mm (may be empty)
     std::vector<std::vector<std::vector<double>>> phi;   // [time][layer][class]
     double meanDepth = 0.0;                 // mean of a depth_m column, 0 if none
+    // t_s = inf rows: a steady profile (t = {inf}), fitted with --steady;
+    // a layer without a row at a time (top and bottom samples only) has
+    // M1 NaN there and gives no residual
+    bool steady = false;
     // The rows at t = 0 (t_s <= initialTimeTolerance): the initial state,
     // checked against the PSD by calibrate(), not fitted.
     bool hasInitial = false;
@@ -197,6 +201,10 @@ struct CalibrationResult
     std::vector<Prediction> fittedPredictions;   // layer data sets (empty otherwise)
     std::vector<std::vector<double>> fittedVelocity;   // per data set at its z
 };
+
+// The model's layers at the data's k-th time (the steady state for a
+// steady profile).
+const LayerRecord& layerRecord(const Prediction& p, const LayerSeries& s, std::size_t k);
 
 // Residual vector of the data sets for the model parameters (weighted);
 // throws what the model throws.

@@ -1,0 +1,169 @@
+// reduced1d-calibrate with the data engineers have (issue 21): a steady
+// profile (t_s = inf rows, as reduced1d --steady writes them) and top and
+// bottom samples only (no middle rows). Synthetic data from known
+// parameters with Gaussian noise (0.005 mm, fixed seed) are written as a
+// layers.csv, read back by readLayerSeries and fitted: the known values
+// come back within two standard errors.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include "helpers.hpp"
+#include "r1d/calibration.hpp"
+
+using namespace r1d;
+using namespace r1dtest;
+
+namespace
+{
+
+PredictionOptions chute(const ModelParameters& m)
+{
+    PredictionOptions o;
+    o.model = m;
+    const seg::Psd psd = paperPsd();
+    o.psdDiameterMm = psd.diameters();
+    o.psdFraction = psd.fractions();
+    o.cells = 60;
+    o.timeScheme = TimeScheme::bdf2;
+    o.maxStep = 0.02;
+    o.tEnd = 3.0;
+    return o;
+}
+
+// p's layer M1 plus noise as a layers.csv (the layers `keep` of every
+// record, t_s written as reduced1d writes it: inf for a steady state)
+std::string writeLayers(const Prediction& p, const std::vector<int>& keep, double noise, unsigned long seed,
+                        const std::string& path)
+{
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, seed);
+    std::ofstream f(path.c_str());
+    f << "t_s,layer,M1_mm\n";
+    f.precision(12);
+    for (const LayerRecord& rec : p.history)
+    {
+        for (int L : keep)
+        {
+            const double m1 = rec.layers[L].meanDiameter() + (rec.t > 0.0 ? gsl_ran_gaussian(rng, noise) : 0.0);
+            const char* names[3] = {"bottom", "middle", "top"};
+            f << (std::isinf(rec.t) ? std::string("inf") : std::to_string(rec.t)) << ','
+              << names[L] << ',' << m1 << '\n';
+        }
+    }
+    gsl_rng_free(rng);
+    return path;
+}
+
+DataSet dataSet(const std::string& path, const ModelParameters& start)
+{
+    DataSet ds;
+    ds.name = path;
+    ds.options = chute(start);
+    ds.hasLayers = true;
+    ds.layers = readLayerSeries(path, 1e9);
+    return ds;
+}
+
+CalibrationOptions fitting(const std::vector<std::string>& names)
+{
+    CalibrationOptions o;
+    for (const std::string& n : names)
+    {
+        o.parameters.push_back(parameterSpec(n));
+    }
+    return o;
+}
+
+bool anyContains(const std::vector<std::string>& v, const std::string& s)
+{
+    for (const std::string& x : v)
+    {
+        if (x.find(s) != std::string::npos)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+TEST_CASE("calibration data: a steady profile (t_s = inf) fits D at a known c and flags c with D",
+          "[calibration][steady]")
+{
+    // the steady balance of segregation and diffusion depends on c and D
+    // only through their product (v ~ 1/c against D d/dz): one steady
+    // profile fixes D at a known c (within 2 standard errors), and c with
+    // D together are not determined (correlation -1)
+    const ModelParameters truth = paperChute();
+    PredictionOptions o = chute(truth);
+    o.steady = true;
+    const Prediction p = predict(o);
+    REQUIRE(p.history.size() == 1);
+    const std::string path = writeLayers(p, {0, 1, 2}, 0.005, 11UL, "calibration_data_steady.csv");
+    ModelParameters start = truth;
+    start.diffusivity = 3e-5;
+    DataSet ds = dataSet(path, start);
+    CHECK(ds.layers.steady);
+    CHECK(anyContains(ds.layers.notes, "t_s = inf rows: a steady profile"));
+    const CalibrationResult r = calibrate({ds}, fitting({"D"}));
+    INFO("D " << r.value[0] << " +- " << r.standardError[0]);
+    CHECK(std::fabs(r.value[0] - 1.2e-5) < 2.0 * r.standardError[0]);
+    // three values of 0.005 mm noise: D to about 13 % (an informative error bar)
+    CHECK(r.standardError[0] < 0.25 * 1.2e-5);
+    CHECK(r.residuals == 3);
+    // both: the product is all the data say
+    ModelParameters both = start;
+    both.c = 4e4;
+    DataSet ds2 = dataSet(path, both);
+    const CalibrationResult r2 = calibrate({ds2}, fitting({"c", "D"}));
+    CHECK_FALSE(r2.determined[0]);
+    CHECK_FALSE(r2.determined[1]);
+    // the product within 2 of D's relative standard errors above
+    CHECK(r2.value[0] * r2.value[1] == Approx(6e4 * 1.2e-5).epsilon(2.0 * r.standardError[0] / r.value[0]));
+    std::remove(path.c_str());
+}
+
+TEST_CASE("calibration data: top and bottom samples only (no middle rows) recover c and D", "[calibration][layers]")
+{
+    const ModelParameters truth = paperChute();
+    const Prediction p = predict(chute(truth));
+    const std::string path = writeLayers(p, {0, 2}, 0.005, 12UL, "calibration_data_top_bottom.csv");
+    ModelParameters start = truth;
+    start.c = 3e4;
+    start.diffusivity = 3e-5;
+    DataSet ds = dataSet(path, start);
+    CHECK(anyContains(ds.layers.notes, "layer values absent (rows per layer: bottom 30, middle 0, top 30 of 30 times)"));
+    const CalibrationResult r = calibrate({ds}, fitting({"c", "D"}));
+    CHECK(r.residuals == 60);   // 30 times x 2 layers
+    const double exact[2] = {6e4, 1.2e-5};
+    for (int k = 0; k < 2; ++k)
+    {
+        INFO(r.names[k] << " " << r.value[k] << " +- " << r.standardError[k]);
+        CHECK(std::fabs(r.value[k] - exact[k]) < 2.0 * r.standardError[k]);
+        CHECK(r.determined[k]);
+    }
+    // the middle layer has no points, the others 30 at the noise level
+    REQUIRE(r.layerFits.size() == 3);
+    CHECK(r.layerFits[1].points == 0);
+    CHECK(r.layerFits[0].points == 30);
+    CHECK(r.layerFits[0].rms == Approx(0.005).epsilon(0.3));
+    std::remove(path.c_str());
+}
+
+TEST_CASE("calibration data: steady rows and times in one file are refused", "[calibration][steady]")
+{
+    const std::string path = "calibration_data_mixed.csv";
+    std::ofstream(path.c_str()) << "t_s,layer,M1_mm\n0.1,bottom,1.2\ninf,bottom,1.1\n";
+    CHECK_THROWS_WITH(readLayerSeries(path, 1e9),
+                      Catch::Contains("line 3: steady rows (t_s = inf, line 3) and rows at times (line 2) in one file"));
+    std::remove(path.c_str());
+}
