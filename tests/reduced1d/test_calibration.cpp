@@ -15,6 +15,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include "calibrationHelpers.hpp"
 #include "helpers.hpp"
 #include "r1d/calibrateCommand.hpp"
 #include "r1d/calibration.hpp"
@@ -339,32 +340,7 @@ TEST_CASE("calibration: bad requests are refused with one clear message", "[cali
 
 // --- issue: reduced1d-calibrate never reports a fit that is not a fit ---
 
-namespace
-{
-
-CalibrationOptions fitting(const std::vector<std::string>& names)
-{
-    CalibrationOptions o;
-    for (const std::string& n : names)
-    {
-        o.parameters.push_back(parameterSpec(n));
-    }
-    return o;
-}
-
-bool anyContains(const std::vector<std::string>& lines, const std::string& text)
-{
-    for (const std::string& l : lines)
-    {
-        if (l.find(text) != std::string::npos)
-        {
-            return true;
-        }
-    }
-    return false;
-}
-
-} // namespace
+// fitting() and anyContains(): calibrationHelpers.hpp
 
 TEST_CASE("calibration: noise-free data: c and D recovered exactly, both standard errors reported", "[calibration]")
 {

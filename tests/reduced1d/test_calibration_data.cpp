@@ -15,6 +15,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include "calibrationHelpers.hpp"
 #include "helpers.hpp"
 #include "r1d/calibration.hpp"
 
@@ -70,28 +71,6 @@ DataSet dataSet(const std::string& path, const ModelParameters& start)
     ds.hasLayers = true;
     ds.layers = readLayerSeries(path, 1e9);
     return ds;
-}
-
-CalibrationOptions fitting(const std::vector<std::string>& names)
-{
-    CalibrationOptions o;
-    for (const std::string& n : names)
-    {
-        o.parameters.push_back(parameterSpec(n));
-    }
-    return o;
-}
-
-bool anyContains(const std::vector<std::string>& v, const std::string& s)
-{
-    for (const std::string& x : v)
-    {
-        if (x.find(s) != std::string::npos)
-        {
-            return true;
-        }
-    }
-    return false;
 }
 
 } // namespace
