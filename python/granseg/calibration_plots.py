@@ -4,7 +4,8 @@
 Reads OUTDIR/fit_layers.csv and OUTDIR/fit_velocity.csv (written by
 reduced1d-calibrate) and writes
   fit_layers.png     layer mean diameter M1 against time: data (points) and
-                     the fitted model (lines), one panel per data set
+                     the fitted model (lines), one panel per data set (a
+                     steady profile, t_s = inf: M1 against the layer)
   fit_velocity.png   velocity profiles u(z): data and the fitted steady
                      Bagnold profile, one curve pair per data set
                      (only when velocity data were fitted)
@@ -43,15 +44,22 @@ def plot_layers(rows, path):
     sets = group(rows, "data_set")
     fig, axes = plt.subplots(1, len(sets), figsize=(5.0 * len(sets), 4.0), squeeze=False)
     for ax, (name, rs) in zip(axes[0], sets.items()):
-        for layer in LAYERS:
+        # a steady profile (t_s = inf): M1 against the layer, not the time
+        steady = all(r["t_s"].strip().lower() in ("inf", "+inf", "infinity") for r in rs)
+        for k, layer in enumerate(LAYERS):
             lr = [r for r in rs if r["layer"] == layer]
-            t = [float(r["t_s"]) for r in lr]
-            ax.plot(t, [float(r["M1_data_mm"]) for r in lr], "o", ms=3, color=COLOURS[layer],
-                    label="%s data" % layer)
-            ax.plot(t, [float(r["M1_fit_mm"]) for r in lr], "-", color=COLOURS[layer],
-                    label="%s fit" % layer)
+            x = [k] * len(lr) if steady else [float(r["t_s"]) for r in lr]
+            ax.plot(x, [float(r["M1_data_mm"]) for r in lr], "o", ms=3 if not steady else 6,
+                    color=COLOURS[layer], label="%s data" % layer)
+            ax.plot(x, [float(r["M1_fit_mm"]) for r in lr], "-" if not steady else "x",
+                    ms=8, color=COLOURS[layer], label="%s fit" % layer)
         ax.set_title("%s (%.3g deg)" % (name, float(rs[0]["theta_deg"])), fontsize=8)
-        ax.set_xlabel("t [s]")
+        if steady:
+            ax.set_xticks(range(len(LAYERS)))
+            ax.set_xticklabels(LAYERS)
+            ax.set_xlabel("layer (steady state)")
+        else:
+            ax.set_xlabel("t [s]")
         ax.set_ylabel("layer mean diameter M1 [mm]")
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=7)

@@ -496,9 +496,27 @@ void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& da
             os << "    " << r.layerFits[k].dataSet << ":";
             for (std::size_t L = k; L < k + 3 && L < r.layerFits.size(); ++L)
             {
-                os << "  " << r.layerFits[L].layer << " " << std::setprecision(3) << r.layerFits[L].rms;
+                os << "  " << r.layerFits[L].layer << " ";
+                if (r.layerFits[L].points > 0)
+                {
+                    os << std::setprecision(3) << r.layerFits[L].rms;
+                }
+                else
+                {
+                    os << "-";   // no data rows for this layer
+                }
             }
-            os << "  (" << r.layerFits[k].points << " times)\n";
+            int times = 0;
+            for (std::size_t L = k; L < k + 3 && L < r.layerFits.size(); ++L)
+            {
+                times = std::max(times, r.layerFits[L].points);
+            }
+            bool steady = false;
+            for (const DataSet& d : data)
+            {
+                steady = steady || (d.name == r.layerFits[k].dataSet && d.layers.steady);
+            }
+            os << "  (" << times << (steady ? " steady profile)\n" : " times)\n");
         }
     }
     for (std::size_t d = 0; d < data.size(); ++d)
