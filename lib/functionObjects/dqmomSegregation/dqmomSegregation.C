@@ -249,6 +249,7 @@ void Foam::functionObjects::dqmomSegregation::readParts
     const methodType method = sizeDistributionFields::readMethod(dict);
     const bool dqmom = (method == methodType::dqmom);
 
+    checkRestartState(dict);
     intervalControl_.read(dict);
     intervalControl_.readState(propertyDict());
 
@@ -377,14 +378,16 @@ bool Foam::functionObjects::dqmomSegregation::read
     catch (const IOerror&)
     {
         // (functionObjectList throws the errors of the construction) A
-        // missing or bad entry may be a misspelt one: that error first
-        checkKnownEntries(functionDict, asked);
+        // missing or bad entry may be a misspelt one: that error first.
+        // The parts after the failing one have not read their entries, so
+        // nothing is reported as unused
+        checkKnownEntries(functionDict, asked, false);
         throw;
     }
 
     // Every part has read its entries: the rest are unknown. Before the
     // first output file is created.
-    checkKnownEntries(functionDict, asked);
+    checkKnownEntries(functionDict, asked, true);
     if (layers_)
     {
         createLayerFiles();
@@ -441,7 +444,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     if (runTime.writeTime())
     {
         fields_->write();
-        intervalControl_.writeState(propertyDict());
+        writeRestartState();
         writeMixing();
     }
 

@@ -123,7 +123,7 @@ Usage
         segregationScheme | upwind, vanLeer or Minmod       | word | no    | divSchemes div(segregation,dqmom)
         maxSegregationCo | sub-cycling limit of the segregation | scalar | no | 0.5
         maxSegregationSubCycles | bound on the sub-cycles per step | label | no | 1000
-        initialiseMissing | PSD start of fields missing at a restart | bool | no | false
+        initialiseMissing | restart from an incomplete time folder: missing fields from the PSD | bool | no | false
         fieldGroup   | group of the field names: weight1.<group>, dMean.<group> ... (a second instance) | word | no | none
         log          | per-step and write-time lines in the log | bool | no | true
         pRefTolerance | muI pRef vs the air's pressure, share of overburden | scalar | no | 0.05
@@ -224,6 +224,15 @@ Note
       a restart see initialiseMissing (a sigma<a> missing beside its
       weight<a> is then weight<a> times the PSD's node). A field readable
       on some processors only is a FatalIOError.
+    - Restarts are exact or refused: a restart time folder must be a
+      complete write, i.e. its uniform/functionObjects/
+      functionObjectProperties (OpenFOAM writes it last, after every
+      field) must hold this function object's state of that time, and
+      every weight<a> and sigma<a> must be readable. Otherwise (a run
+      killed while writing, a copied or truncated state file) a
+      FatalIOError names the time folder, the file and the latest earlier
+      time with a state file; 'initialiseMissing true' starts anyway with
+      a warning (dqmomSegregationRestart.C).
     - Several instances: the fields of an instance are named with its
       fieldGroup (none: weight1, sigma1, node1, M0..M3, dMean; fieldGroup
       coarse: weight1.coarse ... dMean.coarse; point a muI viscosity at
@@ -264,6 +273,7 @@ SourceFiles
     dqmomSegregation.C
     dqmomSegregationChecks.C
     dqmomSegregationEntries.C
+    dqmomSegregationRestart.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -406,11 +416,14 @@ class dqmomSegregation
         //  a macro parameter); a warning listing any other unknown entries. Known:
         //  the keywords asked for through the trackedDictionary view of
         //  dict by read(), the closures and the parts, and OpenFOAM's own
-        //  function-object entries
+        //  function-object entries. Not complete (a part failed, the later
+        //  ones have not read their entries): only a misspelling of an
+        //  entry asked for but absent, no warnings
         void checkKnownEntries
         (
             const dictionary& dict,
-            const wordHashSet& asked
+            const wordHashSet& asked,
+            const bool complete
         ) const;
 
         //- The keywords written in the text of this function object's
@@ -435,6 +448,17 @@ class dqmomSegregation
         //- FatalError when execute() missed a flow time step (a timeStart
         //  or trigger gap, a run-time edit of the controls)
         void checkNoSkippedStep();
+
+        //- At a restart (not the case's first time): FatalIOError naming
+        //  the time folder and its functionObjectProperties unless that
+        //  file holds this function object's state of that time (the last
+        //  file of a write: dqmomSegregationRestart.C); a warning with
+        //  'initialiseMissing true'
+        void checkRestartState(const trackedDictionary& dict);
+
+        //- The restart state at a write time: transportInterval's, then
+        //  the write time as the last entry
+        void writeRestartState();
 
         //- One FatalIOError listing every missing scheme and solver entry
         void checkSchemesAndSolvers

@@ -236,7 +236,8 @@ Foam::functionObjects::dqmomSegregation::writtenEntries() const
 void Foam::functionObjects::dqmomSegregation::checkKnownEntries
 (
     const dictionary& dict,
-    const wordHashSet& asked
+    const wordHashSet& asked,
+    const bool complete
 ) const
 {
     // Known: what read(), the closures and the parts asked for, and the
@@ -294,6 +295,13 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
         {
             for (const word& k : valid)
             {
+                // Incomplete: only an entry asked for and not given (the
+                // failure may be its misspelling); the others may be
+                // entries of the parts not read yet
+                if (!complete && (dict.found(k) || !asked.found(k)))
+                {
+                    continue;
+                }
                 if (k.size() >= 4 && editDistance(key, k) <= 2)
                 {
                     nearest = k;
@@ -328,6 +336,12 @@ void Foam::functionObjects::dqmomSegregation::checkKnownEntries
             << "; an unknown entry would be ignored and its default used);"
             << " valid entries: " << valid
             << exit(FatalIOError);
+    }
+    if (!complete)
+    {
+        // The parts after the failing one have not asked for their
+        // entries: the rest is not known to be unused
+        return;
     }
     if (!parameters.empty())
     {

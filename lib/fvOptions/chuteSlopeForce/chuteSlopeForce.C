@@ -94,6 +94,40 @@ void Foam::fv::chuteSlopeForce::readCoeffs(const dictionary& dict)
             << exit(FatalIOError);
     }
 
+    // constant/g must be that of this theta, gravity cos(theta): one
+    // written for another angle gives another chute without any other
+    // symptom. 'gravity' (the case's own |g|) is checked to 1e-6 (constant/g
+    // written with 10 digits); without it Earth's standard gravity
+    // 9.80665 m/s^2 (CGPM 1901) to 1 % (Earth's surface gravity spans
+    // 9.78-9.83 m/s^2, 0.3 %)
+    const bool gravityGiven = dict.found("gravity");
+    const scalar gravity = dict.getOrDefault<scalar>("gravity", 9.80665);
+    if (!(gravity > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'gravity' " << gravity << " in dictionary "
+            << dict.name() << ": expected the magnitude of gravity > 0"
+            << " [m/s^2]" << exit(FatalIOError);
+    }
+    const scalar normalG = gravity*Foam::cos(degToRad(thetaDeg_));
+    const scalar tolerance = gravityGiven ? 1e-6 : 0.01;
+    if (!(mag(magG - normalG) <= tolerance*normalG))
+    {
+        const scalar ratio = magG/gravity;
+        FatalIOErrorInFunction(dict)
+            << "Entry 'theta' " << thetaDeg_ << " in dictionary "
+            << dict.name() << " disagrees with constant/g: |g| = " << magG
+            << " m/s^2 is gravity cos(theta) for theta = "
+            << (ratio < 1 ? Foam::name(radToDeg(Foam::acos(ratio))) : word("none"))
+            << " deg, with gravity " << gravity << " m/s^2 ("
+            << (gravityGiven ? "entry 'gravity'" : "no entry 'gravity': Earth's"
+                " standard gravity, 1 % tolerance")
+            << "), expected " << normalG << " m/s^2: write constant/g as"
+            << " (0 0 -gravity cos(theta)) for this theta"
+            << (gravityGiven ? "" : ", or give 'gravity' if it is not Earth's")
+            << exit(FatalIOError);
+    }
+
     acceleration_ = magG*Foam::tan(degToRad(thetaDeg_))*flowDirection_;
 
     referenceDensity_ = dict.get<scalar>("referenceDensity");
@@ -108,6 +142,7 @@ void Foam::fv::chuteSlopeForce::readCoeffs(const dictionary& dict)
     Info<< "Selecting fvOption chuteSlopeForce '" << name_
         << "': downslope acceleration " << acceleration_
         << " m/s^2 = |g| tan(theta) flowDirection, |g| " << magG
+        << " m/s^2 = gravity cos(theta) for gravity " << gravity
         << " m/s^2, theta " << thetaDeg_ << " deg, referenceDensity "
         << referenceDensity_ << " kg/m^3, fields " << fieldNames_
         << endl;

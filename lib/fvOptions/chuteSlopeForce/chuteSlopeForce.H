@@ -76,12 +76,17 @@ Usage
         flowDirection | downslope direction (normalised)    | yes |
         theta         | inclination of the chute [deg], 0 < theta < 90 | yes |
         referenceDensity | ambient density rho_ref [kg/m^3], >= 0 | yes |
+        gravity       | the real gravity's magnitude [m/s^2], checked against constant/g | no | 9.80665, 1 % tolerance
         fields        | velocity field(s)                   | no  | (U)
         active        | switch                              | no  | true
     \endtable
 
     The source acts on the whole mesh. constant/g not normal to
-    flowDirection (|g.e_f| > 1e-6 |g|) is a FatalIOError.
+    flowDirection (|g.e_f| > 1e-6 |g|) is a FatalIOError, and so is a
+    constant/g written for another angle: |g| must be gravity cos(theta),
+    to 1e-6 with the entry 'gravity', to 1 % of Earth's standard gravity
+    9.80665 m/s^2 without it (a theta 25 source on a constant/g of 30 deg
+    would give a 25 deg chute under |g| = 9.37 m/s^2).
 
 SourceFiles
     chuteSlopeForce.C

@@ -148,8 +148,10 @@ void Foam::viscosityModels::muI::readCoeffs
     d_ = checkRanged(coeffs, "d", readPositive(coeffs, "d", dimLength));
     pRef_ = dimensionedScalar("pRef", dimPressure, coeffs).value();
 
+    meanDiameterFieldGiven_ = coeffs.found("meanDiameterField");
     meanDiameterFieldName_ =
         coeffs.getOrDefault<word>("meanDiameterField", "dMean");
+    coeffsName_ = coeffs.name();
 
     regularisation_.gammaDotMin =
         readPositiveOrDefault(coeffs, "gammaDotMin", inv(dimTime), 1e-3);
@@ -178,8 +180,13 @@ void Foam::viscosityModels::muI::readCoeffs
         << ", mu_s " << params.muS << ", mu_2 " << params.mu2
         << ", I0 " << params.I0 << nl
         << "    rho_p " << rhoP_ << " kg/m^3, rho_bulk " << rhoBulk_
-        << " kg/m^3, d " << d_ << " m (or field '"
-        << meanDiameterFieldName_ << "' when registered), pRef "
+        << " kg/m^3, d " << d_ << " m ("
+        << (
+               meanDiameterFieldName_ == "none"
+             ? string("meanDiameterField none: throughout")
+             : "or field '" + meanDiameterFieldName_
+             + (meanDiameterFieldGiven_ ? "', required" : "' when registered")
+           ).c_str() << "), pRef "
         << pRef_ << " Pa" << nl
         << "    regularisation: gammaDotMin "
         << regularisation_.gammaDotMin << " 1/s, pMin "
@@ -223,7 +230,13 @@ void Foam::viscosityModels::muI::calcNu()
     // after this model is constructed (see the class description)
     const volScalarField* pPtr = db.findObject<volScalarField>("p");
     const volScalarField* dPtr =
-        db.findObject<volScalarField>(meanDiameterFieldName_);
+        meanDiameterFieldName_ == "none"
+      ? nullptr
+      : db.findObject<volScalarField>(meanDiameterFieldName_);
+    if (!dPtr && !diameterChecked_ && meanDiameterFieldName_ != "none")
+    {
+        checkDiameterSource(db);
+    }
 
     if (pPtr && !pressureFound_)
     {
@@ -304,6 +317,47 @@ void Foam::viscosityModels::muI::calcNu()
 }
 
 
+void Foam::viscosityModels::muI::checkDiameterSource
+(
+    const objectRegistry& db
+)
+{
+    // Inside the mixture's constructor (before the time loop) no function
+    // object exists yet: checked at the first correction of the loop
+    const Time& runTime = U_.time();
+    if (runTime.timeIndex() <= runTime.startTimeIndex())
+    {
+        return;
+    }
+    diameterChecked_ = true;
+
+    wordList candidates;
+    for (const word& field : db.sortedNames<volScalarField>())
+    {
+        if (field.find("dMean") == 0) candidates.append(field);
+    }
+    if (!meanDiameterFieldGiven_ && candidates.empty())
+    {
+        // The default: no mean diameter field in this case, the constant d
+        return;
+    }
+
+    FatalErrorInFunction
+        << "muI viscosity (" << name_ << "): "
+        << (
+               meanDiameterFieldGiven_
+             ? "entry 'meanDiameterField' " + meanDiameterFieldName_
+             : "no entry 'meanDiameterField', and its default dMean"
+           ).c_str()
+        << " in " << coeffsName_ << ": no volScalarField '"
+        << meanDiameterFieldName_ << "' registered at the first time step"
+        << " (mean diameter fields registered: " << candidates << "); expected"
+        << " the mean diameter field of a dqmomSegregation function object"
+        << " (dMean, or dMean.<fieldGroup>), or 'meanDiameterField none;'"
+        << " for the constant d = " << d_ << " m" << exit(FatalError);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::viscosityModels::muI::muI
@@ -321,6 +375,9 @@ Foam::viscosityModels::muI::muI
     d_(0),
     pRef_(0),
     meanDiameterFieldName_(),
+    meanDiameterFieldGiven_(false),
+    coeffsName_(),
+    diameterChecked_(false),
     regularisation_(),
     nuMax_(0),
     diameterSource_(diameterSource::none),

@@ -81,7 +81,12 @@ Description
     (the local mean diameter M1/M0 [m] published by the DQMOM function
     object, paper Eq. 42) it is used; otherwise the constant 'd'. Where the
     field is not positive (no grains there, M0 = 0: air) d is used; a
-    non-finite value is a FatalError.
+    non-finite value is a FatalError. A 'meanDiameterField' given but not
+    registered at the first time step (a misspelt name, or no function
+    object) is a FatalError naming the entry and the dMean* fields that
+    are registered; so is, without the entry, a case with dMean.<group>
+    fields but no dMean. 'meanDiameterField none;' uses the constant d
+    throughout (documented opt-out; no field looked up).
 
     Boundary values: the patch values of nu enter the wall shear stress, so
     they are computed from each patch's own shear rate (the wall-normal
@@ -117,7 +122,7 @@ Usage
         rhoP       | grain density [kg/m^3]                 | yes |
         d          | constant mean diameter [m]             | yes |
         pRef       | ambient pressure subtracted from p [Pa] | yes |
-        meanDiameterField | name of a mean diameter field [m] | no | dMean
+        meanDiameterField | mean diameter field [m]; none: the constant d | no | dMean if registered
         gammaDotMin | shear rate regularisation [1/s]       | no | 1e-3
         pMin       | pressure regularisation [Pa]           | no | 1e-2
         nuMax      | upper limit of nu [m^2/s]              | no | 1
@@ -180,8 +185,18 @@ class muI
         //- Ambient pressure subtracted from p [Pa]
         scalar pRef_;
 
-        //- Name of the optional mean diameter field
+        //- Name of the optional mean diameter field ('none': constant d)
         word meanDiameterFieldName_;
+
+        //- Whether 'meanDiameterField' was given (then its field must be
+        //  registered from the first time step on)
+        bool meanDiameterFieldGiven_;
+
+        //- Name of the coefficients' dictionary, for the messages
+        fileName coeffsName_;
+
+        //- Whether the diameter source was checked (at the first time step)
+        bool diameterChecked_;
 
         //- Regularisation in dynamic-viscosity form (etaMax = rho nuMax)
         seg::ViscosityRegularisation regularisation_;
@@ -214,6 +229,12 @@ class muI
 
         //- Recompute nu_ in the cells and on every patch
         void calcNu();
+
+        //- At the first correction of the time loop, without the mean
+        //  diameter field: FatalError when 'meanDiameterField' was given
+        //  (misspelt?) or, by default, when other dMean* fields exist
+        //  (dMean.<fieldGroup> of a second instance) instead of dMean
+        void checkDiameterSource(const objectRegistry& db);
 
         //- No copy construct
         muI(const muI&) = delete;

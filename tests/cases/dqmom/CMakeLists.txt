@@ -59,11 +59,12 @@ endforeach()
 
 # Robustness: restarts from half-written folders, unbounded sub-cycling
 # (robustness_test.py)
-foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
+foreach(test restartMissing restartKill tinyC unknownEntry badTheta badReferenceDensity
         airValues airRestart closureEntries wrongPRef tiltedNormal shippedInclined
         missingSchemes powerPRefMissing powerPRefFromMuI executeInterval executeControlWriteTime
         missingSolver missingInterpolation partialInitial processorFields processorPatchTypes
-        movingMesh powerDragInputError twoInstances logFalse includedParameters muINaNDiameter)
+        movingMesh powerDragInputError twoInstances logFalse includedParameters muINaNDiameter
+        muIMisspeltDiameter thetaAgainstG allrunChecks noFalseUnused divergedFlow)
     add_test(NAME case.dqmom.robust.${test}
         COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
             "${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.py"

@@ -11,6 +11,18 @@ bad start or a bad input stops with a message naming the cause:
                   with 'initialiseMissing true;' runs (a warning names the
                   fields); the first-time start (no fields in 0) runs and
                   initialises from the PSD.
+  restartKill     issue 19 section 3: the column (transportInterval auto)
+                  0 -> 0.2 s writing every 0.1 s, its 0.2 folder set to
+                  what a kill -9 leaves at eight points of the write (OpenFOAM
+                  writes uniform/time, the flow's fields, this function
+                  object's fields, then functionObjectProperties), and
+                  'startFrom latestTime': every one is refused (non-zero
+                  exit, the error names '0.2', functionObjectProperties
+                  and the earlier time 0.1; nothing written, the folder
+                  left as it was), or, with initialiseMissing true, warned
+                  about; the complete 0.2 and, after removing the refused
+                  0.2, 0.1 restart exactly (0 -> 0.3 s uninterrupted: flow
+                  and population balance identical, 0 difference).
   tinyC           c 1e-3 and c 1e-200: refused at start-up by the core's
                   range of c (core/src/ranges.cpp, as reduced1d refuses
                   them); c 1, the range's bound: a FatalError naming the
@@ -87,6 +99,28 @@ bad start or a bad input stops with a message naming the cause:
   includedParameters
                   #included cAlpha, alphaIn, normalU: a warning with the
                   suggestion, not the misspelling error.
+  muIMisspeltDiameter
+                  cases/periodicChute with 'meanDiameterField dMaen;' (issue
+                  19 section 4): a FatalError at the first step naming the
+                  entry, dMaen and the registered dMean, not the constant d;
+                  'meanDiameterField none;' runs with the constant d (the
+                  documented opt-out, its start-up line).
+  thetaAgainstG   the column's chuteSlopeForce with theta 25 on its constant/g
+                  of 30 deg (9.81 cos 30): FatalIOError naming 'theta' and
+                  the disagreement (Earth's gravity, 1 %); with 'gravity
+                  9.81' the same (1e-6).
+  allrunChecks    cases/inclinedPlane's Allrun (0.01 s): a misspelt function
+                  type and an extra library that does not load (interFoam
+                  exits 0 with a warning for both) and the function object
+                  removed make it exit 1 naming the cause; without 'layers'
+                  it exits 0 saying so (no 'disabled?').
+  noFalseUnused   a start-up error in the first entry read ('alpha
+                  alpha.soild'): the error, and no warning listing the
+                  entries not read yet (D, layers, nodes ...) as unused.
+  divergedFlow    the column with a time step 50 times the shipped one and
+                  maxSegregationSubCycles 1: the segregation Courant
+                  number's FatalError says it is probably the flow and
+                  gives the flow's Courant number (above 1).
   muINaNDiameter  cases/periodicChute with mu(I) reading a mean diameter field
                   with a NaN (binary file, readFields, no function object,
                   no FPE trapping): a FatalError naming it, not the constant d.
@@ -100,6 +134,7 @@ import glob
 import os
 import re
 import shutil
+import subprocess
 import sys
 import time
 
@@ -161,6 +196,158 @@ def test_restart_missing(args):
     check(os.path.isfile(os.path.join(case, "0.02", "sigma1")),
           "initialiseMissing: no 0.02/sigma1 written")
     print("  initialiseMissing true: warning, run continues")
+
+
+# The fields the function object writes; the rest of a time folder is the flow's
+FO_FIELDS = re.compile(r"^(weight|sigma|node)\d+$|^M[0-3]$|^dMean$")
+STATE_FILE = os.path.join("uniform", "functionObjects", "functionObjectProperties")
+
+
+def folder_listing(folder):
+    """{relative path: bytes} of every file under folder."""
+    found = {}
+    for root, _, files in os.walk(folder):
+        for name in files:
+            path = os.path.join(root, name)
+            with open(path, "rb") as f:
+                found[os.path.relpath(path, folder)] = f.read()
+    return found
+
+
+def killed_write(folder, point):
+    """Leave folder (a complete write) as a kill -9 at point of its write
+    leaves it: OpenFOAM v1912 writes uniform/time and the flow's fields
+    (runTime.write()), then, at the next runTime.run(), the function
+    object's fields (its execute()) and last uniform/functionObjects/
+    functionObjectProperties (functionObjectList::execute)."""
+    names = [n for n in os.listdir(folder) if os.path.isfile(os.path.join(folder, n))]
+    flow = [n for n in names if not FO_FIELDS.match(n)]
+    fo = [n for n in names if FO_FIELDS.match(n)]
+    state = os.path.join(folder, STATE_FILE)
+    check("phi" in flow and "weight1" in fo and os.path.isfile(state),
+          "restartKill: the complete write lacks phi, weight1 or %s" % STATE_FILE)
+
+    def remove(files):
+        for n in files:
+            os.remove(os.path.join(folder, n))
+
+    def truncate(path, text=None):
+        data = open(path).read()
+        cut = data.index(text) if text else len(data) // 2
+        open(path, "w").write(data[:cut])
+
+    if point == "flowStarted":          # uniform/time and alpha.solid only
+        remove([n for n in flow if n != "alpha.solid"] + fo)
+        os.remove(state)
+    elif point == "flowTruncated":      # U half-written, the rest not yet
+        remove([n for n in flow if n not in ("alpha.solid", "U")] + fo)
+        truncate(os.path.join(folder, "U"))
+        os.remove(state)
+    elif point == "phiMissing":         # interFoam would compute phi from U
+        remove(["phi"] + fo)
+        os.remove(state)
+    elif point == "flowOnly":           # between the flow's and the FO's fields
+        remove(fo)
+        os.remove(state)
+    elif point == "weightTruncated":    # during the function object's fields
+        remove([n for n in fo if n not in ("weight1",)])
+        truncate(os.path.join(folder, "weight1"))
+        os.remove(state)
+    elif point == "stateMissing":       # every field, not the state
+        os.remove(state)
+    elif point == "stateEmpty":         # the state file created, nothing in it
+        open(state, "w").close()
+    elif point == "stateTruncated":     # cut before this function object's time
+        truncate(state, "restartStateTime")
+    else:
+        raise ValueError(point)
+
+
+KILL_POINTS = ["flowStarted", "flowTruncated", "phiMissing", "flowOnly", "weightTruncated",
+               "stateMissing", "stateEmpty", "stateTruncated"]
+
+
+def test_restart_kill(args):
+    def column(name, end):
+        case = dq.prepare(args, name, end, {"transportInterval": "auto"})
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.1")
+        interfoam(case)
+        return case
+
+    def restart(case, allow_failure=False):
+        control = os.path.join(case, "system", "controlDict")
+        set_entry(control, "startFrom", "latestTime")
+        set_entry(control, "endTime", "0.3")
+        log = os.path.join(case, "log.interFoam")
+        shutil.move(log, log + ".%d" % len(glob.glob(log + "*")))
+        return interfoam(case, allow_failure=allow_failure)
+
+    full = column("killFull", 0.3)
+    part = column("killPart", 0.2)
+    state = open(os.path.join(part, "0.2", STATE_FILE)).read()
+    check("restartStateTime" in state and "transportIntervalBudget" in state,
+          "restartKill: 0.2/%s lacks restartStateTime or the auto budget" % STATE_FILE)
+
+    refused = []
+    for point in KILL_POINTS + ["stateCopied"]:
+        case = os.path.join(args.work, "kill." + point)
+        if os.path.exists(case):
+            shutil.rmtree(case)
+        shutil.copytree(part, case)
+        folder = os.path.join(case, "0.2")
+        if point == "stateCopied":      # a user's copy of another time's state
+            shutil.copy(os.path.join(case, "0.1", STATE_FILE), os.path.join(folder, STATE_FILE))
+        else:
+            killed_write(folder, point)
+        before = folder_listing(folder)
+        rc = restart(case, allow_failure=True)
+        log = log_text(case)
+        check(rc != 0, "restartKill %s: the restart from the incomplete 0.2 exited 0" % point)
+        m = re.search(r"FOAM FATAL (?:IO )?ERROR:?\s*\n(.*?)\n\s*\n", log, re.S)
+        check(m, "restartKill %s: no FOAM FATAL error in the log" % point)
+        message = " ".join(m.group(1).split())
+        check("0.2" in message, "restartKill %s: the error does not name 0.2: %s"
+              % (point, message))
+        if "dqmomSegregation" in log.split("FOAM FATAL", 1)[0]:
+            # refused by the function object (interFoam read the flow)
+            for text in ("'0.2'", "functionObjectProperties", "earlier time with a state"
+                         " file: 0.1", "initialiseMissing"):
+                check(text in message, "restartKill %s: the error does not name %s: %s"
+                      % (point, text, message))
+        check(dq.time_dirs(case)[-1] == "0.2",
+              "restartKill %s: a later time was written after the refusal" % point)
+        check(folder_listing(folder) == before,
+              "restartKill %s: the refused restart changed the 0.2 folder" % point)
+        refused.append(point)
+        print("  %-16s refused: %s" % (point, message[:150]))
+
+    # The documented opt-out: a warning, and the run goes on
+    case = os.path.join(args.work, "kill.stateMissing")
+    add_function_entry(case, "initialiseMissing", "true")
+    restart(case)
+    check("0.2/uniform/functionObjects/functionObjectProperties is missing; starting anyway"
+          in " ".join(log_text(case).split()),
+          "restartKill: initialiseMissing true without the warning naming the state file")
+
+    # The complete write restarts exactly; so does 0.1 once the refused 0.2
+    # is removed (the user's way out that the error names)
+    exact = os.path.join(args.work, "kill.complete")
+    if os.path.exists(exact):
+        shutil.rmtree(exact)
+    shutil.copytree(part, exact)
+    restart(exact)
+    earlier = os.path.join(args.work, "kill.flowOnly")
+    shutil.rmtree(os.path.join(earlier, "0.2"))
+    restart(earlier)
+    check("from the restart time's state" in log_text(exact),
+          "restartKill: the complete restart did not read the auto budget from 0.2")
+    for case in (exact, earlier):
+        check(dq.time_dirs(case)[-1] == "0.3", "restartKill: %s ends at %s, expected 0.3"
+              % (case, dq.time_dirs(case)[-1]))
+        worst = compare_states(case, full, case, "0.3", 0.0)
+        check(worst == 0.0, "restartKill: %s differs from the uninterrupted run" % case)
+    print("  %d kill points refused; the complete 0.2 and the earlier 0.1 restart to the"
+          " uninterrupted run's 0.3 s exactly" % len(refused))
 
 
 def test_tiny_c(args):
@@ -814,30 +1001,145 @@ def write_binary_field(path, name, values, dims):
         f.write(tail.encode())
 
 
-def test_muI_nan_diameter(args):
-    """Item 11: a NaN in the mean diameter field mu(I) reads (here a field
-    read by readFields and named by meanDiameterField, the function object
-    removed) is a FatalError naming it, not silently the constant d.
-    Floating-point trapping off, so that the NaN reaches the model."""
-    case = os.path.join(args.work, "muINaNDiameter")
+def periodic_chute_copy(args, name, end="3e-4", segregation=True):
+    """cases/periodicChute in WORK/name with this build's library, to end,
+    meshed and initialised (setFields), with or without its function object."""
+    case = os.path.join(args.work, name)
     if os.path.exists(case):
         shutil.rmtree(case)
     dq.foamcase.copy_case(os.path.join(args.top, "cases", "periodicChute"), case)
     control = os.path.join(case, "system", "controlDict")
     libs = '("%s")' % args.lib
     set_entry(control, "libs", libs)
-    set_entry(control, "endTime", "3e-4")
+    set_entry(control, "endTime", end)
+    if segregation:
+        set_entry(os.path.join(case, "system", "functions"), "segregation/libs", libs)
+    else:
+        dq.foamdict.remove_entry(os.path.join(case, "system", "functions"), "segregation")
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    for app in (["blockMesh"], ["postProcess", "-func", "writeCellCentres", "-time", "0"],
+                ["setFields"]):
+        dq.run(app, case, "log." + app[0])
+    return case
+
+
+def test_muI_misspelt_diameter(args):
+    """meanDiameterField dMaen (misspelt) beside the function object's dMean:
+    an error at the first time step, not mu(I) with the constant d."""
+    case = periodic_chute_copy(args, "muIMisspelt")
+    tp = os.path.join(case, "constant", "transportProperties")
+    set_entry(tp, "solid/muICoeffs/meanDiameterField", "dMaen", add=True)
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    check(rc != 0, "muIMisspelt: interFoam exited 0 with meanDiameterField dMaen")
+    check("FOAM FATAL ERROR" in log, "muIMisspelt: no FOAM FATAL ERROR")
+    error = " ".join(log.split("FOAM FATAL ERROR", 1)[1].split())
+    for text in ("entry 'meanDiameterField' dMaen", "no volScalarField 'dMaen'",
+                 "registered: 1(dMean)", "meanDiameterField none;"):
+        check(text in error, "muIMisspelt: the error does not name '%s': %s" % (text, error[:300]))
+    check("constant mean diameter" not in log.split("FOAM FATAL ERROR", 1)[0].split("Time = ")[-1],
+          "muIMisspelt: the constant d was used at the first step")
+    print("  meanDiameterField dMaen: %s" % error[:160])
+
+    # The opt-out: the constant d throughout, with the function object on
+    case = periodic_chute_copy(args, "muIDiameterNone")
+    set_entry(os.path.join(case, "constant", "transportProperties"),
+              "solid/muICoeffs/meanDiameterField", "none", add=True)
+    interfoam(case)
+    log = log_text(case)
+    check("meanDiameterField none: throughout" in log and "mean diameter from field" not in log,
+          "muIDiameterNone: the constant d was not used throughout")
+    print("  meanDiameterField none: the constant d throughout")
+
+
+def run_allrun(case, lib):
+    env = dict(os.environ, FOAM_USER_LIBBIN=os.path.dirname(lib))
+    result = subprocess.run(["./Allrun"], cwd=case, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, universal_newlines=True)
+    return result.returncode, result.stdout
+
+
+def test_allrun_checks(args):
+    """The case scripts catch what interFoam only warns about."""
+    def inclined(name, edit):
+        case = os.path.join(args.work, name)
+        if os.path.exists(case):
+            shutil.rmtree(case)
+        shutil.copytree(os.path.join(args.top, "cases", "inclinedPlane"), case)
+        set_entry(os.path.join(case, "constant", "chuteParameters"), "endTime", "0.01")
+        set_entry(os.path.join(case, "constant", "chuteParameters"), "writeInterval", "0.01")
+        edit(case)
+        return run_allrun(case, args.lib)
+    control = lambda case: os.path.join(case, "system", "controlDict")
+    variants = {
+        "allrunType": (lambda case: set_entry(control(case), "functions/segregation/type",
+                                              "dqmomSegregatoin"),
+                       ["did not load", "Unknown function type dqmomSegregatoin"]),
+        "allrunLibs": (lambda case: set_entry(
+            control(case), "libs",
+            '("$FOAM_USER_LIBBIN/libgranularSegregation.so" "libGranSeg.so")'),
+                       ["did not load", "Could not load", "libGranSeg.so"]),
+        "allrunNoFunction": (lambda case: dq.foamdict.remove_entry(control(case),
+                                                                   "functions/segregation"),
+                             ["no line matching", "did not run"]),
+    }
+    for name, (edit, expected) in variants.items():
+        rc, out = inclined(name, edit)
+        check(rc != 0, "%s: Allrun exited 0" % name)
+        for text in expected:
+            check(text in out, "%s: Allrun's output does not name '%s': %s"
+                  % (name, text, out[-600:]))
+        line = [l for l in out.splitlines() if "Allrun:" in l][-1]
+        print("  %s: exit %d, %s" % (name, rc, line[:150]))
+    rc, out = inclined("allrunNoLayers", lambda case: dq.foamdict.remove_entry(
+        control(case), "functions/segregation/layers"))
+    check(rc == 0, "allrunNoLayers: Allrun exited %d: %s" % (rc, out[-600:]))
+    check("no 'layers' dictionary" in out and "disabled?" not in out,
+          "allrunNoLayers: Allrun does not say that 'layers' is missing: %s" % out[-400:])
+    print("  no layers: exit 0, the missing 'layers' named")
+
+
+def test_no_false_unused(args):
+    case = dq.prepare(args, "noFalseUnused", 0.002)
+    set_entry(os.path.join(case, "system", "functions"), "segregation/alpha", "alpha.soild")
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    check(rc != 0 and "FOAM FATAL IO ERROR" in log, "noFalseUnused: alpha.soild not refused")
+    check("alpha.soild" in log.split("FOAM FATAL IO ERROR", 1)[1],
+          "noFalseUnused: the error does not name alpha.soild")
+    check("not used by dqmomSegregation" not in log,
+          "noFalseUnused: entries not read yet were listed as unused")
+    print("  'alpha alpha.soild': the error alone, no entries listed as unused")
+
+
+def test_diverged_flow(args):
+    case = dq.prepare(args, "divergedFlow", 0.5, {"maxSegregationSubCycles": "1"})
+    set_entry(os.path.join(case, "system", "controlDict"), "deltaT", "0.05")
+    env = dict(os.environ, FOAM_SIGFPE="false")
+    dq.runcase.run(["interFoam"], case, "log.interFoam", check=False, env=env)
+    log = log_text(case)
+    check("FOAM FATAL ERROR" in log, "divergedFlow: no FOAM FATAL ERROR")
+    error = " ".join(log.split("FOAM FATAL ERROR", 1)[1].split())
+    check("Segregation Courant number" in error, "divergedFlow: not the Courant number's error")
+    m = re.search(r"flow's Courant number \(interFoam's, from phi\) is (\S+) ", error)
+    check(m, "divergedFlow: the error does not give the flow's Courant number: " + error[:400])
+    check("It is probably the flow" in error,
+          "divergedFlow: the error does not say it is probably the flow: " + error[:400])
+    print("  flow Courant number %s: %s" % (m.group(1), error[:200]))
+
+
+def test_muI_nan_diameter(args):
+    """Item 11: a NaN in the mean diameter field mu(I) reads (here a field
+    read by readFields and named by meanDiameterField, the function object
+    removed) is a FatalError naming it, not silently the constant d.
+    Floating-point trapping off, so that the NaN reaches the model."""
+    case = periodic_chute_copy(args, "muINaNDiameter", segregation=False)
     functions = os.path.join(case, "system", "functions")
-    dq.foamdict.remove_entry(functions, "segregation")
     with open(functions, "a") as f:
         f.write("\nmeanDiameter\n{\n    type readFields;\n    libs (fieldFunctionObjects);\n"
                 "    fields (dBad);\n}\n")
     set_entry(os.path.join(case, "constant", "transportProperties"),
               "solid/muICoeffs/meanDiameterField", "dBad", add=True)
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    for app in (["blockMesh"], ["postProcess", "-func", "writeCellCentres", "-time", "0"],
-                ["setFields"]):
-        dq.run(app, case, "log." + app[0])
     n = len(dq.read_field(case, "0", "C"))
     d = [1.2e-3] * n
     d[3] = float("nan")
@@ -874,6 +1176,7 @@ TESTS = {
     "closureEntries": test_closure_entries,
     "airRestart": test_air_restart,
     "restartMissing": test_restart_missing,
+    "restartKill": test_restart_kill,
     "tinyC": test_tiny_c,
     # a misspelt entry is not ignored: the unknown key and the valid ones
     # executeInterval/executeControl would skip flow steps (issue 23 item 1)
@@ -909,6 +1212,13 @@ TESTS = {
     "logFalse": test_log_false,
     "includedParameters": test_included_parameters,
     "muINaNDiameter": test_muI_nan_diameter,
+    "muIMisspeltDiameter": test_muI_misspelt_diameter,
+    "allrunChecks": test_allrun_checks,
+    "noFalseUnused": test_no_false_unused,
+    "divergedFlow": test_diverged_flow,
+    "thetaAgainstG": start_up_error(
+        "thetaAgainstG", fv_option("theta", "25"),
+        ["Entry 'theta' 25", "disagrees with constant/g", "no entry 'gravity'"]),
     "badTheta": start_up_error(
         "badTheta", fv_option("theta", "95"), ["Entry 'theta' 95", "0 < theta < 90"]),
     "powerPRefMissing": start_up_error(

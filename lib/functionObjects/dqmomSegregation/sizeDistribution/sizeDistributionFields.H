@@ -241,6 +241,12 @@ public:
         //  or base without a group
         static word fieldName(const word& base, const word& group);
 
+        //- The case's first time folder ('constant' excluded; GREAT if
+        //  none) and whether the run starts there (within half a time
+        //  step): no restart state to check
+        static scalar firstTime(const Time& runTime);
+        static bool firstStart(const Time& runTime);
+
 
     // Member Functions
 

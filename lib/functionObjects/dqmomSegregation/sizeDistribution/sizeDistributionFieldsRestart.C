@@ -39,6 +39,29 @@ Description
 
 #include "sizeDistributionFields.H"
 
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+Foam::scalar Foam::sizeDistributionFields::firstTime(const Time& runTime)
+{
+    scalar first = GREAT;
+    for (const instant& t : runTime.times())
+    {
+        if (t.name() != runTime.constant())
+        {
+            first = min(first, t.value());
+        }
+    }
+    return first;
+}
+
+
+bool Foam::sizeDistributionFields::firstStart(const Time& runTime)
+{
+    const scalar first = firstTime(runTime);
+    return first == GREAT || runTime.value() <= first + 0.5*runTime.deltaTValue();
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 bool Foam::sizeDistributionFields::presentEverywhere
@@ -121,19 +144,8 @@ void Foam::sizeDistributionFields::checkRestartFields
 )
 {
     const Time& runTime = mesh_.time();
-
-    // The case's first time folder ('constant' excluded)
-    scalar firstTime = GREAT;
-    for (const instant& t : runTime.times())
-    {
-        if (t.name() != runTime.constant())
-        {
-            firstTime = min(firstTime, t.value());
-        }
-    }
-    const bool firstStart =
-        runTime.value() <= firstTime + 0.5*runTime.deltaTValue()
-     || firstTime == GREAT;
+    const scalar first = sizeDistributionFields::firstTime(runTime);
+    const bool atFirst = sizeDistributionFields::firstStart(runTime);
 
     wordList names;
     for (label a = 0; a < inflow_.size(); ++a)
@@ -165,7 +177,7 @@ void Foam::sizeDistributionFields::checkRestartFields
         return;
     }
 
-    if (firstStart)
+    if (atFirst)
     {
         if (present_.empty())
         {
@@ -206,7 +218,7 @@ void Foam::sizeDistributionFields::checkRestartFields
         }
         WarningInFunction
             << "Time folder " << runTime.timeName() << " (not the first, "
-            << firstTime << "): " << missing << " missing or unreadable,"
+            << first << "): " << missing << " missing or unreadable,"
             << " initialised from the PSD (initialiseMissing true; a sigma<a>"
             << " of a weight<a> read: weight<a> times the PSD's node)" << endl;
         return;
@@ -216,7 +228,7 @@ void Foam::sizeDistributionFields::checkRestartFields
     // object's construction into a warning and runs on without it
     FatalIOErrorInFunction(dict)
         << "Restart from time folder '" << runTime.timeName()
-        << "' (after the first time " << firstTime << "): the field(s) "
+        << "' (after the first time " << first << "): the field(s) "
         << missing << " are missing or unreadable (a half-written time"
         << " folder?). Restart from an earlier complete time, or set"
         << " 'initialiseMissing true;' in the function object to start them"
