@@ -10,6 +10,10 @@
 #                            own is sourced (not the prepared tree in TOP)
 #   seg_foam_env TOP         source TOP/scripts/foam-env.sh (exit 1 if it fails)
 #   seg_app_failed LOG       after a failed application: its log's tail, exit 1
+#   seg_check_log LOG [RE..] after interFoam exited 0: exit 1 when LOG shows
+#                            a library or function object that did not load
+#                            (v1912 only warns and runs on without it), or
+#                            lacks a line matching each extended regex RE
 # Messages start with $seg_prog (default: the script's name).
 
 seg_prog=${seg_prog:-$(basename -- "$0")}
@@ -62,4 +66,23 @@ seg_app_failed()
     echo "$seg_prog: $PWD/$1 ends:" >&2
     tail -n 15 "$1" >&2
     exit 1
+}
+
+seg_check_log()
+{
+    local log=$1 bad re
+    shift
+    bad=$(grep -A1 -e "Could not load" -e "Unknown function type" \
+        -e "while loading function object" "$log" | head -n 12)
+    if [ -n "$bad" ]; then
+        echo "$seg_prog: $PWD/$log: interFoam ran without part of the case's set-up (a library or function object did not load: a misspelt 'libs' entry or function 'type'?); its results are not those of the case:" >&2
+        echo "$bad" >&2
+        exit 1
+    fi
+    for re in "$@"; do
+        if ! grep -qE -- "$re" "$log"; then
+            echo "$seg_prog: $PWD/$log: no line matching '$re': a function object the case needs did not run (missing from system/controlDict's functions, or disabled?)" >&2
+            exit 1
+        fi
+    done
 }

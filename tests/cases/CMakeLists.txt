@@ -27,7 +27,7 @@ seg_case_test(periodicChute.meanDiameterField steady --set paper --mean-diameter
 seg_case_test(periodicChute.restart restart)
 
 # Bad dictionaries: a FatalIOError naming the entry
-foreach(variant mu2BelowMuS missingD negativeRhoP unknownLaw gNotNormal)
+foreach(variant mu2BelowMuS missingD negativeRhoP unknownLaw gNotNormal thetaNotG)
     seg_case_test(periodicChute.bad.${variant} bad --variant ${variant})
 endforeach()
 

@@ -331,6 +331,9 @@ BAD_VARIANTS = {
                    "'law'"),
     "gNotNormal": ("constant/g", "(0 0 -8.495709211)", "(4.905 0 -8.495709211)",
                    "'flowDirection'"),
+    # theta 25 on the constant/g of 30 deg (issue 19): |g| = 9.37 m/s^2 otherwise
+    "thetaNotG": ("constant/fvOptions", "theta           $theta;", "theta 25;",
+                  "Entry 'theta' 25 in dictionary"),
 }
 
 
