@@ -134,7 +134,7 @@ void Foam::functionObjects::dqmomSegregation::checkRestartState
     {
         WarningInFunction
             << "Restart from time folder '" << runTime.timeName() << "': "
-            << here << ' ' << what.c_str() << "; starting anyway"
+            << here.c_str() << ' ' << what.c_str() << "; starting anyway"
             << " (initialiseMissing true): transportInterval auto starts its"
             << " schedule afresh and the run may not reproduce an"
             << " uninterrupted one" << endl;
@@ -145,7 +145,7 @@ void Foam::functionObjects::dqmomSegregation::checkRestartState
     // object's construction into a warning and runs on without it
     FatalIOErrorInFunction(dict)
         << "Restart from time folder '" << runTime.timeName() << "': "
-        << here << ' ' << what.c_str() << ": the write of time "
+        << here.c_str() << ' ' << what.c_str() << ": the write of time "
         << runTime.timeName() << " did not complete (a run killed while"
         << " writing?), so its flow fields, population-balance fields or"
         << " restart state may be partial. Restart from an earlier complete"

@@ -13,7 +13,7 @@ bad start or a bad input stops with a message naming the cause:
                   initialises from the PSD.
   restartKill     issue 19 section 3: the column (transportInterval auto)
                   0 -> 0.2 s writing every 0.1 s, its 0.2 folder set to
-                  what a kill -9 leaves at eight points of the write (OpenFOAM
+                  what a kill -9 leaves at nine points of the write (OpenFOAM
                   writes uniform/time, the flow's fields, this function
                   object's fields, then functionObjectProperties), and
                   'startFrom latestTime': every one is refused (non-zero
@@ -240,7 +240,7 @@ def killed_write(folder, point):
         remove([n for n in flow if n != "alpha.solid"] + fo)
         os.remove(state)
     elif point == "flowTruncated":      # U half-written, the rest not yet
-        remove([n for n in flow if n not in ("alpha.solid", "U")] + fo)
+        remove([n for n in flow if n not in ("alpha.solid", "p_rgh", "U")] + fo)
         truncate(os.path.join(folder, "U"))
         os.remove(state)
     elif point == "phiMissing":         # interFoam would compute phi from U
@@ -257,19 +257,22 @@ def killed_write(folder, point):
         os.remove(state)
     elif point == "stateEmpty":         # the state file created, nothing in it
         open(state, "w").close()
-    elif point == "stateTruncated":     # cut before this function object's time
+    elif point == "stateTruncated":     # cut inside this function object's entry
         truncate(state, "restartStateTime")
+    elif point == "stateCutBeforeEntry":  # cut where the file still parses
+        truncate(state, "segregation")
     else:
         raise ValueError(point)
 
 
 KILL_POINTS = ["flowStarted", "flowTruncated", "phiMissing", "flowOnly", "weightTruncated",
-               "stateMissing", "stateEmpty", "stateTruncated"]
+               "stateMissing", "stateEmpty", "stateTruncated", "stateCutBeforeEntry"]
 
 
 def test_restart_kill(args):
     def column(name, end):
-        case = dq.prepare(args, name, end, {"transportInterval": "auto"})
+        case = dq.prepare(args, name, end)
+        add_function_entry(case, "transportInterval", "auto")
         set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.1")
         interfoam(case)
         return case
@@ -306,12 +309,13 @@ def test_restart_kill(args):
         m = re.search(r"FOAM FATAL (?:IO )?ERROR:?\s*\n(.*?)\n\s*\n", log, re.S)
         check(m, "restartKill %s: no FOAM FATAL error in the log" % point)
         message = " ".join(m.group(1).split())
-        check("0.2" in message, "restartKill %s: the error does not name 0.2: %s"
-              % (point, message))
+        # (interFoam's own refusals name the file on a line of their own)
+        block = "\n".join(log.split("FOAM FATAL", 1)[1].splitlines()[:12])
+        check("0.2" in message or "/0.2/" in block,
+              "restartKill %s: the error does not name 0.2: %s" % (point, block))
         if "dqmomSegregation" in log.split("FOAM FATAL", 1)[0]:
             # refused by the function object (interFoam read the flow)
-            for text in ("'0.2'", "functionObjectProperties", "earlier time with a state"
-                         " file: 0.1", "initialiseMissing"):
+            for text in ("'0.2'", "functionObjectProperties", "latest with a state file: 0.1", "initialiseMissing"):
                 check(text in message, "restartKill %s: the error does not name %s: %s"
                       % (point, text, message))
         check(dq.time_dirs(case)[-1] == "0.2",
@@ -1113,7 +1117,8 @@ def test_no_false_unused(args):
 
 
 def test_diverged_flow(args):
-    case = dq.prepare(args, "divergedFlow", 0.5, {"maxSegregationSubCycles": "1"})
+    case = dq.prepare(args, "divergedFlow", 0.5)
+    add_function_entry(case, "maxSegregationSubCycles", "1")
     set_entry(os.path.join(case, "system", "controlDict"), "deltaT", "0.05")
     env = dict(os.environ, FOAM_SIGFPE="false")
     dq.runcase.run(["interFoam"], case, "log.interFoam", check=False, env=env)
