@@ -10,6 +10,8 @@
 #                            own is sourced (not the prepared tree in TOP)
 #   seg_foam_env TOP         source TOP/scripts/foam-env.sh (exit 1 if it fails)
 #   seg_app_failed LOG       after a failed application: its log's tail, exit 1
+#   seg_load_failures LOG    print LOG's lines of a library or function
+#                            object that did not load (false if none)
 #   seg_check_log LOG [RE..] after interFoam exited 0: exit 1 when LOG shows
 #                            a library or function object that did not load
 #                            (v1912 only warns and runs on without it), or
@@ -63,20 +65,30 @@ seg_foam_env()
 
 seg_app_failed()
 {
+    # A library or function object that did not load is the likelier cause
+    seg_load_failures "$1" || true
     echo "$seg_prog: $PWD/$1 ends:" >&2
     tail -n 15 "$1" >&2
     exit 1
 }
 
+# seg_load_failures LOG: print LOG's lines of a library or function object
+# that did not load; false when there are none
+seg_load_failures()
+{
+    local bad
+    bad=$(grep -A1 -e "Could not load" -e "Unknown function type" \
+        -e "while loading function object" "$1" | head -n 12)
+    [ -n "$bad" ] || return 1
+    echo "$seg_prog: $PWD/$1: interFoam ran without part of the case's set-up (a library or function object did not load: a misspelt 'libs' entry or function 'type'?); its results are not those of the case:" >&2
+    echo "$bad" >&2
+}
+
 seg_check_log()
 {
-    local log=$1 bad re
+    local log=$1 re
     shift
-    bad=$(grep -A1 -e "Could not load" -e "Unknown function type" \
-        -e "while loading function object" "$log" | head -n 12)
-    if [ -n "$bad" ]; then
-        echo "$seg_prog: $PWD/$log: interFoam ran without part of the case's set-up (a library or function object did not load: a misspelt 'libs' entry or function 'type'?); its results are not those of the case:" >&2
-        echo "$bad" >&2
+    if seg_load_failures "$log"; then
         exit 1
     fi
     for re in "$@"; do

@@ -112,8 +112,10 @@ bad start or a bad input stops with a message naming the cause:
   allrunChecks    cases/inclinedPlane's Allrun (0.01 s): a misspelt function
                   type and an extra library that does not load (interFoam
                   exits 0 with a warning for both) and the function object
-                  removed make it exit 1 naming the cause; without 'layers'
-                  it exits 0 saying so (no 'disabled?').
+                  removed (mu(I) stops on the missing dMean; with
+                  meanDiameterField none the Allrun's check) make it exit 1
+                  naming the cause; without 'layers' it exits 0 saying so
+                  (no 'disabled?').
   noFalseUnused   a start-up error in the first entry read ('alpha
                   alpha.soild'): the error, and no warning listing the
                   entries not read yet (D, layers, nodes ...) as unused.
@@ -373,8 +375,11 @@ def test_tiny_c(args):
         check(rc != 0, "c %s: interFoam exited 0" % c)
         check("FOAM FATAL ERROR" in log, "c %s: no FOAM FATAL ERROR in the log" % c)
         error = log.split("FOAM FATAL ERROR", 1)[1]
+        # (the flow is fine here: its Courant number is given, c blamed
+        # second to a diverged flow, never the flow as the probable cause)
         for text in ("Segregation Courant number", "maxSegregationCo",
-                     "maxSegregationSubCycles 1000", "drag coefficient c"):
+                     "maxSegregationSubCycles 1000", "drag coefficient c",
+                     "It may be the flow", "the flow's Courant number (interFoam's, from phi) is"):
             check(text in error, "c %s: the error does not name '%s'" % (c, text))
         # (the start-up banner 'trapFpe: Floating point exception trapping
         # enabled' is not one)
@@ -1075,6 +1080,7 @@ def test_allrun_checks(args):
         edit(case)
         return run_allrun(case, args.lib)
     control = lambda case: os.path.join(case, "system", "controlDict")
+    no_function = lambda case: dq.foamdict.remove_entry(control(case), "functions/segregation")
     variants = {
         "allrunType": (lambda case: set_entry(control(case), "functions/segregation/type",
                                               "dqmomSegregatoin"),
@@ -1083,9 +1089,13 @@ def test_allrun_checks(args):
             control(case), "libs",
             '("$FOAM_USER_LIBBIN/libgranularSegregation.so" "libGranSeg.so")'),
                        ["did not load", "Could not load", "libGranSeg.so"]),
-        "allrunNoFunction": (lambda case: dq.foamdict.remove_entry(control(case),
-                                                                   "functions/segregation"),
-                             ["no line matching", "did not run"]),
+        # mu(I) names dMean explicitly here: its own check stops the run
+        "allrunNoFunctionMuI": (no_function, ["no volScalarField 'dMean'"]),
+        # with the constant d, only the Allrun's check is left
+        "allrunNoFunction": (lambda case: (no_function(case), set_entry(
+            os.path.join(case, "constant", "transportProperties"),
+            "solid/muICoeffs/meanDiameterField", "none")),
+            ["no line matching", "did not run"]),
     }
     for name, (edit, expected) in variants.items():
         rc, out = inclined(name, edit)
@@ -1093,7 +1103,7 @@ def test_allrun_checks(args):
         for text in expected:
             check(text in out, "%s: Allrun's output does not name '%s': %s"
                   % (name, text, out[-600:]))
-        line = [l for l in out.splitlines() if "Allrun:" in l][-1]
+        line = [l for l in out.splitlines() if "Allrun:" in l][0]
         print("  %s: exit %d, %s" % (name, rc, line[:150]))
     rc, out = inclined("allrunNoLayers", lambda case: dq.foamdict.remove_entry(
         control(case), "functions/segregation/layers"))
@@ -1130,7 +1140,13 @@ def test_diverged_flow(args):
     check(m, "divergedFlow: the error does not give the flow's Courant number: " + error[:400])
     check("It is probably the flow" in error,
           "divergedFlow: the error does not say it is probably the flow: " + error[:400])
-    print("  flow Courant number %s: %s" % (m.group(1), error[:200]))
+    # The same number as interFoam's own last 'Courant Number ... max' line
+    # (printed to 6 digits in the error: 1e-5)
+    solver = float(re.findall(r"^Courant Number mean: \S+ max: (\S+)", log, re.M)[-1])
+    check(abs(float(m.group(1)) - solver) <= 1e-5 * solver,
+          "divergedFlow: the error's flow Courant number %s is not interFoam's %.6g"
+          % (m.group(1), solver))
+    print("  flow Courant number %s (interFoam's %.6g): %s" % (m.group(1), solver, error[:200]))
 
 
 def test_muI_nan_diameter(args):

@@ -248,8 +248,15 @@ Foam::label Foam::segregationFluxScheme::segregate
                 const scalar flowCo = flowCourantNumber(mesh_);
                 const bool flowSuspect = !(flowCo <= 1);
                 OStringStream flow;
-                flow<< "the flow's Courant number (interFoam's, from phi) is "
-                    << (flowCo < 0 ? string("unknown (no phi)") : string(Foam::name(flowCo)));
+                flow<< "the flow's Courant number (interFoam's, from phi) is ";
+                if (flowCo < 0)
+                {
+                    flow<< "unknown (no phi)";
+                }
+                else
+                {
+                    flow<< flowCo;
+                }
                 FatalErrorInFunction
                     << "Segregation Courant number " << Co << " at time "
                     << mesh_.time().timeName() << " (time step " << deltaT
