@@ -93,7 +93,7 @@ seg_check_log()
     fi
     for re in "$@"; do
         if ! grep -qE -- "$re" "$log"; then
-            echo "$seg_prog: $PWD/$log: no line matching '$re': a function object the case needs did not run (missing from system/controlDict's functions, or disabled?)" >&2
+            echo "$seg_prog: $PWD/$log: no line matching '$re': a function object the case needs did not start (it is not in system/controlDict's functions, or has 'enabled false')" >&2
             exit 1
         fi
     done

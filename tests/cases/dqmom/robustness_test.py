@@ -1095,7 +1095,7 @@ def test_allrun_checks(args):
         "allrunNoFunction": (lambda case: (no_function(case), set_entry(
             os.path.join(case, "constant", "transportProperties"),
             "solid/muICoeffs/meanDiameterField", "none")),
-            ["no line matching", "did not run"]),
+            ["no line matching", "did not start"]),
     }
     for name, (edit, expected) in variants.items():
         rc, out = inclined(name, edit)
