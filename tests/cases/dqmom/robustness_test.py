@@ -317,7 +317,8 @@ def test_restart_kill(args):
               "restartKill %s: the error does not name 0.2: %s" % (point, block))
         if "dqmomSegregation" in log.split("FOAM FATAL", 1)[0]:
             # refused by the function object (interFoam read the flow)
-            for text in ("'0.2'", "functionObjectProperties", "latest with a state file: 0.1", "initialiseMissing"):
+            for text in ("'0.2'", "functionObjectProperties", "latest with a state file: 0.1",
+                         "initialiseMissing"):
                 check(text in message, "restartKill %s: the error does not name %s: %s"
                       % (point, text, message))
         check(dq.time_dirs(case)[-1] == "0.2",
@@ -1079,8 +1080,13 @@ def test_allrun_checks(args):
         set_entry(os.path.join(case, "constant", "chuteParameters"), "writeInterval", "0.01")
         edit(case)
         return run_allrun(case, args.lib)
-    control = lambda case: os.path.join(case, "system", "controlDict")
-    no_function = lambda case: dq.foamdict.remove_entry(control(case), "functions/segregation")
+
+    def control(case):
+        return os.path.join(case, "system", "controlDict")
+
+    def no_function(case):
+        dq.foamdict.remove_entry(control(case), "functions/segregation")
+
     variants = {
         "allrunType": (lambda case: set_entry(control(case), "functions/segregation/type",
                                               "dqmomSegregatoin"),
@@ -1103,7 +1109,7 @@ def test_allrun_checks(args):
         for text in expected:
             check(text in out, "%s: Allrun's output does not name '%s': %s"
                   % (name, text, out[-600:]))
-        line = [l for l in out.splitlines() if "Allrun:" in l][0]
+        line = [row for row in out.splitlines() if "Allrun:" in row][0]
         print("  %s: exit %d, %s" % (name, rc, line[:150]))
     rc, out = inclined("allrunNoLayers", lambda case: dq.foamdict.remove_entry(
         control(case), "functions/segregation/layers"))
