@@ -59,7 +59,7 @@ endforeach()
 
 # Robustness: restarts from half-written folders, unbounded sub-cycling
 # (robustness_test.py)
-foreach(test restartMissing restartKill tinyC unknownEntry badTheta badReferenceDensity
+foreach(test restartMissing restartKill restartRealKill tinyC unknownEntry badTheta badReferenceDensity
         airValues airRestart closureEntries wrongPRef tiltedNormal shippedInclined
         missingSchemes powerPRefMissing powerPRefFromMuI executeInterval executeControlWriteTime
         missingSolver missingInterpolation partialInitial processorFields processorPatchTypes

@@ -23,6 +23,13 @@ bad start or a bad input stops with a message naming the cause:
                   about; the complete 0.2 and, after removing the refused
                   0.2, 0.1 restart exactly (0 -> 0.3 s uninterrupted: flow
                   and population balance identical, 0 difference).
+  restartRealKill the column (transportInterval auto) writing every time step
+                  to 0.06 s, killed with SIGKILL the moment its write of
+                  0.005, 0.02 and 0.04 s begins (the folder appears), then
+                  'startFrom latestTime': either refused naming the latest
+                  time (then, that folder removed, restarted again) or run
+                  on; at 0.06 s the flow and the population balance equal
+                  the uninterrupted run's exactly (0 difference).
   tinyC           c 1e-3 and c 1e-200: refused at start-up by the core's
                   range of c (core/src/ranges.cpp, as reduced1d refuses
                   them); c 1, the range's bound: a FatalError naming the
@@ -355,6 +362,59 @@ def test_restart_kill(args):
         check(worst == 0.0, "restartKill: %s differs from the uninterrupted run" % case)
     print("  %d kill points refused; the complete 0.2 and the earlier 0.1 restart to the"
           " uninterrupted run's 0.3 s exactly" % len(refused))
+
+
+def test_restart_real_kill(args):
+    def column(name):
+        case = dq.prepare(args, name, 0.06)
+        add_function_entry(case, "transportInterval", "auto")
+        control = os.path.join(case, "system", "controlDict")
+        set_entry(control, "writeControl", "timeStep")
+        set_entry(control, "writeInterval", "1")
+        return case
+
+    def restart(case, allow_failure=False):
+        set_entry(os.path.join(case, "system", "controlDict"), "startFrom", "latestTime")
+        log = os.path.join(case, "log.interFoam")
+        shutil.move(log, log + ".%d" % len(glob.glob(log + "*")))
+        return interfoam(case, allow_failure=allow_failure)
+
+    full = column("realKillFull")
+    interfoam(full)
+    outcomes = []
+    for kill_at in ("0.005", "0.02", "0.04"):
+        case = column("realKill" + kill_at)
+        with open(os.path.join(case, "log.interFoam"), "w") as log:
+            proc = subprocess.Popen(["interFoam"], cwd=case, stdout=log,
+                                    stderr=subprocess.STDOUT)
+            folder = os.path.join(case, kill_at)
+            deadline = time.time() + 120
+            while not os.path.isdir(folder) and proc.poll() is None \
+                    and time.time() < deadline:
+                time.sleep(0.0005)
+            proc.kill()
+            proc.wait()
+        check(proc.returncode == -9, "realKill %s: interFoam ended (%s) before the kill"
+              % (kill_at, proc.returncode))
+        latest = dq.time_dirs(case)[-1]
+        rc = restart(case, allow_failure=True)
+        if rc != 0:
+            log = log_text(case)
+            block = "\n".join(log.split("FOAM FATAL", 1)[-1].splitlines()[:12])
+            check("FOAM FATAL" in log and ("'%s'" % latest in block or "/%s/" % latest in block),
+                  "realKill %s: the refusal does not name the latest time %s: %s"
+                  % (kill_at, latest, block))
+            shutil.rmtree(os.path.join(case, latest))
+            restart(case)
+            outcomes.append("%s: %s refused" % (kill_at, latest))
+        else:
+            outcomes.append("%s: %s continued" % (kill_at, latest))
+        check(dq.time_dirs(case)[-1] == "0.06", "realKill %s: ends at %s"
+              % (kill_at, dq.time_dirs(case)[-1]))
+        worst = compare_states("realKill " + kill_at, full, case, "0.06", 0.0)
+        check(worst == 0.0, "realKill %s: differs from the uninterrupted run" % kill_at)
+    print("  killed at the start of a write: %s; each then equal to the uninterrupted run"
+          " at 0.06 s (0 difference)" % "; ".join(outcomes))
 
 
 def test_tiny_c(args):
@@ -1204,6 +1264,7 @@ TESTS = {
     "airRestart": test_air_restart,
     "restartMissing": test_restart_missing,
     "restartKill": test_restart_kill,
+    "restartRealKill": test_restart_real_kill,
     "tinyC": test_tiny_c,
     # a misspelt entry is not ignored: the unknown key and the valid ones
     # executeInterval/executeControl would skip flow steps (issue 23 item 1)
