@@ -169,6 +169,7 @@ void Foam::functionObjects::dqmomSegregation::advance
     UPtrList<volScalarField> transported;
     List<const scalarField*> transportedSources;
     fields.transported(cPhi, cSigma, transported, transportedSources);
+    fields.setInflowFaces(alphaPhi);
     transport_->solve
     (
         transported, transportedSources, alpha0, alpha, alphaPhi,
@@ -239,6 +240,7 @@ void Foam::functionObjects::dqmomSegregation::readParts
     mallocTuning::apply(dict);
 
     checkStaticMesh();
+    checkCoupledPatches();
     readSolverFields(dict);
     fieldGroup_ = dict.getOrDefault<word>("fieldGroup", word::null);
     const volScalarField& alpha =
@@ -311,7 +313,8 @@ void Foam::functionObjects::dqmomSegregation::readParts
     (
         new sizeDistributionFields
         (
-            mesh_, alpha, method, *inflow_, dict, granular_->alphaMin(),
+            mesh_, alpha, alphaPhiName_, method, *inflow_, dict,
+            granular_->alphaMin(),
             fieldGroup_, fileName(name() + ".lastGood")
         )
     );
@@ -385,6 +388,7 @@ bool Foam::functionObjects::dqmomSegregation::read
     // Every part has read its entries: the rest are unknown. Before the
     // first output file is created.
     checkKnownEntries(functionDict, asked);
+    checkLayerWriteInterval(functionDict);
     if (layers_)
     {
         createLayerFiles();

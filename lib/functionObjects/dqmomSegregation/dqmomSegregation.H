@@ -432,6 +432,17 @@ class dqmomSegregation
         //  volume for both time levels, no mesh flux, cached geometry)
         void checkStaticMesh() const;
 
+        //- FatalError for coupled patches the segregation flux does not
+        //  handle: cyclicAMI/cyclicACMI (the explicit exchange is only
+        //  approximately conservative across them) and cyclics with a
+        //  rotational transform (a_s is not rotated across them)
+        void checkCoupledPatches() const;
+
+        //- A warning when layer rows (write(), which brings the population
+        //  balance up to date) fall due more often than transportInterval
+        //  steps: writeControl timeStep with a writeInterval below N
+        void checkLayerWriteInterval(const dictionary& dict) const;
+
         //- FatalError when execute() missed a flow time step (a timeStart
         //  or trigger gap, a run-time edit of the controls)
         void checkNoSkippedStep();

@@ -34,6 +34,8 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "dqmomSegregation.H"
+#include "cyclicAMIPolyPatch.H"
+#include "cyclicPolyPatch.H"
 #include "IOdictionary.H"
 #include "IFstream.H"
 
@@ -82,6 +84,66 @@ void Foam::functionObjects::dqmomSegregation::checkStaticMesh() const
             << (mesh_.moving() ? "moves" : "changes its topology")
             << " at time " << mesh_.time().timeName() << advice
             << exit(FatalError);
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkCoupledPatches() const
+{
+    forAll(mesh_.boundaryMesh(), patchi)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        const char* why = nullptr;
+        if (isA<cyclicAMIPolyPatch>(pp))
+        {
+            why = "an arbitrarily coupled (AMI) patch: the explicit segregation"
+                " exchange across it is only approximately conservative";
+        }
+        else if
+        (
+            isA<cyclicPolyPatch>(pp)
+         && !refCast<const cyclicPolyPatch>(pp).parallel()
+        )
+        {
+            why = "a cyclic with a rotational transform: the segregation"
+                " direction a_s is not rotated across it";
+        }
+        if (why)
+        {
+            FatalErrorInFunction
+                << type() << ' ' << name() << ": patch " << pp.name()
+                << " (type " << pp.type() << ") is " << why << ". Supported"
+                << " coupled patches: processor and translational (or"
+                << " untransformed) cyclic. Use a full-circle mesh or a"
+                << " translational cyclic" << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::functionObjects::dqmomSegregation::checkLayerWriteInterval
+(
+    const dictionary& dict
+) const
+{
+    const word control = dict.getOrDefault<word>("writeControl", "timeStep");
+    if (!layers_ || intervalControl_.everyStep() || control != "timeStep")
+    {
+        return;
+    }
+    const label interval = dict.getOrDefault<label>("writeInterval", 1);
+    const label N = intervalControl_.maxSteps();
+    if (interval < N)
+    {
+        WarningInFunction
+            << type() << ' ' << name() << ": layers with writeControl "
+            << control << ", writeInterval " << interval << ": every layer"
+            << " row brings the population balance up to date, so it"
+            << " advances every " << interval << " flow step(s), not every "
+            << N << " (transportInterval "
+            << intervalControl_.description().c_str() << "). Set"
+            << " writeInterval to a multiple of " << N << " or a time-based"
+            << " writeControl (adjustableRunTime) for the layer rows" << endl;
     }
 }
 

@@ -26,6 +26,19 @@ function(dqmom_case_test name test)
     set_tests_properties(case.dqmom.${name} PROPERTIES TIMEOUT 300 LABELS case)
 endfunction()
 
+# dqmom_script_tests(script group timeout test...): case.dqmom.<group>.<test>
+# runs <script> <test> with the OpenFOAM environment, its work folder
+# <build>/<group>
+function(dqmom_script_tests script group timeout)
+    foreach(test ${ARGN})
+        add_test(NAME case.dqmom.${group}.${test}
+            COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+                "${CMAKE_CURRENT_SOURCE_DIR}/${script}"
+                --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/${group}" ${test})
+        set_tests_properties(case.dqmom.${group}.${test} PROPERTIES TIMEOUT ${timeout} LABELS case)
+    endforeach()
+endfunction()
+
 dqmom_case_test(column column)        # log, conservation, bounds, vs reduced1d
 dqmom_case_test(classes classes)      # class-resolved reference
 dqmom_case_test(nodes nodes)          # 1 and 3 nodes
@@ -49,33 +62,26 @@ foreach(variant missingC negativeC tooManyNodes zeroNodes unknownPhase
 endforeach()
 
 # The run-time selectable closures (closures_test.py)
-foreach(test unknownTypes harmonic logRatio powerZero)
-    add_test(NAME case.dqmom.closures.${test}
-        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
-            "${CMAKE_CURRENT_SOURCE_DIR}/closures_test.py"
-            --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/closures" ${test})
-    set_tests_properties(case.dqmom.closures.${test} PROPERTIES TIMEOUT 300 LABELS case)
-endforeach()
+dqmom_script_tests(closures_test.py closures 300
+    unknownTypes harmonic logRatio powerZero)
 
 # Robustness: restarts from half-written folders, unbounded sub-cycling
 # (robustness_test.py)
-foreach(test restartMissing tinyC unknownEntry badTheta badReferenceDensity
-        airValues airRestart closureEntries wrongPRef tiltedNormal shippedInclined
-        missingSchemes powerPRefMissing powerPRefFromMuI executeInterval executeControlWriteTime
-        missingSolver missingInterpolation partialInitial processorFields processorPatchTypes
-        movingMesh powerDragInputError twoInstances logFalse includedParameters muINaNDiameter)
-    add_test(NAME case.dqmom.robust.${test}
-        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
-            "${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.py"
-            --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/robust" ${test})
-    set_tests_properties(case.dqmom.robust.${test} PROPERTIES TIMEOUT 300 LABELS case)
-endforeach()
+dqmom_script_tests(robustness_test.py robust 300
+    restartMissing tinyC unknownEntry badTheta badReferenceDensity
+    airValues airRestart closureEntries wrongPRef tiltedNormal
+    shippedInclined missingSchemes powerPRefMissing powerPRefFromMuI
+    executeInterval executeControlWriteTime missingSolver
+    missingInterpolation partialInitial processorFields
+    processorPatchTypes movingMesh powerDragInputError twoInstances
+    logFalse includedParameters muINaNDiameter)
 
 # Segregation direction models and mixing statistics (direction_test.py)
-foreach(test gravityColumn pressureGradientColumn rotatedChute mixing noDirection layersNeedChute)
-    add_test(NAME case.dqmom.direction.${test}
-        COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
-            "${CMAKE_CURRENT_SOURCE_DIR}/direction_test.py"
-            --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/direction" ${test})
-    set_tests_properties(case.dqmom.direction.${test} PROPERTIES TIMEOUT 600 LABELS case)
-endforeach()
+dqmom_script_tests(direction_test.py direction 600
+    gravityColumn pressureGradientColumn rotatedChute mixing noDirection layersNeedChute)
+
+# Issue 23's open items: inflow-aware inlets, layers output, realizability
+# near node collapse, node clipping, solver stagnation, coupled patches
+# (review_test.py)
+dqmom_script_tests(review_test.py review 300
+    inflowAware inflowAwareClasses inflowAwareInterval)

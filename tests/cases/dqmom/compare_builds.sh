@@ -13,7 +13,7 @@
 # a vanLeer bulk scheme (deferred correction, inlet and outlet patches).
 #
 # Usage: tests/cases/dqmom/compare_builds.sh [--ref COMMIT] [--work DIR]
-#            [--end SECONDS] [--only CASE] [--air-zero]
+#            [--end SECONDS] [--only CASE] [--air-zero] [--inflow-aware]
 #   --ref   reference commit (default 5d86316, before the function object
 #           was split into classes)
 #   --work  scratch folder (default build/compare-builds)
@@ -25,6 +25,13 @@
 #           issue 13): such a file counts as identical when every number
 #           equals the reference's or is 0 in the new one, and its cells
 #           are 0 exactly where alpha.solid < 1e-3, the reference's elsewhere
+#   --inflow-aware  the reference gives the transported fields (weight*,
+#           sigma*) zeroGradient patches where this tree gives them the
+#           inflow-aware inletOutlet (issue 23 item 2): such a file counts
+#           as identical when it is the reference's byte for byte once each
+#           of its inletOutlet patches that is zeroGradient in the reference
+#           is replaced by the reference's entry (the values of those faces
+#           are in the derived node*, M*, dMean files, compared as they are)
 # Needs ./Allwmake to have built this tree. Exit 0 when every compared file
 # is identical, 1 otherwise.
 set -euo pipefail
@@ -35,6 +42,7 @@ work="$top/build/compare-builds"
 end=0.2
 only=""
 air_zero=""
+inflow_aware=""
 while [ $# -gt 0 ]; do
     case "$1" in
         --ref) ref=${2:?--ref needs a commit}; shift 2 ;;
@@ -42,7 +50,8 @@ while [ $# -gt 0 ]; do
         --end) end=${2:?--end needs a time}; shift 2 ;;
         --only) only=${2:?--only needs a case name}; shift 2 ;;
         --air-zero) air_zero=yes; shift ;;
-        -h|--help) sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        --inflow-aware) inflow_aware=yes; shift ;;
+        -h|--help) sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "compare_builds.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
@@ -200,6 +209,27 @@ else:
 EOF
 }
 
+# same_but_inflow_aware REF NEW: is NEW the REF transported field with
+# inletOutlet patches where REF has zeroGradient ones? 'ok N' or what differs
+same_but_inflow_aware() {
+    /usr/bin/python3 - "$1" "$2" <<'EOF'
+import re, sys
+PATCH = re.compile(r"\n    (\w+)\n    \{[^{}]*\}")
+ref, new = (open(p).read() for p in sys.argv[1:3])
+ref_patches = {m.group(1): m.group(0) for m in PATCH.finditer(ref.split("boundaryField", 1)[1])}
+replaced = [0]
+def back(m):
+    old = ref_patches.get(m.group(1), "")
+    if re.search(r"type\s+inletOutlet;", m.group(0)) and re.search(r"type\s+zeroGradient;", old):
+        replaced[0] += 1
+        return old
+    return m.group(0)
+head, body = new.split("boundaryField", 1)
+print("ok %d" % replaced[0] if head + "boundaryField" + PATCH.sub(back, body) == ref
+      else "differs beyond the inflow-aware patches")
+EOF
+}
+
 cases="dqmom2 classes dqmom3 upwindFlux minmodFlux shearScaled interval5 channelVanLeer"
 [ -n "$only" ] && cases=$only
 status=0
@@ -208,7 +238,7 @@ for name in $cases; do
     run_case "$name" "$reflibdir" "$work/ref/$name" || { status=1; continue; }
     run_case "$name" "$(dirname "$newlib")" "$work/new/$name" || { status=1; continue; }
     steps=$(grep -c "^dqmomSegregation segregation: segregation Co" "$work/new/$name/log.interFoam")
-    files=0; same=0; worst=0; zeroed=0
+    files=0; same=0; worst=0; zeroed=0; inflow_files=0
     while IFS= read -r rel; do
         files=$((files + 1))
         if cmp -s "$work/ref/$name/$rel" "$work/new/$name/$rel"; then
@@ -219,6 +249,11 @@ for name in $cases; do
              && [[ "$r" == ok* ]]; then
             same=$((same + 1))
             zeroed=$((zeroed + 1))
+        elif [ -n "$inflow_aware" ] && [[ "$(basename "$rel")" =~ ^(weight|sigma)[0-9]+$ ]] \
+             && r=$(same_but_inflow_aware "$work/ref/$name/$rel" "$work/new/$name/$rel") \
+             && [[ "$r" == ok* ]]; then
+            same=$((same + 1))
+            inflow_files=$((inflow_files + 1))
         else
             d=$(max_relative_difference "$work/ref/$name/$rel" "$work/new/$name/$rel")
             echo "    differs: $rel (largest relative difference $d)"
@@ -229,6 +264,7 @@ for name in $cases; do
     [ -f "$work/new/$name/postProcessing/segregation/0/layers.dat" ] || { echo "    no layers.dat"; status=1; }
     note=""
     [ "$zeroed" -gt 0 ] && note=" ($zeroed derived-field files: the reference's, 0 in the air)"
+    [ "$inflow_files" -gt 0 ] && note="$note ($inflow_files transported-field files: the reference's but inletOutlet for zeroGradient patches)"
     printf '%-15s %6s %6s %9s %s%s\n' "$name" "$steps" "$files" "$same/$files" "$worst" "$note"
     [ "$same" -eq "$files" ] || status=1
 done

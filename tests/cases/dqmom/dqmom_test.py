@@ -26,7 +26,8 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              DQMOM moments M2, M3 against the class-resolved PBE to 2e-3
              (the Eq. 18 sources; without them the error is 2-6 %).
   channel    an open channel (template channel/): fixedValue inlet, inletOutlet
-             outlet and top; patch types, bounds, inflow state, segregation.
+             outlet and top; patch types (fixedValue where alpha is,
+             inletOutlet elsewhere), bounds, inflow state, segregation.
   deferred   bulk schemes vanLeer and limitedLinear (implicit upwind +
              deferred correction) on the channel: bounded, sum 1, nodes
              in range, outlet dMean within 2 % of upwind and not equal.
@@ -280,13 +281,14 @@ def test_column(args):
     case = prepare(args, "column", 6.0)
     interfoam(case)
     check_log(case, 6000)
-    # Patch types follow alpha's: the free surface (inletOutlet, a mixed
-    # type) and the wall give zero gradient, not a fixed inflow value
+    # Patch types follow alpha's: the free surface (inletOutlet) and the
+    # wall get the inflow-aware inletOutlet (zero gradient where no grains
+    # enter), not a fixed inflow value
     text = open(os.path.join(case, "1", "weight1")).read()
     for patch in ("top", "base"):
         m = re.search(r"\b%s\s*\{\s*type\s+(\w+);" % patch, text)
-        check(m and m.group(1) == "zeroGradient",
-              "weight1: patch %s has type %s, expected zeroGradient"
+        check(m and m.group(1) == "inletOutlet",
+              "weight1: patch %s has type %s, expected inletOutlet"
               % (patch, m.group(1) if m else "none"))
     check_conservation_and_bounds(case, 2, True)
     compare_layers(read_layers(layers_file(case)), reduced1d_layers(args, "dqmom", "r1d_dqmom"),
@@ -831,8 +833,8 @@ def test_channel(args):
     set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.05")
     interfoam(case)
     check_log(case, 500)
-    expected = {"inletBed": "fixedValue", "inletAir": "fixedValue", "outlet": "zeroGradient",
-                "top": "zeroGradient", "base": "zeroGradient"}
+    expected = {"inletBed": "fixedValue", "inletAir": "fixedValue", "outlet": "inletOutlet",
+                "top": "inletOutlet", "base": "inletOutlet"}
     for patch, kind in expected.items():
         got = patch_type(case, "0.1", "weight1", patch)
         check(got == kind, "channel: weight1 patch %s has type %s, expected %s"

@@ -28,7 +28,7 @@ License
 
 #include "sizeDistributionFields.H"
 #include "fixedValueFvPatchFields.H"
-#include "zeroGradientFvPatchFields.H"
+#include "inletOutletFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
 #include "profiling.H"
 
@@ -76,13 +76,16 @@ Foam::wordList Foam::sizeDistributionFields::transportedPatchTypes() const
         else if (isA<fixedValueFvPatchScalarField>(pf))
         {
             // Inflow (alpha of the fixedValue family): the PSD's weights
-            // and nodes. Mixed types (inletOutlet at outlets and the
-            // atmosphere) fix a value only on backflow: zero gradient.
+            // and nodes
             types[patchi] = fixedValueFvPatchScalarField::typeName;
         }
         else
         {
-            types[patchi] = zeroGradientFvPatchScalarField::typeName;
+            // Any other (inletOutlet, uniformInletOutlet,
+            // variableHeightFlowRate, zeroGradient ...): the PSD's where
+            // the granular flux enters, zero gradient elsewhere
+            // (newTransportedField sets phi and inletValue)
+            types[patchi] = inletOutletFvPatchScalarField::typeName;
         }
     }
 
@@ -197,6 +200,7 @@ Foam::sizeDistributionFields::sizeDistributionFields
 (
     const fvMesh& mesh,
     const volScalarField& alpha,
+    const word& phaseFluxName,
     const methodType method,
     const inflowDistribution& inflow,
     const trackedDictionary& dict,
@@ -207,6 +211,7 @@ Foam::sizeDistributionFields::sizeDistributionFields
 :
     mesh_(mesh),
     alpha_(alpha),
+    phaseFluxName_(phaseFluxName),
     alphaMin_(alphaMin),
     method_(method),
     inflow_(inflow),
@@ -404,6 +409,33 @@ void Foam::sizeDistributionFields::correctTransported()
     {
         weights_[a].correctBoundaryConditions();
         if (withSigma()) sigmas_[a].correctBoundaryConditions();
+    }
+}
+
+
+void Foam::sizeDistributionFields::setInflowFaces
+(
+    const surfaceScalarField& flux
+)
+{
+    auto set = [&flux](volScalarField& psi)
+    {
+        forAll(psi.boundaryField(), patchi)
+        {
+            fvPatchScalarField& pf = psi.boundaryFieldRef()[patchi];
+            if (!isA<inletOutletFvPatchScalarField>(pf)) continue;
+
+            // Updated (the matrices' construction does not update them
+            // again from the patch's phi), then the inflow faces of flux
+            if (!pf.updated()) pf.updateCoeffs();
+            refCast<inletOutletFvPatchScalarField>(pf).valueFraction() =
+                1.0 - pos0(flux.boundaryField()[patchi]);
+        }
+    };
+    for (label a = 0; a < size(); ++a)
+    {
+        set(weights_[a]);
+        if (withSigma()) set(sigmas_[a]);
     }
 }
 

@@ -43,10 +43,17 @@ Description
     read with their own boundary conditions (restart); otherwise they start
     uniform at the inflow values (at the first start all of them or none:
     a partial set is an error; checkRestartFields) with patch types from
-    the phase fraction's: fixedValue
-    (and derived) alpha patches get the inflow weights and weighted nodes,
-    constraint patches (cyclic, processor, empty, symmetry) their own type,
-    all others (walls, inletOutlet outlets and atmosphere) zero gradient.
+    the phase fraction's: fixedValue (and derived) alpha patches get the
+    inflow weights and weighted nodes (alpha prescribed: the inflow's
+    composition prescribed), constraint patches (cyclic, processor, empty,
+    symmetry) their own type, and every other patch (walls, outlets, the
+    atmosphere, and inlets whose alpha is inletOutlet,
+    uniformInletOutlet, variableHeightFlowRate ...) the stock inletOutlet
+    with the inflow values as inletValue and the phase flux (alphaPhi0.<phase>,
+    entry 'alphaPhi') as phi: the PSD's values on the faces where the
+    granular flux enters, zero gradient where it leaves or is zero (walls).
+    Before a transport step the inflow faces are set from the flux the
+    step uses (setInflowFaces: the mean flux of a transportInterval).
 
     The node of a (nearly) vanished weight is the inflow node and dMean of
     a cell without grains the inflow mean, so that the derived state
@@ -74,6 +81,7 @@ SourceFiles
 
 #include "trackedDictionary.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 #include "Enum.H"
 #include "inflowDistribution.H"
 
@@ -129,6 +137,9 @@ private:
 
         //- Phase fraction (patch types of new fields, the written copy)
         const volScalarField& alpha_;
+
+        //- Name of the phase flux (phi of the inletOutlet patches)
+        const word phaseFluxName_;
 
         //- Phase fraction below which a cell holds no grains: its derived
         //  fields are written as 0
@@ -227,6 +238,7 @@ public:
         (
             const fvMesh& mesh,
             const volScalarField& alpha,
+            const word& phaseFluxName,
             const methodType method,
             const inflowDistribution& inflow,
             const trackedDictionary& dict,
@@ -277,6 +289,13 @@ public:
 
             //- Boundary conditions of the transported fields
             void correctTransported();
+
+            //- The inflow faces of the transported fields' inletOutlet
+            //  patches from flux (the flux of the transport step: the
+            //  registered phase flux's sign may differ from the mean of a
+            //  transportInterval): fixed where flux < 0, zero gradient
+            //  elsewhere, until the patches are next evaluated
+            void setInflowFaces(const surfaceScalarField& flux);
 
             //- The transported cell values
             state store() const;

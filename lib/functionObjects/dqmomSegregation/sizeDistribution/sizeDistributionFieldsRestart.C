@@ -38,6 +38,8 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sizeDistributionFields.H"
+#include "inletOutletFvPatchFields.H"
+#include "IStringStream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -253,13 +255,34 @@ Foam::sizeDistributionFields::newTransportedField
     }
 
     io.readOpt() = IOobject::NO_READ;
+    const wordList types(transportedPatchTypes());
     volScalarField* fieldPtr = new volScalarField
     (
         io,
         mesh_,
         dimensionedScalar(name, dims, inflowValue),
-        transportedPatchTypes()
+        types
     );
+
+    // inletOutlet: the phase flux as phi, the inflow value as inletValue
+    // (set as a number: to the last bit)
+    const dictionary patchDict
+    (
+        IStringStream("phi " + phaseFluxName_ + "; inletValue uniform 0;")()
+    );
+    forAll(types, patchi)
+    {
+        if (types[patchi] != inletOutletFvPatchScalarField::typeName)
+        {
+            continue;
+        }
+        inletOutletFvPatchScalarField* pf = new inletOutletFvPatchScalarField
+        (
+            mesh_.boundary()[patchi], *fieldPtr, patchDict
+        );
+        pf->refValue() = inflowValue;
+        fieldPtr->boundaryFieldRef().set(patchi, pf);
+    }
     *fieldPtr == dimensionedScalar(name, dims, inflowValue);
 
     if (weight && present_.found(weight->name()))

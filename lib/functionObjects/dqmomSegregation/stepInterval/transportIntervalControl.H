@@ -194,6 +194,10 @@ public:
         //- A population-balance step with every flow step
         bool everyStep() const { return !adaptive_ && maxSteps_ == 1; }
 
+        //- The most flow steps of a population-balance step (N, or auto's
+        //  maxTransportInterval)
+        label maxSteps() const { return maxSteps_; }
+
         //- Whether the pending interval is complete after its last flow
         //  step of deltaT (the forced steps aside)
         bool due(const transportIntervalAccumulator& pending, scalar deltaT)

@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""Case tests of the dqmomSegregation function object for issue 23's open items.
+
+Each test runs Debian's interFoam on a short copy of the open channel
+(tests/cases/dqmom/channel) or the periodic column (tests/cases/dqmom/column),
+set up by dqmom_test.prepare:
+
+  inflowAware, inflowAwareClasses
+                  An empty channel filled through an inlet whose alpha is
+                  inletOutlet (inletValue 1), not fixedValue. First the
+                  patch conditions the function object gives the fields it
+                  creates (one step): on the inlet, outlet, top and base the
+                  stock inletOutlet with phi alphaPhi0.solid and the PSD's
+                  value as inletValue. Then the same channel holding a bed
+                  of another composition at the start (node or class 1
+                  only: weight1 = 1, the others 0), its fields written with
+                  those patch conditions, run until the front is half way:
+                  nothing has left, so every grain in the channel came in,
+                  and each node's (class's) volume sum(alpha phi_a V) and,
+                  dqmom, weighted-node volume sum(alpha sigma_a V) must be
+                  the PSD's phi_a (phi_a xi_a) times the granular volume
+                  sum(alpha V), to the population balance's conservation:
+                  the regularisation (alphaRegularisation 1e-10 cell
+                  volumes of inertia per cell, not conservative) changes a
+                  field's volume by at most 1e-10 times its change in each
+                  cell the inflow reaches (800 cells, changes <= 1 for the
+                  weights, <= 1.85e-3 m for sigma), doubled for the linear
+                  solves (1e-13 per step). With zero-gradient patches (before issue 23) the
+                  inflow takes the inlet cells' composition: nodes 2.. get
+                  no volume (a relative error of 1). Both run with D = 0:
+                  no diffusive flux through the inlet (where the inflow
+                  value and the cells' composition differ it carries
+                  volume of each class in or out: 1.6e-5 of class 1's here)
+                  and, dqmom, no DQMOM sources (Eq. 18), which move volume
+                  between the nodes.
+  inflowAwareInterval
+                  inflowAware with transportInterval 4 (the mean phase
+                  flux of each interval decides the inflow faces).
+
+Usage:
+  review_test.py --top REPO --work DIR [--lib LIB] TEST
+"""
+
+import os
+import re
+import sys
+
+import numpy as np
+
+import dqmom_test as dq
+from dqmom_test import check, set_entry, add_function_entry, interfoam, log_text
+
+
+def inflow_values(case, n):
+    """The inflow weights and nodes [m] of the start-up report."""
+    log = log_text(case)
+
+    def values(label):
+        m = re.search(r"%s %d\(([^)]*)\)" % (re.escape(label), n), log)
+        check(m, "%s: no '%s' of %d values in the log" % (case, label, n))
+        return np.array([float(v) for v in m.group(1).split()])
+    return values("inflow weights"), values("inflow nodes [m]")
+
+
+def prepare_filling(args, name, end, method, extra=None):
+    """The channel, empty (alpha 0 in every cell), fed through inletBed
+    with an inletOutlet alpha (inletValue 1): the granular inlet of a
+    filling heap. D = 0; dqmom with 2 nodes, or 10 classes."""
+    edits = {"D": "0"} if method == "dqmom" else {"D": "0", "method": "classes", "nodes": None}
+    case = dq.prepare(args, name, end, edits, template="channel")
+    for key, value in (extra or {}).items():
+        add_function_entry(case, key, value)
+    alpha = os.path.join(case, "0", "alpha.solid")
+    set_entry(alpha, "internalField", "uniform 0")
+    set_entry(alpha, "boundaryField/inletBed",
+              "{ type inletOutlet; inletValue uniform 1; value uniform 1; }")
+    set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", repr(end))
+    return case
+
+
+def n_cells(case):
+    owner = open(os.path.join(case, "constant", "polyMesh", "owner")).read(2000)
+    return int(re.search(r"nCells:\s*(\d+)", owner).group(1))
+
+
+def boundary_field(case, time, name):
+    text = open(os.path.join(case, time, name)).read()
+    return "boundaryField" + text.split("boundaryField", 1)[1]
+
+
+def write_field(case, name, values, dims, boundary):
+    body = "\n".join(repr(float(v)) for v in values)
+    open(os.path.join(case, "0", name), "w").write(
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class volScalarField;\n"
+        "    object %s;\n}\ndimensions %s;\ninternalField nonuniform List<scalar> %d\n(\n%s\n);\n%s"
+        % (name, dims, len(values), body, boundary))
+
+
+def inflow_aware(method, extra=None):
+    def test(args):
+        n = 2 if method == "dqmom" else 10
+        names = ["weight%d" % (a + 1) for a in range(n)]
+        if method == "dqmom":
+            names += ["sigma%d" % (a + 1) for a in range(n)]
+
+        # The patch conditions of the created fields (one step)
+        dt = 2e-4
+        first = prepare_filling(args, "inflowTypes_" + args.test, dt, method, extra)
+        interfoam(first)
+        w, x = inflow_values(first, n)
+        inflow = dict(zip(names, list(w) + list(w * x)))
+        time = dq.time_dirs(first)[-1]
+        for name in names:
+            bf = boundary_field(first, time, name)
+            for patch in ("inletBed", "outlet", "top", "base"):
+                m = re.search(r"\b%s\s*\{([^}]*)\}" % patch, bf)
+                check(m, "%s: no patch %s" % (name, patch))
+                entry = m.group(1)
+                check(re.search(r"type\s+inletOutlet;", entry),
+                      "%s patch %s: not inletOutlet (%s)" % (name, patch, " ".join(entry.split())))
+                check(re.search(r"phi\s+alphaPhi0\.solid;", entry),
+                      "%s patch %s: phi is not the phase flux alphaPhi0.solid" % (name, patch))
+                v = re.search(r"inletValue\s+uniform\s+(\S+);", entry)
+                check(v and abs(float(v.group(1)) - inflow[name]) <= 1e-15 * inflow[name],
+                      "%s patch %s: inletValue %s, expected the PSD's %.17g"
+                      % (name, patch, v and v.group(1), inflow[name]))
+        print("  %s: inletOutlet (phi alphaPhi0.solid, inletValue the PSD's) on the"
+              " inlet, outlet, top and base" % ", ".join(names))
+
+        # A bed of node (class) 1 only, the fields' patches those above
+        end = 0.004
+        case = prepare_filling(args, "inflowAware_" + args.test, end, method, extra)
+        ncells = n_cells(case)
+        for name in names:
+            a = int(re.sub(r"\D", "", name))
+            value = (1.0 if a == 1 else 0.0) * (x[0] if name.startswith("sigma") else 1.0)
+            dims = "[0 1 0 0 0 0 0]" if name.startswith("sigma") else "[0 0 0 0 0 0 0]"
+            write_field(case, name, np.full(ncells, value), dims, boundary_field(first, time, name))
+        interfoam(case)
+        check("reading weight1 from time 0" in log_text(case),
+              "the initial fields were not read")
+        alpha = dq.read_field(case, "%g" % end, "alpha.solid")
+        # nothing left: the channel's last column (x fastest, 20 columns)
+        # and the air layer hold no grains
+        outlet_column = alpha.reshape(40, 20)[:, -1].max()
+        check(outlet_column < 1e-9, "grains reached the outlet column (alpha %.3g):"
+              " the balance would need the outflow" % outlet_column)
+        volume = alpha.sum()
+        check(volume > 0.1 * 600, "little granular inflow: sum(alpha) = %g" % volume)
+        worst = 0.0
+        for name in names:
+            got = (alpha * dq.read_field(case, "%g" % end, name)).sum() / volume
+            # the regularisation's share: at most alphaRegularisation
+            # (1e-10) times the change of the field (<= 1, sigma <= the
+            # largest diameter, 1.85e-3 m) per cell volume, in each cell
+            # the inflow reaches, twice for the solves' tolerance
+            scale = 1.85e-3 if name.startswith("sigma") else 1.0
+            limit = 2 * ncells * 1e-10 * scale / volume
+            e = abs(got - inflow[name])
+            worst = max(worst, e / limit)
+            print("  %s: entering %.12g of the granular volume, the PSD's %.12g"
+                  " (difference %.2g, limit %.2g)" % (name, got, inflow[name], e, limit))
+            check(e <= limit, "%s: the volume entering is %.6g of the granular inflow,"
+                  " the PSD's %.6g (difference %.3g > %.3g)"
+                  % (name, got, inflow[name], e, limit))
+        print("  worst difference %.2g of its limit; granular volume %.4g cell volumes"
+              % (worst, volume))
+    return test
+
+
+TESTS = {
+    "inflowAware": inflow_aware("dqmom"),
+    "inflowAwareClasses": inflow_aware("classes"),
+    # one population-balance step per 4 flow steps: the inflow faces are
+    # those of the interval's mean phase flux (setInflowFaces)
+    "inflowAwareInterval": inflow_aware("dqmom", {"transportInterval": "4"}),
+}
+
+
+def main():
+    args = dq.parse_arguments(__doc__, TESTS)
+    return 1 if args is None else dq.run_test(TESTS, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
