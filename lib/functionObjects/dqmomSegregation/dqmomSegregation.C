@@ -240,7 +240,7 @@ void Foam::functionObjects::dqmomSegregation::readParts
     mallocTuning::apply(dict);
 
     checkStaticMesh();
-    checkCoupledPatches();
+    checkCoupledPatches(dict);
     readSolverFields(dict);
     fieldGroup_ = dict.getOrDefault<word>("fieldGroup", word::null);
     const volScalarField& alpha =

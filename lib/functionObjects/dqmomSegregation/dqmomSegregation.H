@@ -436,7 +436,7 @@ class dqmomSegregation
         //  handle: cyclicAMI/cyclicACMI (the explicit exchange is only
         //  approximately conservative across them) and cyclics with a
         //  rotational transform (a_s is not rotated across them)
-        void checkCoupledPatches() const;
+        void checkCoupledPatches(const dictionary& dict) const;
 
         //- A warning when layer rows (write(), which brings the population
         //  balance up to date) fall due more often than transportInterval

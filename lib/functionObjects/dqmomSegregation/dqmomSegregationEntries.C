@@ -88,7 +88,10 @@ void Foam::functionObjects::dqmomSegregation::checkStaticMesh() const
 }
 
 
-void Foam::functionObjects::dqmomSegregation::checkCoupledPatches() const
+void Foam::functionObjects::dqmomSegregation::checkCoupledPatches
+(
+    const dictionary& dict
+) const
 {
     forAll(mesh_.boundaryMesh(), patchi)
     {
@@ -110,12 +113,14 @@ void Foam::functionObjects::dqmomSegregation::checkCoupledPatches() const
         }
         if (why)
         {
-            FatalErrorInFunction
+            // (an IOerror: functionObjectList would turn a FatalError of
+            // the construction into a warning and run on without it)
+            FatalIOErrorInFunction(dict)
                 << type() << ' ' << name() << ": patch " << pp.name()
                 << " (type " << pp.type() << ") is " << why << ". Supported"
                 << " coupled patches: processor and translational (or"
                 << " untransformed) cyclic. Use a full-circle mesh or a"
-                << " translational cyclic" << exit(FatalError);
+                << " translational cyclic" << exit(FatalIOError);
         }
     }
 }

@@ -36,6 +36,19 @@ set up by dqmom_test.prepare:
   inflowAwareInterval
                   inflowAware with transportInterval 4 (the mean phase
                   flux of each interval decides the inflow faces).
+  writeToFileFalse
+                  writeToFile false with layers (item 3): runs 200 steps,
+                  writes nothing under postProcessing, a bed-depth line in
+                  the log per output time.
+  layersWriteInterval
+                  item 4: layers at the default writeControl (every step)
+                  with transportInterval 5: a start-up warning that the
+                  rows make the population balance advance every step, and
+                  the log's 20 steps of 1 flow step confirm it; writeInterval
+                  5: no warning, 4 steps of 5, a row at each.
+  cyclicAMI       the column's cyclic pair as cyclicAMI: a FatalIOError
+                  naming the patch (before: the function object dropped
+                  with a warning and the run went on without segregation).
 
 Usage:
   review_test.py --top REPO --work DIR [--lib LIB] TEST
@@ -168,12 +181,105 @@ def inflow_aware(method, extra=None):
     return test
 
 
+def test_write_to_file_false(args):
+    """Item 3: writeToFile false with layers runs (it dereferenced a null
+    file pointer at start-up) and writes no file: the layer output is the
+    bed-depth line of the log at each output time (0.1, 0.2 s)."""
+    case = dq.prepare(args, "writeToFileFalse", 0.2)
+    add_function_entry(case, "writeToFile", "false")
+    rc = interfoam(case, allow_failure=True)
+    check(rc == 0, "writeToFile false: interFoam exited %d" % rc)
+    dq.check_log(case, 200)
+    out = os.path.join(case, "postProcessing")
+    written = [os.path.join(d, f) for d, _, files in os.walk(out) for f in files]
+    check(not written, "writeToFile false: files written: %s" % written)
+    depth = re.findall(r"^dqmomSegregation segregation: bed depth", log_text(case), re.M)
+    check(len(depth) == 2, "writeToFile false: %d bed-depth lines in the log, expected 2"
+          " (t = 0.1, 0.2 s)" % len(depth))
+    print("  writeToFile false: 200 steps, no file under postProcessing, 2 layer lines")
+
+
+def layer_run(args, name, write_interval):
+    """The column over 20 steps with transportInterval 5 and the layers
+    written every write_interval steps (None: the default writeControl,
+    every step): (log, flow steps of each population-balance step)."""
+    case = dq.prepare(args, name, 0.02, {"writeControl": None, "writeInterval": None})
+    add_function_entry(case, "transportInterval", "5")
+    if write_interval:
+        add_function_entry(case, "writeControl", "timeStep")
+        add_function_entry(case, "writeInterval", str(write_interval))
+    interfoam(case)
+    return case, log_text(case), dq.population_balance_steps(case)
+
+
+WARNING = ("layers with writeControl timeStep, writeInterval 1: every layer row brings the"
+           " population balance up to date, so it advances every 1 flow step(s), not every 5")
+
+
+def test_layers_write_interval(args):
+    """Item 4: the default writeControl (every step) with layers and
+    transportInterval 5: a start-up warning says that the layer rows make
+    the population balance advance every step (and the log shows it:
+    20 steps of 1); writeInterval 5: no warning, 4 steps of 5 and a
+    layers.dat row per step."""
+    _, log, steps = layer_run(args, "layersEveryStep", None)
+    check(" ".join(WARNING.split()) in " ".join(log.split()),
+          "layers every step: no start-up warning '%s...'" % WARNING[:60])
+    check(steps == [1] * 20, "layers every step: population-balance steps of %s flow"
+          " steps, the warning says 20 of 1" % steps)
+    case, log, steps = layer_run(args, "layersEvery5", 5)
+    check("layers with writeControl" not in log, "writeInterval 5: a warning")
+    check(steps == [5] * 4, "writeInterval 5: population-balance steps of %s, expected"
+          " 4 of 5" % steps)
+    rows = dq.read_layers(dq.layers_file(case))
+    times = sorted({t for t, _ in rows})
+    check(times == [0.005, 0.01, 0.015, 0.02], "writeInterval 5: layer rows at %s" % times)
+    print("  default writeControl: warning and 20 steps of 1; writeInterval 5: none,"
+          " 4 steps of 5, rows at %s s" % times)
+
+
+def test_cyclic_ami(args):
+    """Risk 'rotational cyclics and cyclicAMI': the column's cyclic pair
+    as cyclicAMI (translational): a FatalError naming the patch and what
+    is supported, not a run with an approximately conservative exchange
+    (before: a run without segregation)."""
+    case = dq.prepare(args, "cyclicAMI", 0.002)
+    mesh = os.path.join(case, "system", "blockMeshDict")
+    text = open(mesh).read()
+    for patch, other, sign in (("upstream", "downstream", ""), ("downstream", "upstream", "-")):
+        text, n = re.subn(r"(%s\s*\{\s*)type cyclic;\s*neighbourPatch %s;" % (patch, other),
+                          r"\g<1>type cyclicAMI; neighbourPatch %s; transform translational;"
+                          r" separationVector (%s0.02 0 0);" % (other, sign), text)
+        check(n == 1, "cyclicAMI: no cyclic patch %s in the column's blockMeshDict" % patch)
+    open(mesh, "w").write(text)
+    dq.run(["blockMesh"], case, "log.blockMesh.ami")
+    for field in ("U", "alpha.solid", "p_rgh"):
+        path = os.path.join(case, "0", field)
+        text = re.sub(r"type\s+cyclic;", "type cyclicAMI;", open(path).read())
+        open(path, "w").write(text)
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    # (an IO error: functionObjectList would turn a FatalError of the
+    # construction into a warning and run on without the function object)
+    check(rc != 0 and "FOAM FATAL IO ERROR" in log,
+          "cyclicAMI: no FatalIOError (exit %d)" % rc)
+    error = " ".join(log.split("FOAM FATAL IO ERROR", 1)[1].split())
+    for text in ("patch upstream (type cyclicAMI)", "only approximately conservative",
+                 "Supported coupled patches: processor and translational"):
+        check(text in error, "cyclicAMI: the error does not say '%s'" % text)
+    check("segregation Co" not in log, "cyclicAMI: the run went on")
+    print("  cyclicAMI: FatalError naming patch upstream")
+
+
 TESTS = {
     "inflowAware": inflow_aware("dqmom"),
     "inflowAwareClasses": inflow_aware("classes"),
     # one population-balance step per 4 flow steps: the inflow faces are
     # those of the interval's mean phase flux (setInflowFaces)
     "inflowAwareInterval": inflow_aware("dqmom", {"transportInterval": "4"}),
+    "writeToFileFalse": test_write_to_file_false,
+    "layersWriteInterval": test_layers_write_interval,
+    "cyclicAMI": test_cyclic_ami,
 }
 
 
