@@ -27,6 +27,9 @@ License
 Function
     Foam::checkRanged, Foam::readRanged
 
+Group
+    grpSegregationClosures
+
 Description
     The core's admissible range of a closure or material parameter
     (seg::checkRange, core/include/seg/ranges.hpp: the one table that

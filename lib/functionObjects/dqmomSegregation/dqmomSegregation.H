@@ -163,6 +163,10 @@ Usage
     checked at start-up (one FatalIOError listing the missing ones).
 
 Note
+    - The granular phase must be interFoam's phase 1 (the first of
+      transportProperties' 'phases', alpha.<phase1>): the phase flux
+      interFoam registers is alphaPhi0.<phase1> (entry alphaPhi), and the
+      solver's alpha1 equation is the one whose MULES flux conserves it.
     - interFoam must not sub-cycle alpha: nAlphaSubCycles 1 (its
       alphaPhi0 is then the flux of the whole step); anything else is a
       fatal error.
@@ -173,7 +177,21 @@ Note
       a FatalIOError pointing to transportInterval, and a call that finds
       a step missed since the last (a run-time edit, a trigger) stops the
       run with a FatalError. writeControl/writeInterval set the layer
-      output as usual.
+      output as usual (the default: every step).
+    - State at write times: fields, mixing.dat and the transportInterval
+      state are written by execute(), at the solver's write times, not by
+      write() or AUTO_WRITE: OpenFOAM calls execute() after the solver's
+      runTime.write() of the step (in Time::run()), so fields registered
+      for writing would be written one step behind; the function-object
+      properties are written after the execute() calls.
+    - Inlets and outlets: the fields created from the PSD get, on a patch
+      where alpha is fixedValue, the PSD's values; on every other
+      non-constraint patch (walls, outlets, the atmosphere, and inlets
+      whose alpha is inletOutlet, uniformInletOutlet,
+      variableHeightFlowRate ...) the stock inletOutlet with the PSD's
+      values (inletValue) where the phase flux enters and zero gradient
+      where it leaves (phi alphaPhi; each step the flux it transports with
+      decides). Fields read at the start keep their own conditions.
     - transportInterval N > 1 advances the population balance once every
       N solver time steps, by their sum, with the time-averaged phase flux:
       the phase continuity of the N steps holds exactly (the alpha change
@@ -181,7 +199,11 @@ Note
       Courant number and the mean diameter seen by mu(I) lags by at most
       N - 1 steps. The step is also taken at write times and before layer
       output, so written fields and layers.dat are those of the current
-      time and a restart reproduces the uninterrupted run. The segregation
+      time and a restart reproduces the uninterrupted run. Layer rows
+      falling due every k < N steps (writeControl timeStep, writeInterval
+      k; the default k = 1) thus make it advance every k steps: a start-up
+      warning says so; use writeInterval N (a multiple) or a time-based
+      writeControl. The segregation
       time scale is hundreds of flow steps (segregation Co ~ 1e-3 to 1e-2
       per step in the paper's chute).
     - transportInterval auto chooses the number of flow steps of each
@@ -231,6 +253,12 @@ Note
       registered already (two instances without distinct fieldGroup) is
       a FatalIOError naming the fields and fieldGroup. The temporaries are
       not registered.
+    - cyclicAMI/cyclicACMI patches and cyclics with a rotational transform
+      are refused (FatalIOError): the explicit segregation exchange is
+      only approximately conservative across AMI, and a_s is not rotated
+      across a rotational cyclic. Nodes sigma/w are clipped to the PSD's
+      range (1e-10 slack), so that a vanishing node's round-off stays
+      finite in harmonic (1/xi) and logRatio (log xi).
     - Moving meshes are not supported (one cell volume for both time
       levels, no mesh flux, cached geometry): a constant/dynamicMeshDict
       with a dynamicFvMesh other than staticFvMesh is a FatalIOError at

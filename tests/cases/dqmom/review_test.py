@@ -49,6 +49,21 @@ set up by dqmom_test.prepare:
   cyclicAMI       the column's cyclic pair as cyclicAMI: a FatalIOError
                   naming the patch (before: the function object dropped
                   with a warning and the run went on without segregation).
+  nearCollapse    risk 'near node collapse': two-class PSDs, nearly
+                  monodisperse (1.25 mm and 1.25 mm (1 + 1e-5)) and bimodal
+                  (0.5, 2 mm), with nodes crossing to collapse at the bed's
+                  surface, 0.5 s with segregation and diffusion: weights in
+                  [0, 1] (1e-12) and no node outside the PSD range in any
+                  step, the written nodes in the range (passes before the
+                  clipping too: no fix needed).
+  nodeClipping    risk 'nodes are not clipped': a bed cell with weight2 1e-11
+                  and sigma2 0 (xi2 = 0) under logRatio and harmonic: 20
+                  finite steps, nodes in the PSD range (before: SIGFPE).
+  fusedStagnation risk 'fusedGaussSeidel stops before tolerance': a
+                  diffusion-dominated column (D dt/dz^2 = 40): the fused
+                  sweep against PBiCGStab to 2e-10 (before: stopped at the
+                  first slow iteration, 2e-9 off); maxIter 4: a warning
+                  naming the field and its residual.
 
 Usage:
   review_test.py --top REPO --work DIR [--lib LIB] TEST
@@ -271,6 +286,168 @@ def test_cyclic_ami(args):
     print("  cyclicAMI: FatalError naming patch upstream")
 
 
+STEP = re.compile(r"^dqmomSegregation segregation: segregation Co .*, w in \[(\S+), (\S+)\],"
+                  r" nodes outside the PSD range (\d+)", re.M)
+
+
+def check_realizable(case, name, d_range, n_steps):
+    """Every step's log line: weights in [0, 1] (1e-12: the solves' round-
+    off) and no node sigma/w outside the PSD range; the written nodes in
+    the range in the granular cells at the end."""
+    steps = STEP.findall(log_text(case))
+    check(len(steps) == n_steps, "%s: %d step lines, expected %d" % (name, len(steps), n_steps))
+    w_min = min(float(a) for a, _, _ in steps)
+    w_max = max(float(b) for _, b, _ in steps)
+    outside = max(int(c) for _, _, c in steps)
+    check(w_min >= -1e-12 and w_max <= 1 + 1e-12,
+          "%s: weights in [%.3g, %.3g] over the run, outside [0, 1]" % (name, w_min, w_max))
+    check(outside == 0, "%s: up to %d nodes outside the PSD range in a step" % (name, outside))
+    t = dq.time_dirs(case)[-1]
+    granular = dq.read_field(case, t, "alpha.solid") >= 1e-3
+    for a in (1, 2):
+        xi = dq.read_field(case, t, "node%d" % a)[granular]
+        check(xi.min() >= d_range[0] * (1 - 1e-10) and xi.max() <= d_range[1] * (1 + 1e-10),
+              "%s: node%d in [%.10g, %.10g] m, the PSD's [%.10g, %.10g]"
+              % (name, a, xi.min(), xi.max(), d_range[0], d_range[1]))
+    return w_min, w_max
+
+
+def crossing_nodes(args, name, d1, d2, end, extra=None, edit=None):
+    """The column with a two-class PSD (d1, d2 [m], half each) and nodes
+    that cross: xi1 = d1 + (dm - d1) s, xi2 = d2 - (d2 - dm) s, s = z/H
+    (dm the mid diameter, H the bed depth; s = 1 above): the nodes collapse
+    at the surface, where the sources (Eq. 18, ~ 1/(xi1 - xi2)^2) are
+    largest, and are d1, d2 at the base. Weights 1/2 each. edit(case):
+    a change of the case before the run."""
+    functions = {"psdFile": None}
+    functions.update(extra or {})
+    case = dq.prepare(args, name, end, functions)
+    set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", repr(end))
+    add_function_entry(case, "psd", "((%r 0.5) (%r 0.5))" % (d1, d2))
+    z = dq.read_field(case, "0", "C")[:, 2]
+    sz = np.minimum(z / 0.015, 1.0)
+    dm = 0.5 * (d1 + d2)
+    x = (d1 + (dm - d1) * sz, d2 - (d2 - dm) * sz)
+    for a in range(2):
+        dq.write_initial_field(case, "weight%d" % (a + 1), np.full(len(z), 0.5), "[0 0 0 0 0 0 0]")
+        dq.write_initial_field(case, "sigma%d" % (a + 1), 0.5 * x[a], "[0 1 0 0 0 0 0]")
+    if edit:
+        edit(case)
+    interfoam(case)
+    check("reading sigma1 from time 0" in log_text(case), "%s: the initial fields were not read"
+          % name)
+    return case
+
+
+def test_near_collapse(args):
+    """Risk 'near node collapse': nodes that cross (collapse at the bed's
+    surface) in a nearly monodisperse PSD (1.25 mm and 1.25 mm (1 + 1e-5):
+    separations from 1e-5 down to 0, below and above the collapse
+    tolerance 1e-6) and in a bimodal one (0.5 and 2 mm), 0.5 s with
+    segregation (c 6e4) and diffusion (D 1.2e-5): every step's weights in
+    [0, 1], no node outside the PSD's range, the written nodes in it."""
+    for name, d1, d2 in (("nearlyMonodisperse", 1.25e-3, 1.25e-3 * (1 + 1e-5)),
+                         ("bimodal", 0.5e-3, 2e-3)):
+        case = crossing_nodes(args, name, d1, d2, 0.5)
+        w_min, w_max = check_realizable(case, name, (d1, d2), 500)
+        print("  %s: 500 steps, weights in [%.6g, %.6g], nodes in the PSD range"
+              % (name, w_min, w_max))
+
+
+def test_node_clipping(args):
+    """Risk 'nodes are not clipped': one bed cell with weight2 1e-11 (above
+    the 1e-12 below which a node is the PSD's) and sigma2 0, the round-off
+    state of a nearly vanished node: xi2 = sigma2/weight2 = 0, log 0 for
+    logRatio and 1/0 for harmonic. With the nodes clipped to the PSD range
+    both run 20 steps with finite fields and nodes in the range."""
+    for closure in ("logRatio", "harmonic"):
+        name = "nodeClipping_" + closure
+        case = dq.prepare(args, name, 0.02)
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.01")
+        add_function_entry(case, "segregationVelocity", closure)
+        z = dq.read_field(case, "0", "C")[:, 2]
+        # the PSD's two-node state elsewhere
+        rows = [r.split(",") for r in open(os.path.join(case, "constant", "psd.csv"))
+                .read().split()[1:]]
+        dc = np.array([float(r[0]) for r in rows]) * 1e-3
+        fc = np.array([float(r[1]) for r in rows])
+        w, x = dq.two_node_quadrature([(fc * dc ** k).sum() for k in range(4)])
+        cell = int(np.argmin(np.abs(z - 0.005)))
+        fields = {"weight1": np.full(len(z), w[0]), "weight2": np.full(len(z), w[1]),
+                  "sigma1": np.full(len(z), w[0] * x[0]), "sigma2": np.full(len(z), w[1] * x[1])}
+        fields["weight2"][cell] = 1e-11
+        fields["weight1"][cell] = 1 - 1e-11
+        fields["sigma1"][cell] = (1 - 1e-11) * x[0]
+        fields["sigma2"][cell] = 0.0
+        for f, v in fields.items():
+            dq.write_initial_field(case, f, v, "[0 1 0 0 0 0 0]" if f.startswith("sigma")
+                                   else "[0 0 0 0 0 0 0]")
+        rc = interfoam(case, allow_failure=True)
+        log = log_text(case)
+        check(rc == 0, "%s: interFoam exited %d (%s)" % (name, rc, "non-finite"
+              if "not finite" in log or "nan" in log.lower() else "see its log"))
+        dq.check_log(case, 20)
+        for t in ("0.01", "0.02"):
+            for f in ("weight1", "weight2", "sigma1", "sigma2", "node1", "node2", "dMean"):
+                v = dq.read_field(case, t, f)
+                check(np.all(np.isfinite(v)), "%s: %s not finite at %s s" % (name, f, t))
+        check_realizable(case, name, dq.PSD_RANGE_M, 20)
+        print("  %s: xi2 = 0 in one cell clipped: 20 finite steps" % closure)
+
+
+END = 0.02
+
+
+def max_iter(case, n):
+    set_entry(os.path.join(case, "system", "fvSolution"), 'solvers/"(weight|sigma).*"/maxIter',
+              str(n))
+
+
+def test_fused_stagnation(args):
+    """Risk 'fusedGaussSeidel stops before tolerance': a diffusion-dominated
+    column (D 1e-2: diffusion number D dt/dz^2 = 40 per step, a Gauss-Seidel
+    sweep takes about 3 % off the residual; c 1e12: no segregation) from
+    crossing nodes, 0.02 s, maxIter 3000: the fused sweep must go on to the
+    tolerance (1e-13) or the residual's round-off floor, as PBiCGStab
+    (1e-14) does: fields within 2e-10 of PBiCGStab's, not stop at the first
+    iteration that takes less than 10 % off the residual (before: 2e-9). With
+    maxIter 4 the tolerance is out of reach: a warning naming the field and
+    its residual."""
+    names = ["weight1", "weight2", "sigma1", "sigma2"]
+    extra = {"D": "1e-2", "c": "1e12"}
+    d = (0.5e-3, 2e-3)
+    fused = crossing_nodes(args, "stagnationFused", d[0], d[1], END, extra,
+                           lambda case: max_iter(case, 3000))
+    check(re.search(r"^fusedGaussSeidel:  Solving for sigma2", log_text(fused), re.M),
+          "stagnation: no fusedGaussSeidel solve in the log")
+
+    def to_pbicgstab(case):
+        path = os.path.join(case, "system", "fvSolution")
+        text = open(path).read()
+        new = re.sub(r"solver\s+smoothSolver;\s*smoother\s+GaussSeidel;\s*tolerance\s+[0-9.eE+-]+;",
+                     "solver PBiCGStab; preconditioner DILU; tolerance 1e-14;", text, count=1)
+        check(new != text, "stagnation: no GaussSeidel entry in fvSolution")
+        open(path, "w").write(new)
+
+    reference = crossing_nodes(args, "stagnationReference", d[0], d[1], END, extra, to_pbicgstab)
+    # the sweeps stop at the residual's round-off floor (10 SMALL of the
+    # rows' terms), amplified by the condition of the rows (1 + 4 x 40)
+    # over 20 steps: 1e-14 x 160 x 20 = 3e-11; before, the first slow
+    # iteration stopped them, 2e-9 off
+    worst = dq.compare_fields(reference, repr(END), fused, repr(END), names, 2e-10)
+    check("not converged" not in log_text(fused), "stagnation: a not-converged warning")
+    sweeps = [int(n) for n in re.findall(r"^fusedGaussSeidel:  Solving for sigma1, .*"
+                                         r"No Iterations (\d+)", log_text(fused), re.M)]
+    print("  fused against PBiCGStab, D 1e-2: fields agree to %.3g (%d-%d sweeps a step)"
+          % (worst, min(sweeps), max(sweeps)))
+    few = crossing_nodes(args, "stagnationMaxIter", d[0], d[1], 0.01, extra,
+                         lambda case: max_iter(case, 4))
+    m = re.search(r"fusedGaussSeidel: (\w+) not converged after (\d+) sweeps \(maxIter 4\):"
+                  r" residual (\S+), tolerance 1e-13", " ".join(log_text(few).split()))
+    check(m, "stagnation: maxIter 4 gave no warning naming the field and its residual")
+    print("  maxIter 4: warning for %s (%s sweeps, residual %s)" % m.groups())
+
+
 TESTS = {
     "inflowAware": inflow_aware("dqmom"),
     "inflowAwareClasses": inflow_aware("classes"),
@@ -280,6 +457,9 @@ TESTS = {
     "writeToFileFalse": test_write_to_file_false,
     "layersWriteInterval": test_layers_write_interval,
     "cyclicAMI": test_cyclic_ami,
+    "nearCollapse": test_near_collapse,
+    "nodeClipping": test_node_clipping,
+    "fusedStagnation": test_fused_stagnation,
 }
 
 

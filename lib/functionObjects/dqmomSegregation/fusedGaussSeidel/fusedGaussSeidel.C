@@ -53,6 +53,10 @@ struct fusedSystem
     Foam::scalar relTol;
 
     Foam::scalar normFactor;
+
+    //- Round-off floor of the residual sum: 10 SMALL sum(|b| + 2|D psi|)
+    Foam::scalar roundOff;
+
     Foam::solverPerformance performance;
     bool active;
 };
@@ -364,6 +368,7 @@ void Foam::fusedGaussSeidel::solve
     computeResiduals(sums);
     {
         scalarField normSums(nSystems, Zero);
+        scalarField scales(nSystems, Zero);
         scalarField averages(nSystems, Zero);
         forAll(sys, f)
         {
@@ -396,19 +401,27 @@ void Foam::fusedGaussSeidel::solve
 
             // |A psi - sumA <psi>| + |b - sumA <psi>|, with A psi = b - r
             scalar norm = 0;
+            // the terms of a residual, |b| + |D psi| + sum |a_ij psi_j|
+            // (<= |D psi| in the diagonally dominant rows): its round-off
+            scalar scale = 0;
+            const scalarField& psi = s.psi->primitiveField();
             for (label celli = 0; celli < nCells; ++celli)
             {
                 const scalar ref = average*sumA[celli];
                 const scalar b = s.source[celli];
                 norm += mag(b - s.residual[celli] - ref) + mag(b - ref);
+                scale += mag(b) + 2*mag(s.diag[celli]*psi[celli]);
             }
             normSums[f] = norm;
+            scales[f] = scale;
         }
         reduce(normSums, sumOp<scalarField>(), Pstream::msgType(), comm);
+        reduce(scales, sumOp<scalarField>(), Pstream::msgType(), comm);
         forAll(sys, f)
         {
             fusedSystem& s = sys[f];
             s.normFactor = normSums[f] + solverPerformance::small_;
+            s.roundOff = 10*SMALL*scales[f];
             s.performance.initialResidual() = sums[f]/s.normFactor;
             s.performance.finalResidual() = s.performance.initialResidual();
             s.active =
@@ -479,16 +492,19 @@ void Foam::fusedGaussSeidel::solve
         {
             fusedSystem& s = sys[active[k]];
             const scalar previous = s.performance.finalResidual();
-            s.performance.finalResidual() = sums[active[k]]/s.normFactor;
+            const scalar sum = sums[active[k]];
+            s.performance.finalResidual() = sum/s.normFactor;
             s.performance.nIterations() += nSweeps;
             const label nIter = s.performance.nIterations();
 
             // Stagnation (a sweep that takes less than 10 % off the
-            // residual) is the round-off floor: a (nearly) uniform field
+            // residual) at the round-off floor: a (nearly) uniform field
             // has a normalisation factor of round-off size and would
-            // otherwise be swept to maxIter every step
+            // otherwise be swept to maxIter every step. Above the floor a
+            // slow sweep (diffusion-dominated systems) goes on
             const bool stagnated =
-                s.performance.finalResidual() > 0.9*previous;
+                s.performance.finalResidual() > 0.9*previous
+             && sum <= s.roundOff;
 
             s.active =
                 (
@@ -502,6 +518,23 @@ void Foam::fusedGaussSeidel::solve
 
     for (fusedSystem& s : sys)
     {
+        // maxIter reached before the tolerance, above the round-off floor
+        if
+        (
+            !s.performance.checkConvergence(s.tolerance, s.relTol)
+         && s.performance.finalResidual()*s.normFactor > s.roundOff
+        )
+        {
+            WarningInFunction
+                << "fusedGaussSeidel: " << s.psi->name() << " not converged"
+                << " after " << s.performance.nIterations() << " sweeps"
+                << " (maxIter " << s.maxIter << "): residual "
+                << s.performance.finalResidual() << ", tolerance "
+                << s.tolerance << ", relTol " << s.relTol << " (initial "
+                << s.performance.initialResidual() << "). Raise maxIter or"
+                << " use a Krylov solver (PBiCGStab) for " << s.psi->name()
+                << endl;
+        }
         s.psi->correctBoundaryConditions();
         if (solverPerformance::debug)
         {

@@ -45,9 +45,12 @@ Description
     maxIter read from each field's own fvSolution entry. A system stops
     being swept when it has converged, so each field gets the sweeps that
     smoothSolver would give it. One difference: a system also stops when an
-    iteration takes less than 10 % off its residual (the round-off floor;
-    a nearly uniform field, whose normalisation factor is of round-off
-    size, would otherwise be swept to maxIter at every step).
+    iteration takes less than 10 % off its residual and the residual is at
+    its round-off floor (10 SMALL sum(|b| + 2|D psi|); a nearly uniform
+    field, whose normalisation factor is of round-off size, would otherwise
+    be swept to maxIter at every step). A system that reaches maxIter
+    above the floor without meeting tolerance/relTol gets a warning naming
+    the field, its residual and the tolerance.
 
     Each system is given as an fvScalarMatrix that holds its source and its
     patch coefficients (internalCoeffs, boundaryCoeffs); the cell and face

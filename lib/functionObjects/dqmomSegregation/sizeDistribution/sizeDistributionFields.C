@@ -267,12 +267,17 @@ void Foam::sizeDistributionFields::transported
 void Foam::sizeDistributionFields::updateDerived()
 {
     // Node of a weight that has (nearly) vanished: the inflow node, so that
-    // the derived state depends on the transported state only (restart)
-    const scalar weightSmall = 1e-12;
-
+    // the derived state depends on the transported state only (restart).
+    // Others: sigma/w clipped to the PSD range (the check's 1e-10 slack):
+    // a tiny weight with a round-off sigma would give a node of 0 or below
+    // (log xi in logRatio, 1/xi in harmonic); a NaN stays NaN (checkFinite)
+    const scalar lo = inflow_.dMin()*(1 - nodeSlack);
+    const scalar hi = inflow_.dMax()*(1 + nodeSlack);
     auto nodeValue = [&](label a, scalar w, scalar s)
     {
-        return w > weightSmall ? s/w : inflow_.nodes()[a];
+        if (!(w > weightSmall)) return inflow_.nodes()[a];
+        const scalar xi = s/w;
+        return xi < lo ? lo : (xi > hi ? hi : xi);
     };
 
     // Cells and non-coupled patch faces; coupled ones are evaluated after
@@ -504,6 +509,7 @@ Foam::sizeDistributionFields::check() const
     const scalar dMin = inflow_.dMin();
     const scalar dMax = inflow_.dMax();
 
+    // Nodes sigma/w before the clipping of updateDerived
     bounds b{0, GREAT, -GREAT, 0, 0, 0};
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {
@@ -514,12 +520,9 @@ Foam::sizeDistributionFields::check() const
             s += w;
             b.wMin = min(b.wMin, w);
             b.wMax = max(b.wMax, w);
-            const scalar xi = nodes_[a][celli];
-            if
-            (
-                withSigma()
-             && (xi < dMin*(1 - 1e-10) || xi > dMax*(1 + 1e-10))
-            )
+            if (!withSigma() || !(w > weightSmall)) continue;
+            const scalar xi = sigmas_[a][celli]/w;
+            if (xi < dMin*(1 - nodeSlack) || xi > dMax*(1 + nodeSlack))
             {
                 ++b.nodesOutside;
             }

@@ -133,6 +133,11 @@ private:
 
     // Private Data
 
+        //- Weight below which a node is the inflow node, and the relative
+        //  slack of the PSD range the nodes are clipped to
+        static constexpr scalar weightSmall = 1e-12;
+        static constexpr scalar nodeSlack = 1e-10;
+
         const fvMesh& mesh_;
 
         //- Phase fraction (patch types of new fields, the written copy)
