@@ -450,6 +450,17 @@ def test_deferred(args):
     print("PASS deferred")
 
 
+def to_pbicgstab(case):
+    """The weights' and sigmas' solver of system/fvSolution (smoothSolver/
+    GaussSeidel) replaced by PBiCGStab/DILU to 1e-14."""
+    path = os.path.join(case, "system", "fvSolution")
+    text = open(path).read()
+    new = re.sub(r"solver\s+smoothSolver;\s*smoother\s+GaussSeidel;\s*tolerance\s+[0-9.eE+-]+;",
+                 "solver PBiCGStab; preconditioner DILU; tolerance 1e-14;", text, count=1)
+    check(new != text, "%s: fvSolution has no GaussSeidel entry to replace" % case)
+    open(path, "w").write(new)
+
+
 def test_fused(args):
     # fusedGaussSeidel (smoothSolver/GaussSeidel on the shared matrix: all
     # weights and weighted nodes swept together) against OpenFOAM's own
@@ -459,12 +470,7 @@ def test_fused(args):
     names = ["weight1", "weight2", "sigma1", "sigma2"]
     fused = prepare(args, "fused", 1.0)
     reference = prepare(args, "fusedReference", 1.0)
-    fv = os.path.join(reference, "system", "fvSolution")
-    text = open(fv).read()
-    new = re.sub(r"solver\s+smoothSolver;\s*smoother\s+GaussSeidel;\s*tolerance\s+[0-9.eE+-]+;",
-                 "solver PBiCGStab; preconditioner DILU; tolerance 1e-14;", text, count=1)
-    check(new != text, "fused: the column's fvSolution has no GaussSeidel entry to replace")
-    open(fv, "w").write(new)
+    to_pbicgstab(reference)
     interfoam(fused)
     interfoam(reference)
     check(re.search(r"^fusedGaussSeidel:  Solving for sigma2", log_text(fused), re.M),

@@ -421,15 +421,8 @@ def test_fused_stagnation(args):
     check(re.search(r"^fusedGaussSeidel:  Solving for sigma2", log_text(fused), re.M),
           "stagnation: no fusedGaussSeidel solve in the log")
 
-    def to_pbicgstab(case):
-        path = os.path.join(case, "system", "fvSolution")
-        text = open(path).read()
-        new = re.sub(r"solver\s+smoothSolver;\s*smoother\s+GaussSeidel;\s*tolerance\s+[0-9.eE+-]+;",
-                     "solver PBiCGStab; preconditioner DILU; tolerance 1e-14;", text, count=1)
-        check(new != text, "stagnation: no GaussSeidel entry in fvSolution")
-        open(path, "w").write(new)
-
-    reference = crossing_nodes(args, "stagnationReference", d[0], d[1], END, extra, to_pbicgstab)
+    reference = crossing_nodes(args, "stagnationReference", d[0], d[1], END, extra,
+                               dq.to_pbicgstab)
     # the sweeps stop at the residual's round-off floor (10 SMALL of the
     # rows' terms), amplified by the condition of the rows (1 + 4 x 40)
     # over 20 steps: 1e-14 x 160 x 20 = 3e-11; before, the first slow
