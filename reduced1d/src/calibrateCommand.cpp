@@ -89,6 +89,8 @@ std::string calibrateHelpText()
         "  --sigma-u M_S         noise of velocities [m/s]                      (0.02)\n"
         "  --max-iterations N    trust-region iterations                        (100)\n"
         "  --out DIR             fit.csv, fit_layers.csv, fit_velocity.csv, correlation.csv,\n"
+        "                        fitParameters (values, covariance, residual scale,\n"
+        "                        closures: reduced1d --fit-file reads it for intervals),\n"
         "                        figures (written through a temporary folder; an earlier\n"
         "                        reduced1d-calibrate result is replaced, a folder holding\n"
         "                        anything else or the data is refused)\n"
@@ -494,9 +496,27 @@ void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& da
             os << "    " << r.layerFits[k].dataSet << ":";
             for (std::size_t L = k; L < k + 3 && L < r.layerFits.size(); ++L)
             {
-                os << "  " << r.layerFits[L].layer << " " << std::setprecision(3) << r.layerFits[L].rms;
+                os << "  " << r.layerFits[L].layer << " ";
+                if (r.layerFits[L].points > 0)
+                {
+                    os << std::setprecision(3) << r.layerFits[L].rms;
+                }
+                else
+                {
+                    os << "-";   // no data rows for this layer
+                }
             }
-            os << "  (" << r.layerFits[k].points << " times)\n";
+            int times = 0;
+            for (std::size_t L = k; L < k + 3 && L < r.layerFits.size(); ++L)
+            {
+                times = std::max(times, r.layerFits[L].points);
+            }
+            bool steady = false;
+            for (const DataSet& d : data)
+            {
+                steady = steady || (d.name == r.layerFits[k].dataSet && d.layers.steady);
+            }
+            os << "  (" << times << (steady ? " steady profile)\n" : " times)\n");
         }
     }
     for (std::size_t d = 0; d < data.size(); ++d)
@@ -577,9 +597,13 @@ std::vector<std::pair<std::string, std::string>> calibrationFiles(const Calibrat
             {
                 for (int L = 0; L < 3; ++L)
                 {
+                    if (std::isnan(data[d].layers.M1[k][L]))
+                    {
+                        continue;   // no data row for this layer and time
+                    }
                     layers << data[d].name << ',' << csvNumber(theta) << ',' << csvNumber(data[d].layers.t[k])
                            << ',' << layerNames[L] << ',' << csvNumber(data[d].layers.M1[k][L]) << ','
-                           << csvNumber(pr.history[k + 1].layers[L].meanDiameter()) << '\n';
+                           << csvNumber(layerRecord(pr, data[d].layers, k).layers[L].meanDiameter()) << '\n';
                 }
             }
         }
