@@ -26,7 +26,8 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              DQMOM moments M2, M3 against the class-resolved PBE to 2e-3
              (the Eq. 18 sources; without them the error is 2-6 %).
   channel    an open channel (template channel/): fixedValue inlet, inletOutlet
-             outlet and top; patch types, bounds, inflow state, segregation.
+             outlet and top; patch types (fixedValue where alpha is,
+             inletOutlet elsewhere), bounds, inflow state, segregation.
   deferred   bulk schemes vanLeer and limitedLinear (implicit upwind +
              deferred correction) on the channel: bounded, sum 1, nodes
              in range, outlet dMean within 2 % of upwind and not equal.
@@ -280,13 +281,14 @@ def test_column(args):
     case = prepare(args, "column", 6.0)
     interfoam(case)
     check_log(case, 6000)
-    # Patch types follow alpha's: the free surface (inletOutlet, a mixed
-    # type) and the wall give zero gradient, not a fixed inflow value
+    # Patch types follow alpha's: the free surface (inletOutlet) and the
+    # wall get the inflow-aware inletOutlet (zero gradient where no grains
+    # enter), not a fixed inflow value
     text = open(os.path.join(case, "1", "weight1")).read()
     for patch in ("top", "base"):
         m = re.search(r"\b%s\s*\{\s*type\s+(\w+);" % patch, text)
-        check(m and m.group(1) == "zeroGradient",
-              "weight1: patch %s has type %s, expected zeroGradient"
+        check(m and m.group(1) == "inletOutlet",
+              "weight1: patch %s has type %s, expected inletOutlet"
               % (patch, m.group(1) if m else "none"))
     check_conservation_and_bounds(case, 2, True)
     compare_layers(read_layers(layers_file(case)), reduced1d_layers(args, "dqmom", "r1d_dqmom"),
@@ -448,6 +450,17 @@ def test_deferred(args):
     print("PASS deferred")
 
 
+def to_pbicgstab(case):
+    """The weights' and sigmas' solver of system/fvSolution (smoothSolver/
+    GaussSeidel) replaced by PBiCGStab/DILU to 1e-14."""
+    path = os.path.join(case, "system", "fvSolution")
+    text = open(path).read()
+    new = re.sub(r"solver\s+smoothSolver;\s*smoother\s+GaussSeidel;\s*tolerance\s+[0-9.eE+-]+;",
+                 "solver PBiCGStab; preconditioner DILU; tolerance 1e-14;", text, count=1)
+    check(new != text, "%s: fvSolution has no GaussSeidel entry to replace" % case)
+    open(path, "w").write(new)
+
+
 def test_fused(args):
     # fusedGaussSeidel (smoothSolver/GaussSeidel on the shared matrix: all
     # weights and weighted nodes swept together) against OpenFOAM's own
@@ -457,12 +470,7 @@ def test_fused(args):
     names = ["weight1", "weight2", "sigma1", "sigma2"]
     fused = prepare(args, "fused", 1.0)
     reference = prepare(args, "fusedReference", 1.0)
-    fv = os.path.join(reference, "system", "fvSolution")
-    text = open(fv).read()
-    new = re.sub(r"solver\s+smoothSolver;\s*smoother\s+GaussSeidel;\s*tolerance\s+[0-9.eE+-]+;",
-                 "solver PBiCGStab; preconditioner DILU; tolerance 1e-14;", text, count=1)
-    check(new != text, "fused: the column's fvSolution has no GaussSeidel entry to replace")
-    open(fv, "w").write(new)
+    to_pbicgstab(reference)
     interfoam(fused)
     interfoam(reference)
     check(re.search(r"^fusedGaussSeidel:  Solving for sigma2", log_text(fused), re.M),
@@ -831,8 +839,8 @@ def test_channel(args):
     set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.05")
     interfoam(case)
     check_log(case, 500)
-    expected = {"inletBed": "fixedValue", "inletAir": "fixedValue", "outlet": "zeroGradient",
-                "top": "zeroGradient", "base": "zeroGradient"}
+    expected = {"inletBed": "fixedValue", "inletAir": "fixedValue", "outlet": "inletOutlet",
+                "top": "inletOutlet", "base": "inletOutlet"}
     for patch, kind in expected.items():
         got = patch_type(case, "0.1", "weight1", patch)
         check(got == kind, "channel: weight1 patch %s has type %s, expected %s"
