@@ -38,8 +38,8 @@ G = 9.81
 
 def default_laws():
     params = drum.read_parameters(HERE)
-    laws = [("drum case (the paper's)", {"muS": float(params["muS"]), "mu2": float(params["mu2"]),
-                                          "I0": float(params["I0"])})]
+    own = {"muS": float(params["muS"]), "mu2": float(params["mu2"]), "I0": float(params["I0"])}
+    laws = [("drum case (the paper's)", own)]
     path = os.path.join(TOP, "cases", "demChute", "calibration", "table.txt")
     with open(path) as f:
         first = f.readline()
@@ -151,17 +151,17 @@ def write(folder, profiles, laws, args):
                                               args.t_from, args.t_to), "",
              "| profile | angle [deg] | flowing depths | I range | mean I | law | mean mu_law(I) "
              "| atan of it [deg] | deficit [deg] |", "|---|---|---|---|---|---|---|---|---|"]
-    csv = ["source,h_mm,gamma_dot_1_s,p_Pa,I," + ",".join("mu_" + re.sub(r"\W+", "_", n)
-                                                         for n, _ in laws)]
+    csv = ["source,h_mm,gamma_dot_1_s,p_Pa,I,"
+           + ",".join("mu_" + re.sub(r"\W+", "_", n) for n, _ in laws)]
     for name, theta, st, own, n in profiles:
         cases = list(laws) + ([("its own", own)] if own else [])
         for lname, law in cases:
             deficit, mu = drumrheology.law_angle_deficit(law, st)
-            lines.append("| %s | %.2f | %d | %.3f-%.3f | %.3f | %s (%g, %g, %g) | %.3f | %.2f | %.2f |"
-                         % (name + ("" if n is None else " (%s)" % n), theta,
-                            len(st["h"]), st["I"].min(), st["I"].max(),
-                            drumrheology.depth_weighted_I(st), lname, law["muS"], law["mu2"],
-                            law["I0"], mu, math.degrees(math.atan(mu)), deficit))
+            row = "| %s | %.2f | %d | %.3f-%.3f | %.3f | %s (%g, %g, %g) | %.3f | %.2f | %.2f |"
+            lines.append(row % (name + ("" if n is None else " (%s)" % n), theta,
+                                len(st["h"]), st["I"].min(), st["I"].max(),
+                                drumrheology.depth_weighted_I(st), lname, law["muS"], law["mu2"],
+                                law["I0"], mu, math.degrees(math.atan(mu)), deficit))
         for i in range(len(st["h"])):
             csv.append("%s,%.4g,%.5g,%.5g,%.5g,%s" % (
                 name.split()[0], 1e3 * st["h"][i], st["gamma_dot"][i], st["p"][i], st["I"][i],
@@ -181,9 +181,9 @@ def figure(folder, profiles, laws):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    I = np.logspace(-3, 0.3, 200)
+    inertial = np.logspace(-3, 0.3, 200)
     for lname, law in laws:
-        ax.plot(I, drumrheology.law_mu(law, I), label="%s (%g, %g, %g)"
+        ax.plot(inertial, drumrheology.law_mu(law, inertial), label="%s (%g, %g, %g)"
                 % (lname, law["muS"], law["mu2"], law["I0"]))
     for (name, theta, st, _, _), mk in zip(profiles, "os^vD<>"):
         ax.plot(st["I"], np.full(len(st["I"]), st["stress_ratio"]), mk, ls="none",

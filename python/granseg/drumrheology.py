@@ -45,11 +45,11 @@ def local_rheology(h, ut, phi, theta_deg, rho_p, d, g=9.81, phi_min=0.3):
     h [m] depth below the free surface (increasing), ut [m/s] the velocity
     along the surface (downhill positive), phi the solid fraction, theta_deg
     the surface angle, rho_p the grain density, d the grain diameter of the
-    inertial number (a number, or one per depth: a local mean diameter). Returns a dict of arrays over the depths where the layer
-    flows (ut > 0, phi >= phi_min, gammaDot > 0): h, gamma_dot [1/s] (central
-    differences), p [Pa] (the overburden, trapezoidal from h[0] with phi
-    extrapolated as phi[0] above), I, and the scalar stress ratio
-    tan(theta)."""
+    inertial number (a number, or one per depth: a local mean diameter).
+    Returns a dict of arrays over the depths where the layer flows (ut > 0,
+    phi >= phi_min, gammaDot > 0): h, gamma_dot [1/s] (central differences),
+    p [Pa] (the overburden, trapezoidal from h[0] with phi extrapolated as
+    phi[0] above), I, and the scalar stress ratio tan(theta)."""
     h, ut, phi = (np.asarray(v, dtype=float) for v in (h, ut, phi))
     if not (len(h) == len(ut) == len(phi) and len(h) >= 3):
         raise RheologyError("a depth profile needs h, u_t and phi of one length >= 3")
@@ -59,8 +59,8 @@ def local_rheology(h, ut, phi, theta_deg, rho_p, d, g=9.81, phi_min=0.3):
     # overburden per area from the surface (h = 0) down: the first bin's phi
     # from 0 to h[0] (h[0] may be negative: the top bin straddles the surface)
     top = max(h[0], 0.0) * phi[0]
-    m = rho_p * (top + np.concatenate(([0.0], np.cumsum(0.5 * (phi[1:] + phi[:-1])
-                                                          * np.diff(h)))))
+    layers = 0.5 * (phi[1:] + phi[:-1]) * np.diff(h)
+    m = rho_p * (top + np.concatenate(([0.0], np.cumsum(layers))))
     p = g * cos_t * m
     gamma = -np.gradient(ut, h)
     flowing = (ut > 0) & (phi >= phi_min) & (gamma > 0) & (p > 0)
@@ -74,11 +74,11 @@ def local_rheology(h, ut, phi, theta_deg, rho_p, d, g=9.81, phi_min=0.3):
             "stress_ratio": math.tan(math.radians(theta_deg))}
 
 
-def law_mu(law, I):
+def law_mu(law, inertial):
     """mu of a law dict {muS, mu2, I0} (the Jop et al. 2006 law, which the
     partially regularised law equals above its I_N; the layers here lie
-    above it) at the inertial numbers I."""
-    return bagnold.jop_mu(law["muS"], law["mu2"], law["I0"], np.asarray(I, dtype=float))
+    above it) at the inertial numbers given."""
+    return bagnold.jop_mu(law["muS"], law["mu2"], law["I0"], np.asarray(inertial, dtype=float))
 
 
 def law_angle_deficit(law, state):
