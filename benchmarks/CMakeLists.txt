@@ -5,6 +5,7 @@
 # run the command itself to refresh the committed result beside it.
 if(TARGET reduced1dlib)
     add_subdirectory(reduced1d)
+    add_subdirectory(stability)
 endif()
 
 option(SEG_BENCHMARKS "Register the benchmarks as ctest tests (label bench)" OFF)
@@ -25,6 +26,8 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 set(py /usr/bin/python3)
 if(TARGET reduced1d-bench)
     seg_benchmark(reduced1d 3600 $<TARGET_FILE:reduced1d-bench> --out ${out}/reduced1d)
+    seg_benchmark(stability 1800 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/stability/benchmark.py
+        --stability $<TARGET_FILE:reduced1d-stability> --out ${out}/stability)
     seg_benchmark(sensitivity 600 ${py} ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity/benchmark.py
         --reduced1d $<TARGET_FILE:reduced1d> --out ${out}/sensitivity)
 endif()

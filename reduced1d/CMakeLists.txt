@@ -22,7 +22,9 @@ add_library(reduced1dlib STATIC
     src/stagedOutput.cpp
     src/commandLine.cpp)
 target_include_directories(reduced1dlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(reduced1dlib PUBLIC segcore)
+# std::thread: reduced1d-calibrate runs the Jacobian's columns at once
+find_package(Threads REQUIRED)
+target_link_libraries(reduced1dlib PUBLIC segcore Threads::Threads)
 target_compile_definitions(reduced1dlib PUBLIC
     R1D_DEFAULT_PSD="${PROJECT_SOURCE_DIR}/data/seed_psd_10class.csv")
 

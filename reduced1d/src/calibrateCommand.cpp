@@ -88,6 +88,8 @@ std::string calibrateHelpText()
         "  --sigma-phi X         noise of class fractions                       (0.01)\n"
         "  --sigma-u M_S         noise of velocities [m/s]                      (0.02)\n"
         "  --max-iterations N    trust-region iterations                        (100)\n"
+        "  --threads N           model runs at once: the Jacobian's columns     (the cores)\n"
+        "                        (the result is the same for any N)\n"
         "  --out DIR             fit.csv, fit_layers.csv, fit_velocity.csv, correlation.csv,\n"
         "                        figures (written through a temporary folder; an earlier\n"
         "                        reduced1d-calibrate result is replaced, a folder holding\n"
@@ -198,6 +200,15 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
                 throw seg::InputError(f + " " + g(v) + ": expected an integer 1..10000");
             }
             cl.options.maxIterations = static_cast<int>(v);
+        }
+        else if (f == "--threads")
+        {
+            const double v = parseNumber(f, value("a number of threads"), "a number of threads");
+            if (!(v >= 1.0 && v <= 1024.0 && v == std::floor(v)))
+            {
+                throw seg::InputError(f + " " + g(v) + ": expected an integer 1..1024");
+            }
+            cl.options.threads = static_cast<int>(v);
         }
         else if (f == "--version")
         {

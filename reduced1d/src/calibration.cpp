@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <atomic>
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <thread>
 
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_cdf.h>
@@ -482,6 +484,8 @@ struct Problem
     std::vector<double> cacheX, cacheF;
     bool cacheOk = false;
     std::vector<double> chi2History;   // chi^2 at the start and after each iteration
+    int threads = 1;                    // model runs at once (the Jacobian's columns)
+    std::map<std::vector<double>, std::vector<double>> memory;   // y -> residuals run
 
     int parameters() const { return static_cast<int>(options.parameters.size()); }
 
@@ -498,8 +502,10 @@ struct Problem
         return std::asin(std::max(-1.0, std::min(1.0, s)));
     }
 
-    // Weighted residuals at parameters y; false (with lastError) on failure.
-    bool evaluate(const std::vector<double>& y, std::vector<double>& f)
+    // Weighted residuals at parameters y, or false with the error: a pure
+    // function of y (the data sets are copied), so runs at different y can
+    // go on different threads.
+    bool compute(const std::vector<double>& y, std::vector<double>& f, std::string& error) const
     {
         std::vector<DataSet> d = data;
         for (DataSet& ds : d)
@@ -509,7 +515,6 @@ struct Problem
                 setParameter(ds.options.model, options.parameters[k].name, pFromY(k, y[k]));
             }
         }
-        ++evaluations;
         try
         {
             f = residuals(d, options);
@@ -524,9 +529,106 @@ struct Problem
         }
         catch (const std::exception& e)
         {
-            ++failures;
-            lastError = e.what();
+            error = e.what();
             return false;
+        }
+    }
+
+    // The residuals of a y already run (the driver's last point is run
+    // again for the statistics, its Jacobian again for the covariance):
+    // the same bits, without the run.
+    bool remembered(const std::vector<double>& y, std::vector<double>& f) const
+    {
+        const auto it = memory.find(y);
+        if (it == memory.end())
+        {
+            return false;
+        }
+        f = it->second;
+        return true;
+    }
+
+    // The bookkeeping of one run (main thread only).
+    bool record(const std::vector<double>& y, bool ok, const std::vector<double>& f,
+                const std::string& error)
+    {
+        ++evaluations;
+        if (ok)
+        {
+            memory[y] = f;
+            return true;
+        }
+        ++failures;
+        lastError = error;
+        return false;
+    }
+
+    // Weighted residuals at parameters y; false (with lastError) on failure.
+    bool evaluate(const std::vector<double>& y, std::vector<double>& f)
+    {
+        if (remembered(y, f))
+        {
+            return true;
+        }
+        std::string error;
+        const bool ok = compute(y, f, error);
+        return record(y, ok, f, error);
+    }
+
+    // evaluate() at every point, up to `threads` runs at once; ok[k] and
+    // f[k] per point, bookkeeping in the points' order (the same counts
+    // and lastError for any thread count).
+    void evaluateAll(const std::vector<std::vector<double>>& y, std::vector<std::vector<double>>& f,
+                     std::vector<char>& ok)
+    {
+        const std::size_t m = y.size();
+        f.assign(m, std::vector<double>());
+        ok.assign(m, 0);
+        std::vector<std::string> error(m);
+        std::vector<std::size_t> todo;
+        for (std::size_t k = 0; k < m; ++k)
+        {
+            if (remembered(y[k], f[k]))
+            {
+                ok[k] = 1;
+            }
+            else
+            {
+                todo.push_back(k);
+            }
+        }
+        const std::size_t workers = std::min<std::size_t>(todo.size(), static_cast<std::size_t>(std::max(1, threads)));
+        if (workers <= 1)
+        {
+            for (std::size_t k : todo)
+            {
+                ok[k] = compute(y[k], f[k], error[k]);
+            }
+        }
+        else
+        {
+            std::atomic<std::size_t> next(0);
+            auto work = [&]() {
+                for (std::size_t t = next++; t < todo.size(); t = next++)
+                {
+                    const std::size_t k = todo[t];
+                    ok[k] = compute(y[k], f[k], error[k]);
+                }
+            };
+            std::vector<std::thread> pool;
+            for (std::size_t w = 1; w < workers; ++w)
+            {
+                pool.emplace_back(work);
+            }
+            work();
+            for (std::thread& t : pool)
+            {
+                t.join();
+            }
+        }
+        for (std::size_t k : todo)
+        {
+            record(y[k], ok[k] != 0, f[k], error[k]);
         }
     }
 
@@ -557,27 +659,56 @@ int fFunction(const gsl_vector* x, void* params, gsl_vector* f)
     return GSL_SUCCESS;
 }
 
-// Jacobian in y by forward (or backward) differences.
+// Jacobian in y by forward (or backward) differences; the columns' runs go
+// on P.threads threads (one fit's columns are independent runs).
 bool jacobianY(Problem& P, const std::vector<double>& y, const std::vector<double>& f0, gsl_matrix* J)
 {
     const double h = 1e-3;
-    for (int k = 0; k < P.parameters(); ++k)
+    const int np = P.parameters();
+    std::vector<double> step(np);
+    std::vector<std::vector<double>> points(np, y), f;
+    std::vector<char> ok;
+    for (int k = 0; k < np; ++k)
     {
-        std::vector<double> yp = y, fp;
-        double step = y[k] + h <= P.yHigh[k] ? h : -h;
-        yp[k] = y[k] + step;
-        if (!P.evaluate(yp, fp))
+        step[k] = y[k] + h <= P.yHigh[k] ? h : -h;
+        points[k][k] = y[k] + step[k];
+    }
+    P.evaluateAll(points, f, ok);
+    std::vector<int> again;
+    for (int k = 0; k < np; ++k)
+    {
+        if (!ok[k])
         {
-            step = -step;
-            yp[k] = y[k] + step;
-            if (!P.evaluate(yp, fp))
+            again.push_back(k);
+        }
+    }
+    if (!again.empty())
+    {
+        // the other side of the failed ones
+        std::vector<std::vector<double>> other;
+        for (int k : again)
+        {
+            step[k] = -step[k];
+            other.push_back(y);
+            other.back()[k] = y[k] + step[k];
+        }
+        std::vector<std::vector<double>> fOther;
+        std::vector<char> okOther;
+        P.evaluateAll(other, fOther, okOther);
+        for (std::size_t m = 0; m < again.size(); ++m)
+        {
+            if (!okOther[m])
             {
                 return false;
             }
+            f[again[m]].swap(fOther[m]);
         }
+    }
+    for (int k = 0; k < np; ++k)
+    {
         for (std::size_t i = 0; i < f0.size(); ++i)
         {
-            gsl_matrix_set(J, i, k, (fp[i] - f0[i]) / step);
+            gsl_matrix_set(J, i, k, (f[k][i] - f0[i]) / step[k]);
         }
     }
     return true;
@@ -798,6 +929,7 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
     Problem P;
     P.data = data;
     P.options = o;
+    P.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::vector<double> y0(np);
     for (int k = 0; k < np; ++k)
     {

@@ -85,7 +85,7 @@ void faceMixtureCoefficients(int n, double g, const double* xiFace,
     double scale = 0.0;
     for (int a = 0; a < n; ++a)
     {
-        scale = std::fmax(scale, std::fabs(g * xiFace[a]));
+        scale = larger(scale, std::fabs(g * xiFace[a]));
     }
     const double k = D > 0.0 ? D / dz : 0.0;
     const double q = D > 0.0 ? g * dz / D : 0.0;

@@ -405,6 +405,7 @@ Prediction predict(const PredictionOptions& o)
         out.state = solver.state();
         out.steps = solver.steps();
         out.schemeFallbacks = solver.schemeFallbacks();
+        out.substeps = solver.substeps();
         out.rejectedSteps = solver.rejectedSteps();
         out.largestStep = solver.largestStep();
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

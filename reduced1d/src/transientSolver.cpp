@@ -345,7 +345,7 @@ void TransientSolver::correctM0()
             s += state_.w(a, i);
         }
         S[i] = s;
-        lastDefect_ = std::fmax(lastDefect_, std::fabs(s - 1.0));
+        lastDefect_ = larger(lastDefect_, std::fabs(s - 1.0));
         delta += s - 1.0;
     }
     const double level = 1.0 + delta / N_;
@@ -414,7 +414,7 @@ void TransientSolver::restoreTotals()
             continue;
         }
         const double factor = expectedTotal_[a] / total;
-        maxTotalsDrift_ = std::fmax(maxTotalsDrift_, std::fabs(1.0 / factor - 1.0));
+        maxTotalsDrift_ = larger(maxTotalsDrift_, std::fabs(1.0 / factor - 1.0));
         for (int i = 0; i < N_; ++i)
         {
             state_.w(a, i) *= factor;
@@ -477,7 +477,10 @@ bool TransientSolver::takeStep(double dt, bool control)
         largestStep_ = std::fmax(largestStep_, dt);
         return true;
     }
-    lastError_ = done && prevDt2_ > 0.0 ? localError(dt) : -1.0;
+    // the estimate only where it controls the step: fixed-step bdf2 (every
+    // --flow startup or --kinematics run, every calibration) spent a tenth
+    // of its time on it
+    lastError_ = control && done && prevDt2_ > 0.0 ? localError(dt) : -1.0;
     if (control && lastError_ > tolerance_)
     {
         restoreStart();
@@ -610,7 +613,7 @@ void TransientSolver::extrapolate(double omega)
         {
             const int k = a * N_ + i;
             const double w = state_.weight[k];
-            const double we = std::fmax(0.0, w + omega * (w - prevW_[k]));
+            const double we = larger(0.0, w + omega * (w - prevW_[k]));
             e.weight[k] = we;
             e.size[k] = state_.size[k];
             if (nodes && we > gradientWeightFloor)
@@ -656,9 +659,11 @@ void TransientSolver::stepWithin(double dt, int depth)
         std::ostringstream os;
         os << "transient solver: " << maxHalvings << " step halvings by t = " << time_
            << " s (steps down to " << 0.5 * dt << " s): the segregation is too fast to "
-              "resolve (a tiny --c, a huge --D, --g, --I0 or --fixed-d, or --theta at the "
+              "resolve (a tiny --c, a huge --g, --I0 or --fixed-d, or --theta at the "
               "edge of mu(I)'s range, tan(theta) near mu_2, where the shear rate diverges"
-           << powerDragHint() << "), expected physically sized inputs";
+           << powerDragHint() << "), expected physically sized inputs, or a larger --D: a "
+              "segregation front wider than a cell (the paper's chute with --c 1 runs with "
+              "--D 1e-3; benchmarks/stability)";
         throw seg::InputError(os.str());
     }
     if (ok || depth >= 40)

@@ -22,12 +22,19 @@ all three layers, mm) at the main angle:
   angles and predicting the one left out.
 Every run uses the DEM run's own depth (layers.csv depth_m), bulk solid
 fraction (bed.csv) and realised PSD, the class-resolved method and 100
-cells. Writes table.csv beside this script. Needs build/cmake/reduced1d.
+cells. Writes table.csv beside this script (or --csv FILE). Needs build/cmake/reduced1d.
 
 Usage: /usr/bin/python3 cases/demChute/calibration/calibrate.py [--data DIR] [--main RUN]
-       [--build DIR] [--t-end T] [--quick]
+       [--build DIR] [--t-end T] [--quick] [--jobs N] [--threads N]
+       [--csv FILE]
+
+--jobs N: fits run at once (default: the machine's cores); --threads N: model
+runs at once within one fit (reduced1d-calibrate --threads, default the
+cores). The table is the same for any N (every fit depends on its command
+line only).
 """
 import argparse
+import concurrent.futures
 import csv
 import math
 import os
@@ -35,6 +42,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
@@ -42,6 +50,7 @@ sys.path.insert(0, os.path.join(TOP, "python"))
 from granseg import textfile  # noqa: E402
 PAPER = ["--c", "6e4", "--D", "1.2e-5", "--mu-s", "0.176", "--mu-2", "0.643", "--I0", "0.279"]
 NUMERICS = ["--method", "classes", "--cells", "100", "--dt", "0.02"]
+THREADS = []   # ["--threads", N] for reduced1d-calibrate (its default: the cores)
 # closure name, model flags (start values), fitted parameters
 CONSTANT = ["--c", "6e4", "--D", "1.2e-5"]
 CLOSURES = [
@@ -162,7 +171,7 @@ def fitted_flags(stdout):
 
 def calibrate(cal, runs, base, fit, mode, with_velocity=False, velocity_from=None):
     """Fit on runs; returns (fitted reduced1d flags, stdout)."""
-    cmd = [cal] + NUMERICS + base + ["--fit", fit]
+    cmd = [cal] + NUMERICS + THREADS + base + ["--fit", fit]
     for run in runs:
         cmd += ["--data", run["layers"], "--t-max", "%g" % run["t_end"]] + set_flags(run)
         if mode == "kinematics":
@@ -200,45 +209,79 @@ def flow_flags(mode, run):
     return ["--kinematics", run["velocity"]] if mode == "kinematics" else ["--flow", "startup"]
 
 
-def table(r1d, cal, runs, main_run, closures, work):
-    """The rows (model, flow, fitted flags, RMS, warnings)."""
-    rows = []
+def warnings_of(out):
+    return "; ".join(x.strip()[9:] for x in out.splitlines() if x.strip().startswith("warning"))
+
+
+def table(r1d, cal, runs, main_run, closures, work, jobs):
+    """The rows (model, flow, fitted flags, RMS, warnings).
+
+    Every row is an independent task (a fit and the reduced1d run that
+    scores it); they run on `jobs` processes at once, the costliest first,
+    and come back in the table's order. Each tool's result depends on its
+    command line only, so the table is the same for any `jobs`.
+    """
     mu, mu_out = fit_rheology(cal, runs)
     print("mu(I) fitted to the DEM velocity (last 1 s of %s): %s"
           % (", ".join(r["name"] for r in runs), " ".join(mu)))
     for line in mu_out.splitlines():
         if "residual RMS of the velocity" in line or "warning" in line:
             print("  " + line.strip())
+    tasks = []   # (cost estimate, row builder) in the table's order
+
+    def paper(mode, flags):
+        def row():
+            rms = rms_against_dem(r1d, main_run, PAPER + flags, work, "paper-" + mode)
+            return ("paper's values", mode, "-", rms, "")
+        return row
+
     for mode, flags in (("bagnold", ["--flow", "bagnold"]), ("startup", ["--flow", "startup"]),
                         ("kinematics", ["--kinematics", main_run["velocity"]])):
-        rms = rms_against_dem(r1d, main_run, PAPER + flags, work, "paper-" + mode)
-        rows.append(("paper's values", mode, "-", rms, ""))
+        tasks.append((1, paper(mode, flags)))
+    # mu(I) of the other angles, once per angle left out (the same for
+    # every closure)
+    mu_others = {}
+    loao = len(runs) >= 2 and closures
+    with concurrent.futures.ThreadPoolExecutor(max(1, jobs)) as pool:
+        if loao:
+            for left, (m, _) in zip(runs, pool.map(
+                    lambda left: fit_rheology(cal, [r for r in runs if r is not left]), runs)):
+                mu_others[left["name"]] = m
+
+    def fitted(name, fit, mode, fit_runs, base, at, tag, warn):
+        def row():
+            fl, out = calibrate(cal, fit_runs, base, fit, mode)
+            rms = rms_against_dem(r1d, at, fl + flow_flags(mode, at), work, tag)
+            return (name, mode, " ".join(fl[:-6]), rms, warnings_of(out) if warn else "")
+        # work: model runs of the data sets, times the Jacobian's columns
+        return (len(fit_runs) * (fit.count(",") + 2), row)
+
     for name, start, fit in closures:
         for mode in ("startup", "kinematics"):
             base = start + (mu if mode == "startup" else [])
-            flags, out = calibrate(cal, [main_run], base, fit, mode)
-            rms = rms_against_dem(r1d, main_run, flags + flow_flags(mode, main_run), work,
-                                  "fit-%s-%s" % (fit, mode))
-            warn = "; ".join(x.strip()[9:] for x in out.splitlines()
-                             if x.strip().startswith("warning"))
-            rows.append((name, mode, " ".join(flags[:-6]), rms, warn))
+            tasks.append(fitted(name, fit, mode, [main_run], base, main_run,
+                                "fit-%s-%s" % (fit, mode), True))
             if len(runs) < 2:
                 continue
-            mu_all = mu if mode == "startup" else []
-            fl, out = calibrate(cal, runs, start + mu_all, fit, mode)
-            rms = rms_against_dem(r1d, main_run, fl + flow_flags(mode, main_run), work,
-                                  "all-%s-%s" % (fit, mode))
-            warn = "; ".join(x.strip()[9:] for x in out.splitlines()
-                             if x.strip().startswith("warning"))
-            rows.append((name + " [fit all angles]", mode, " ".join(fl[:-6]), rms, warn))
+            tasks.append(fitted(name + " [fit all angles]", fit, mode, runs, base, main_run,
+                                "all-%s-%s" % (fit, mode), True))
             for left in runs:
                 others = [r for r in runs if r is not left]
-                mu_o = fit_rheology(cal, others)[0] if mode == "startup" else []
-                fl, _ = calibrate(cal, others, start + mu_o, fit, mode)
-                pr = rms_against_dem(r1d, left, fl + flow_flags(mode, left), work,
-                                     "loao-%s-%s-%s" % (fit, mode, left["name"]))
-                rows.append((name + " [predict %s]" % left["name"], mode, " ".join(fl[:-6]),
-                             pr, ""))
+                mu_o = mu_others[left["name"]] if mode == "startup" else []
+                tasks.append(fitted(name + " [predict %s]" % left["name"], fit, mode, others,
+                                    start + mu_o, left,
+                                    "loao-%s-%s-%s" % (fit, mode, left["name"]), False))
+    order = sorted(range(len(tasks)), key=lambda k: -tasks[k][0])
+    rows = [None] * len(tasks)
+    with concurrent.futures.ThreadPoolExecutor(max(1, jobs)) as pool:
+        futures = {pool.submit(tasks[k][1]): k for k in order}
+        try:
+            for f in concurrent.futures.as_completed(futures):
+                rows[futures[f]] = f.result()
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
     return rows
 
 
@@ -249,11 +292,28 @@ def main():
     ap.add_argument("--build", default=os.path.join(TOP, "build", "cmake"))
     ap.add_argument("--t-end", type=float, default=6.0)
     ap.add_argument("--quick", action="store_true", help="marks2012 c, D only")
+    ap.add_argument("--csv", default=os.path.join(HERE, "table.csv"),
+                    help="the table as CSV (default: table.csv beside this script)")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                    help="fits run at once (default: the cores, %(default)s)")
+    ap.add_argument("--threads", type=int, default=0,
+                    help="model runs at once within a fit, reduced1d-calibrate --threads "
+                         "(default: its own, the cores)")
     a = ap.parse_args()
     if not (math.isfinite(a.t_end) and a.t_end > 1.0):
         # (was: "--velocity-from nan" from reduced1d-calibrate, a flag not given)
         sys.stderr.write("calibrate.py: --t-end %s: expected a finite end time > 1 s (the "
                          "velocity is fitted over the last 1 s)\n" % a.t_end)
+        return 2
+    if a.threads < 0 or a.threads > 1024:
+        sys.stderr.write("calibrate.py: --threads %d: expected 1..1024 (0: reduced1d-calibrate's "
+                         "default)\n" % a.threads)
+        return 2
+    if a.threads:
+        THREADS[:] = ["--threads", str(a.threads)]
+    if a.jobs < 1:
+        sys.stderr.write("calibrate.py: --jobs %d: expected the number of fits run at once, "
+                         ">= 1\n" % a.jobs)
         return 2
     r1d = os.path.join(a.build, "reduced1d", "reduced1d")
     cal = os.path.join(a.build, "reduced1d", "reduced1d-calibrate")
@@ -268,8 +328,10 @@ def main():
             raise Failure("no run %s in %s" % (a.main, a.data))
         main_run = main_run[0]
         closures = CLOSURES[:1] if a.quick else CLOSURES
+        wall0 = time.time()
+        cpu0 = os.times()
         with tempfile.TemporaryDirectory() as work:
-            rows = table(r1d, cal, runs, main_run, closures, work)
+            rows = table(r1d, cal, runs, main_run, closures, work, a.jobs)
         print("\nRMS of layer M1, reduced1d - DEM, over (0, %g] s, mm, at %s (%g deg); "
               "[predict RUN] rows at RUN, fitted on the others:" %
               (main_run["t_end"], main_run["name"], main_run["theta"]))
@@ -277,14 +339,19 @@ def main():
         for r in rows:
             note = ("  (" + r[4] + ")") if r[4] else ""
             print("%-58s %-11s %8.4f  %s%s" % (r[0], r[1], r[3], r[2], note))
-        path = os.path.join(HERE, "table.csv")
+        path = a.csv
         with open(path + ".tmp", "w") as f:
             w = csv.writer(f, lineterminator="\n")
             w.writerow(["model", "flow", "rms_M1_mm", "fitted_flags", "warnings"])
             for r in rows:
                 w.writerow([r[0], r[1], "%.5f" % r[3], r[2], r[4]])
         os.replace(path + ".tmp", path)
-        print("wrote %s" % os.path.relpath(path, TOP))
+        print("wrote %s" % (os.path.relpath(path, TOP) if path.startswith(TOP + os.sep) else path))
+        cpu1 = os.times()
+        print("%.1f s wall, %.1f s CPU (user+sys of the fits and runs) with --jobs %d, load "
+              "average %.1f" % (time.time() - wall0, cpu1.children_user + cpu1.children_system
+                                - cpu0.children_user - cpu0.children_system, a.jobs,
+                                os.getloadavg()[0]))
     except Failure as e:
         sys.stderr.write("calibrate.py: %s\n" % e)
         return 1

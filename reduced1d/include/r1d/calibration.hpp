@@ -133,6 +133,9 @@ struct CalibrationOptions
     double sigmaU = 0.02;       // [m/s] of velocities
     bool fitFractions = false;
     int maxIterations = 100;
+    // model runs at once (the finite-difference Jacobian's columns); 0:
+    // the machine's hardware threads. The result is the same for any.
+    int threads = 0;
     double xtol = 1e-6, gtol = 1e-8, ftol = 1e-10;
 };
 

@@ -21,6 +21,14 @@
 namespace r1d
 {
 
+// std::fmax(a, b) inlined (the library call is a few per cent of a
+// transient run): the larger, the one that is not NaN if one is, and b for
+// equal values (+0 and -0), bit for bit the x86-64 libm's (maxsd).
+inline double larger(double a, double b)
+{
+    return a > b ? a : (b == b ? b : a);
+}
+
 // B(x) = x / expm1(x) and B'(x), stable for all x.
 void bernoulli(double x, double& B, double& dB);
 

@@ -76,6 +76,7 @@ struct Prediction
     double solverCpuSeconds = 0.0;     // CPU time of the solve (this process)
     long steps = 0;                    // transient steps, or Newton iterations (steady)
     long schemeFallbacks = 0;          // BDF2 steps redone with backward Euler
+    long substeps = 0;                 // transient: steps and halves taken (above steps: halvings)
     long rejectedSteps = 0;            // adaptive: steps redone shorter
     double largestStep = 0.0;          // transient: longest step taken [s]
     double conservationError = 0.0;    // max_a |total_a / initial_a - 1|

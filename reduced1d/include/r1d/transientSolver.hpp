@@ -149,8 +149,9 @@ public:
     double tolerance() const { return tolerance_; }
     // Adaptive: steps rejected (redone shorter) so far.
     long rejectedSteps() const { return rejected_; }
-    // Estimated local error of the last step (-1: not estimated, e.g. the
-    // first two steps, which lack the history).
+    // Estimated local error of the last step of the adaptive scheme (-1:
+    // not estimated: euler and fixed-step bdf2, which do not use it, and
+    // the first two steps, which lack the history).
     double lastErrorEstimate() const { return lastError_; }
     // Longest step taken so far [s].
     double largestStep() const { return largestStep_; }
