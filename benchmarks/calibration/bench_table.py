@@ -5,7 +5,8 @@ the time step its fits use.
 Part "table": runs cases/demChute/calibration/calibrate.py (7 closures x 2
 flows, each fitted at 30 deg, on all three angles and leave-one-angle-out:
 70 fits and their scoring runs) once per configuration of --configs
-(JOBS:THREADS, fits at once : model runs at once within a fit), writing
+(JOBS:THREADS[:DT], fits at once : model runs at once within a fit : the
+time step, default 0.02 s), writing
 its table.csv into a temporary folder, and prints per configuration the
 wall time, the CPU time (user + sys of every fit and run: independent of
 the machine's load, unlike the wall time) and whether the fitted values
@@ -24,7 +25,7 @@ each dt: its fitted values, layer RMS against the DEM and CPU time.
 Writes benchmarks/calibration/table_result.md and dt_result.md (or --out).
 
 Usage: /usr/bin/python3 benchmarks/calibration/bench_table.py [--build DIR]
-       [--only table|dt] [--configs 1:1,2:2] [--out DIR]
+       [--only table|dt] [--configs 1:1,2:2,2:2:0.04] [--out DIR]
 """
 import argparse
 import csv
@@ -79,21 +80,26 @@ def table_digits(path):
 def part_table(a, out_rows):
     committed = table_digits(os.path.join(CAL_DIR, "table.csv"))
     for config in a.configs.split(","):
-        jobs, threads = (int(v) for v in config.split(":"))
+        fields = config.split(":")
+        jobs, threads = int(fields[0]), int(fields[1])
+        dt = fields[2] if len(fields) > 2 else "0.02"
         with tempfile.TemporaryDirectory() as tmp:
             csv_path = os.path.join(tmp, "table.csv")
             w0 = time.time()
             _, cpu = run([sys.executable, SCRIPT, "--build", a.build, "--jobs", str(jobs),
-                             "--threads", str(threads), "--csv", csv_path])
+                             "--threads", str(threads), "--dt", dt, "--csv", csv_path])
             wall = time.time() - w0
             load = os.getloadavg()[0]
             new = table_digits(csv_path)
-        differ = [k for k in committed if new.get(k) != committed[k]]
-        same = ("all %d rows identical" % len(committed) if not differ and len(new) == len(committed)
-                else "%d of %d rows differ (first: %s)" % (len(differ), len(committed),
-                                                          " / ".join(differ[0]) if differ else "-"))
-        out_rows.append([jobs, threads, "%.1f" % wall, "%.1f" % cpu, "%.1f" % load, same])
-        print("%-5d %-8d %-9.1f %-9.1f %-5.1f %s" % (jobs, threads, wall, cpu, load, same))
+        rms_same = sum(1 for k in committed if k in new and new[k][0] == committed[k][0])
+        flags_same = sum(1 for k in committed if k in new and new[k][1] == committed[k][1])
+        same = ("RMS identical in %d, fitted values in %d of %d rows%s"
+                % (rms_same, flags_same, len(committed),
+                   "" if len(new) == len(committed) else " (%d rows made)" % len(new)))
+        out_rows.append([jobs, threads, dt, "%.1f" % wall, "%.1f" % cpu, "%.1f" % (cpu / 2.0),
+                         "%.1f" % load, same])
+        print("%-5d %-8d %-6s %-9.1f %-9.1f %-12.1f %-5.1f %s"
+              % (jobs, threads, dt, wall, cpu, cpu / 2.0, load, same))
 
 
 def reduced1d_m1(r1d, flags, dt, tmp, tag):
@@ -171,15 +177,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--build", default=os.path.join(TOP, "build", "cmake"))
     ap.add_argument("--only", choices=("table", "dt"))
-    ap.add_argument("--configs", default="1:1,%d:%d" % ((os.cpu_count() or 1,) * 2),
-                    help="JOBS:THREADS,... of the table runs (default 1:1 and the cores)")
+    ap.add_argument("--configs", default="1:1,%d:%d,%d:%d:0.04" % ((os.cpu_count() or 1,) * 4),
+                    help="JOBS:THREADS[:DT],... of the table runs (default 1:1, the cores, and "
+                         "the cores at dt 0.04 s)")
     ap.add_argument("--out", default=HERE)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    if not re.fullmatch(r"\d+:\d+(,\d+:\d+)*", a.configs) or \
-            any(int(v) < 1 for v in re.findall(r"\d+", a.configs)):
-        sys.exit("bench_table: --configs %s: expected JOBS:THREADS pairs >= 1, e.g. 1:1,2:2"
-                 % a.configs)
+    one = r"[1-9]\d*:[1-9]\d*(:(0\.\d*[1-9]\d*|0?\.1))?"
+    if not re.fullmatch("%s(,%s)*" % (one, one), a.configs):
+        sys.exit("bench_table: --configs %s: expected JOBS:THREADS[:DT],... with JOBS, THREADS "
+                 ">= 1 and DT in (0, 0.1], e.g. 1:1,2:2,2:2:0.04" % a.configs)
     for exe in ("reduced1d", "reduced1d-calibrate"):
         if not os.access(os.path.join(a.build, "reduced1d", exe), os.X_OK):
             sys.exit("bench_table: %s not found in %s/reduced1d: build first (./Allwmake)"
@@ -190,13 +197,15 @@ def main():
             w0 = time.time()
             rows = []
             print("calibrate.py, the whole table (70 fits):")
-            print("%-5s %-8s %-9s %-9s %-5s %s" % ("jobs", "threads", "wall [s]", "CPU [s]",
-                                                   "load", "against the committed table.csv"))
+            print("%-5s %-8s %-6s %-9s %-9s %-12s %-5s %s"
+                  % ("jobs", "threads", "dt", "wall [s]", "CPU [s]", "CPU / 2 [s]", "load",
+                     "against the committed table.csv"))
             part_table(a, rows)
             write_named(
                 a.out, "table", "The calibration table in a minute (issue 24)",
-                ["jobs (fits at once)", "threads (runs per fit)", "wall [s]",
-                 "CPU user+sys [s]", "load at the end", "printed digits against the committed table"],
+                ["jobs (fits at once)", "threads (runs per fit)", "dt [s]", "wall [s]",
+                 "CPU user+sys [s]", "CPU / 2 [s] (wall on the 2 idle cores)", "load at the end",
+                 "printed digits against the committed table"],
                 rows, load_before=load0, wall=time.time() - w0,
                 notes=["calibrate.py of cases/demChute/calibration: 70 fits (7 closures x 2 flows "
                        "x fitted at 30 deg, on all angles, 3 leave-one-out) and 73 scoring runs. "

@@ -346,13 +346,13 @@ int main(int argc, char** argv)
                                             : nullptr);
                 if (na)
                 {
-                    out << "n/a,,,,,,,,,,,,,," << csvField(na) << "\n";
+                    out << "n/a" << std::string(13, ',') << csvField(na) << "\n";
                     continue;
                 }
                 const Outcome r = attempt(o);
                 if (!r.ok)
                 {
-                    out << "failed,,,,,,,,,,,,," << (ref.ok ? ref.p.solverCpuSeconds : 0.0) << ","
+                    out << "failed" << std::string(12, ',') << (ref.ok ? ref.p.solverCpuSeconds : 0.0) << ","
                         << csvField(r.error) << "\n";
                     continue;
                 }

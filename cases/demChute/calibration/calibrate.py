@@ -26,12 +26,14 @@ cells. Writes table.csv beside this script (or --csv FILE). Needs build/cmake/re
 
 Usage: /usr/bin/python3 cases/demChute/calibration/calibrate.py [--data DIR] [--main RUN]
        [--build DIR] [--t-end T] [--quick] [--jobs N] [--threads N]
-       [--csv FILE]
+       [--dt S] [--csv FILE]
 
 --jobs N: fits run at once (default: the machine's cores); --threads N: model
 runs at once within one fit (reduced1d-calibrate --threads, default the
 cores). The table is the same for any N (every fit depends on its command
-line only).
+line only). --dt S: the time step of every fit and run (0.02 s: its error
+is measured in benchmarks/calibration/dt_result.md; another step changes
+the fitted values in their last printed digits).
 """
 import argparse
 import concurrent.futures
@@ -296,6 +298,9 @@ def main():
                     help="the table as CSV (default: table.csv beside this script)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                     help="fits run at once (default: the cores, %(default)s)")
+    ap.add_argument("--dt", type=float, default=0.02,
+                    help="time step of every fit and run, s (default 0.02: layer M1 within "
+                         "0.12 sigma_M1 of a 0.0025 s run, benchmarks/calibration/dt_result.md)")
     ap.add_argument("--threads", type=int, default=0,
                     help="model runs at once within a fit, reduced1d-calibrate --threads "
                          "(default: its own, the cores)")
@@ -305,6 +310,11 @@ def main():
         sys.stderr.write("calibrate.py: --t-end %s: expected a finite end time > 1 s (the "
                          "velocity is fitted over the last 1 s)\n" % a.t_end)
         return 2
+    if not (math.isfinite(a.dt) and 0.0 < a.dt <= 0.1):
+        sys.stderr.write("calibrate.py: --dt %s: expected a time step in (0, 0.1] s (the DEM "
+                         "layers are every 0.1 s)\n" % a.dt)
+        return 2
+    NUMERICS[NUMERICS.index("--dt") + 1] = "%g" % a.dt
     if a.threads < 0 or a.threads > 1024:
         sys.stderr.write("calibrate.py: --threads %d: expected 1..1024 (0: reduced1d-calibrate's "
                          "default)\n" % a.threads)
