@@ -87,7 +87,7 @@ def part_table(a, out_rows):
             csv_path = os.path.join(tmp, "table.csv")
             w0 = time.time()
             _, cpu = run([sys.executable, SCRIPT, "--build", a.build, "--jobs", str(jobs),
-                             "--threads", str(threads), "--dt", dt, "--csv", csv_path])
+                          "--threads", str(threads), "--dt", dt, "--csv", csv_path])
             wall = time.time() - w0
             load = os.getloadavg()[0]
             new = table_digits(csv_path)

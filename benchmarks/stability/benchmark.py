@@ -18,7 +18,9 @@ command, the machine) and OUT/stability.png (the map and error against
 CPU time). OUT defaults to benchmarks/stability.
 
 Usage: /usr/bin/python3 benchmarks/stability/benchmark.py [--stability EXE] [--quick] [--out DIR]
+       [--table CSV]
   --quick   to 1 s instead of 6 s
+  --table   the table, result.md and figure of an earlier run's stability.csv
 """
 import argparse
 import csv
@@ -85,6 +87,10 @@ def summarise(rows):
         halv = per(None, lambda r: "%s (%s)" % (r["halvings"], r["euler_fallbacks"]))
         cpu = per("cpu_s", "%.3f")
         msg = ""
+        ref_failed = [r for r in ok if r["message"].startswith("refined run: ")]
+        if ref_failed and not failed:
+            m = ref_failed[0]["message"]
+            msg = m[:120] + ("..." if len(m) > 120 else "")
         if failed:
             m = failed[0]["message"]
             named = any(t in m for t in REMEDIES)
@@ -111,6 +117,8 @@ def figure(rows, path):
         if r["status"] == "ok":
             e = num(r["m1_error_vs_refined"])
             grid[i, j] = math.log10(max(e, 1e-16)) if math.isfinite(e) else np.nan
+            if not math.isfinite(e):
+                marks[(i, j)] = "r"
             if r["weights_in_0_1"] != "yes":
                 marks[(i, j)] = "!"
         else:
@@ -126,7 +134,8 @@ def figure(rows, path):
     ax.set_xticks(range(len(cols)))
     ax.set_xticklabels(["%s\n%s" % c for c in cols], fontsize=7)
     ax.set_title("log10 max rel. error of layer M1 vs refined run\n"
-                 "X failed (message), - not applicable, ! weight outside [0, 1]", fontsize=9)
+                 "X failed (message), r ran but its refined run failed, - not applicable, "
+                 "! weight outside [0, 1]", fontsize=9)
     fig.colorbar(im, ax=ax, fraction=0.04)
     colours = {"euler": "tab:blue", "bdf2": "tab:orange", "adaptive": "tab:green"}
     shapes = {"dqmom 2": "o", "dqmom 3": "s", "classes": "^"}
@@ -155,6 +164,7 @@ def main():
     ap.add_argument("--stability", default=os.path.join(TOP, "build", "cmake", "benchmarks",
                                                         "stability", "reduced1d-stability"))
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--table", help="present this earlier stability.csv instead of running")
     ap.add_argument("--out", default=HERE)
     a = ap.parse_args()
     if not os.access(a.stability, os.X_OK):
@@ -165,13 +175,18 @@ def main():
     w0 = time.time()
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "stability.csv")
-        cmd = [a.stability, "--csv", path] + (["--quick"] if a.quick else [])
-        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           universal_newlines=True)
-        if p.returncode != 0:
-            sys.exit("stability: %s failed: %s" % (" ".join(cmd), p.stderr.strip()))
+        if a.table:
+            shutil.copyfile(a.table, path)
+        else:
+            cmd = [a.stability, "--csv", path] + (["--quick"] if a.quick else [])
+            p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               universal_newlines=True)
+            if p.returncode != 0:
+                sys.exit("stability: %s failed: %s" % (" ".join(cmd), p.stderr.strip()))
         with open(path) as f:
             rows = list(csv.DictReader(f))
+        if not rows or "m1_error_vs_refined" not in rows[0]:
+            sys.exit("stability: %s: no rows of reduced1d-stability" % (a.table or path))
         shutil.copyfile(path, os.path.join(a.out, "stability.csv.tmp"))
     os.replace(os.path.join(a.out, "stability.csv.tmp"), os.path.join(a.out, "stability.csv"))
     header = ["case", "method", "weights in [0, 1]", "volume error", "max |M0 - 1|",

@@ -74,10 +74,15 @@ std::vector<Case> cases(const PredictionOptions& base)
         n << "c " << drag;
         c.push_back({"strong segregation", n.str(), [drag](PredictionOptions& o) { o.model.c = drag; }});
     }
-    c.push_back({"strong segregation", "c 1, D 1e-3", [](PredictionOptions& o) {
-                     o.model.c = 1.0;
-                     o.model.diffusivity = 1e-3;
-                 }});
+    for (double D : {1e-3, 3e-3})
+    {
+        std::ostringstream n;
+        n << "c 1, D " << D;
+        c.push_back({"strong segregation", n.str(), [D](PredictionOptions& o) {
+                         o.model.c = 1.0;
+                         o.model.diffusivity = D;
+                     }});
+    }
     for (double ratio : {2.0, 5.0, 10.0})
     {
         std::ostringstream n;
@@ -325,12 +330,7 @@ int main(int argc, char** argv)
             o.method = m.method;
             o.nodes = m.nodes > 0 ? m.nodes : 2;
             o.nodesGiven = m.method == Method::dqmom;
-            // the refined run: twice the cells, a quarter of the step, bdf2
-            PredictionOptions refOptions = o;
-            refOptions.cells = 2 * o.cells;
-            refOptions.maxStep = 0.25 * o.maxStep;
-            refOptions.timeScheme = TimeScheme::bdf2;
-            const Outcome ref = attempt(refOptions);
+            const Outcome ref = attempt(r1d::refinedOptions(o));
             const seg::Psd casePsd(o.psdDiameterMm, o.psdFraction);
             for (TimeScheme s : schemes)
             {

@@ -89,7 +89,7 @@ std::string calibrateHelpText()
         "  --sigma-u M_S         noise of velocities [m/s]                      (0.02)\n"
         "  --max-iterations N    trust-region iterations                        (100)\n"
         "  --threads N           model runs at once: the Jacobian's columns     (the cores)\n"
-        "                        (the result is the same for any N)\n"
+        "                        side by side; the result is the same for any N\n"
         "  --out DIR             fit.csv, fit_layers.csv, fit_velocity.csv, correlation.csv,\n"
         "                        figures (written through a temporary folder; an earlier\n"
         "                        reduced1d-calibrate result is replaced, a folder holding\n"

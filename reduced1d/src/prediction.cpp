@@ -212,6 +212,15 @@ std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
 
 } // namespace
 
+PredictionOptions refinedOptions(const PredictionOptions& options)
+{
+    PredictionOptions r = options;
+    r.cells = 2 * options.cells;
+    r.maxStep = 0.25 * options.maxStep;
+    r.timeScheme = TimeScheme::bdf2;
+    return r;
+}
+
 Prediction predict(const PredictionOptions& o)
 {
     Prediction out;

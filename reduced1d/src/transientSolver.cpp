@@ -662,8 +662,8 @@ void TransientSolver::stepWithin(double dt, int depth)
               "resolve (a tiny --c, a huge --g, --I0 or --fixed-d, or --theta at the "
               "edge of mu(I)'s range, tan(theta) near mu_2, where the shear rate diverges"
            << powerDragHint() << "), expected physically sized inputs, or a larger --D: a "
-              "segregation front wider than a cell (the paper's chute with --c 1 runs with "
-              "--D 1e-3; benchmarks/stability)";
+              "segregation front wider than a cell (the paper's chute at --c 1 runs to 6 s with "
+              "--D 3e-3; benchmarks/stability)";
         throw seg::InputError(os.str());
     }
     if (ok || depth >= 40)

@@ -8,6 +8,7 @@
 #include "r1d/grid.hpp"
 #include "r1d/model.hpp"
 #include "r1d/population.hpp"
+#include "r1d/prediction.hpp"
 #include "seg/errors.hpp"
 #include "seg/psd.hpp"
 
@@ -63,6 +64,18 @@ inline double maxWeight(const r1d::Population& s)
         m = std::fmax(m, w);
     }
     return m;
+}
+
+// The paper's chute and PSD, 100 cells, transient to 2 s.
+inline r1d::PredictionOptions paperOptions()
+{
+    r1d::PredictionOptions o;
+    const seg::Psd psd = paperPsd();
+    o.psdDiameterMm = psd.diameters();
+    o.psdFraction = psd.fractions();
+    o.cells = 100;
+    o.tEnd = 2.0;
+    return o;
 }
 
 // max_{a,i} |phi_a,i - psi_a,i|

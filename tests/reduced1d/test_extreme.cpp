@@ -15,17 +15,6 @@ using namespace r1dtest;
 namespace
 {
 
-PredictionOptions paperOptions()
-{
-    PredictionOptions o;
-    const seg::Psd psd = paperPsd();
-    o.psdDiameterMm = psd.diameters();
-    o.psdFraction = psd.fractions();
-    o.cells = 100;
-    o.tEnd = 2.0;
-    return o;
-}
-
 // finite, fractions in [0, 1], M0 = 1 and every member's total to 1e-12,
 // nodes within the PSD's range, layer statistics finite
 void checkSane(const Prediction& p)

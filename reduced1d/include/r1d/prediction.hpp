@@ -94,6 +94,10 @@ struct Prediction
 // seg::RealizabilityError.
 Prediction predict(const PredictionOptions& options);
 
+// The run a transient's error is measured against (benchmarks/stability,
+// its tests): twice the cells, a quarter of the step, bdf2.
+PredictionOptions refinedOptions(const PredictionOptions& options);
+
 // The PSD's n-node quadrature used as DQMOM's initial state: moment
 // inversion (seg::wheeler); when the moments are not realizable beyond
 // round-off although the PSD has n distinct classes (nearly monodisperse),
