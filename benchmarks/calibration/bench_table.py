@@ -25,7 +25,7 @@ each dt: its fitted values, layer RMS against the DEM and CPU time.
 Writes benchmarks/calibration/table_result.md and dt_result.md (or --out).
 
 Usage: /usr/bin/python3 benchmarks/calibration/bench_table.py [--build DIR]
-       [--only table|dt] [--configs 1:1,2:2,2:2:0.04] [--out DIR]
+       [--only table|dt] [--configs 2:2,2:2:0.04] [--out DIR]
 """
 import argparse
 import csv
@@ -86,8 +86,15 @@ def part_table(a, out_rows):
         with tempfile.TemporaryDirectory() as tmp:
             csv_path = os.path.join(tmp, "table.csv")
             w0 = time.time()
-            _, cpu = run([sys.executable, SCRIPT, "--build", a.build, "--jobs", str(jobs),
-                          "--threads", str(threads), "--dt", dt, "--csv", csv_path])
+            try:
+                _, cpu = run([sys.executable, SCRIPT, "--build", a.build, "--jobs", str(jobs),
+                              "--threads", str(threads), "--dt", dt, "--csv", csv_path])
+            except Failure as e:
+                # a fit that does not converge at this step: the row says so
+                out_rows.append([jobs, threads, dt, "-", "-", "-", "%.1f" % os.getloadavg()[0],
+                                 "no table: %s" % e])
+                print("%-5d %-8d %-6s no table: %s" % (jobs, threads, dt, e))
+                continue
             wall = time.time() - w0
             load = os.getloadavg()[0]
             new = table_digits(csv_path)
@@ -177,9 +184,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--build", default=os.path.join(TOP, "build", "cmake"))
     ap.add_argument("--only", choices=("table", "dt"))
-    ap.add_argument("--configs", default="1:1,%d:%d,%d:%d:0.04" % ((os.cpu_count() or 1,) * 4),
-                    help="JOBS:THREADS[:DT],... of the table runs (default 1:1, the cores, and "
-                         "the cores at dt 0.04 s)")
+    ap.add_argument("--configs", default="%d:%d,%d:%d:0.04" % ((os.cpu_count() or 1,) * 4),
+                    help="JOBS:THREADS[:DT],... of the table runs (default the cores, and the "
+                         "cores at dt 0.04 s)")
     ap.add_argument("--out", default=HERE)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
