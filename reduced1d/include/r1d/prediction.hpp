@@ -76,6 +76,7 @@ struct Prediction
     double solverCpuSeconds = 0.0;     // CPU time of the solve (this process)
     long steps = 0;                    // transient steps, or Newton iterations (steady)
     long schemeFallbacks = 0;          // BDF2 steps redone with backward Euler
+    long substeps = 0;                 // transient: steps and halves taken (above steps: halvings)
     long rejectedSteps = 0;            // adaptive: steps redone shorter
     double largestStep = 0.0;          // transient: longest step taken [s]
     double conservationError = 0.0;    // max_a |total_a / initial_a - 1|
@@ -92,6 +93,10 @@ struct Prediction
 // Throws seg::InputError (bad option values, naming the flag) or
 // seg::RealizabilityError.
 Prediction predict(const PredictionOptions& options);
+
+// The run a transient's error is measured against (benchmarks/stability,
+// its tests): twice the cells, a quarter of the step, bdf2.
+PredictionOptions refinedOptions(const PredictionOptions& options);
 
 // The PSD's n-node quadrature used as DQMOM's initial state: moment
 // inversion (seg::wheeler); when the moments are not realizable beyond
