@@ -1,8 +1,7 @@
 #!/usr/bin/python3
 """Case test of cases/rotatingDrum: runs the case's own ./Allrun on a clean
 copy (foamcase.copy_case) in WORK/<test>, serial, and checks what it wrote
-with granseg.drum. (The drum at rest, Allrun -tilt, has no test: its bed
-does not stay at rest with this coupling, README.md "The drum at rest".)
+with granseg.drum.
 
   rolling   1 rev/s for 1 s: after 0.5 s the dynamic angle of repose lies
             between atan(mu_s) = 10 deg and atan(mu_2) = 32.7 deg at every
@@ -13,6 +12,20 @@ does not stay at rest with this coupling, README.md "The drum at rest".)
             alpha.solid, every step) stays within 2 % of its start (the
             staircase wall's flux gains solid: 0.2-0.8 % in the first
             second, README.md "Granular volume")
+  tiltHeld  the drum at rest, gravity tilted by 5 deg (Allrun -tilt 5,
+            0.5 s), below atan(mu_s) = 10 deg: the largest bed speed
+            (alpha > 0.5) at every write time stays below
+            granseg.drum.creep_bound, the film speed g sin(tilt) R^2 /
+            (2 nuMax) + R gammaDotMin = 3.0e-4 m/s of a bed held only by
+            the regularised viscosity (measured: 4.7e-5 m/s at 0.5 s,
+            the creep spinning up; README.md "The drum at rest"). Broken
+            on purpose (2026-12-23): with Allrun -predictor yes the speed
+            grows from round-off to 0.04 m/s and the test fails
+  tiltFlows the same at 35 deg, above atan(mu_2) = 32.7 deg, where no
+            inertial number balances the slope: the bed must flow, i.e.
+            exceed its creep bound (1.8e-3 m/s) ten times at some write
+            time (a held bed cannot exceed it at all; measured 0.148 m/s
+            at 0.2 s, the avalanche then slowing as the surface flattens)
   closedBox the drum's square (40 x 40 cells of 1.25 mm, no circle cut
             out) turned at 1 rev/s by rotatingWallVelocity, which moves
             every face along itself (no flux through the wall: the
@@ -108,6 +121,31 @@ def test_rolling(top, work):
         drift = np.max(np.abs(series[1] / series[1][0] - 1))
         print("granular volume: largest relative change %.2e" % drift)
         expect(drift < 0.02, "rolling: granular volume changes by %.2e >= 0.02" % drift)
+
+
+def test_tilt(top, work, name, tilt, held):
+    case = run_case(top, work, name, ["-tilt", repr(tilt)])
+    params = drum.read_parameters(case)
+    expect(float(params["omega"]) == 0.0 and float(params["tilt"]) == tilt,
+           "%s: Allrun -tilt did not set omega 0 and tilt %g" % (name, tilt))
+    bound = drum.creep_bound(params)
+    mesh = drum.Mesh.read(case)
+    speeds = []
+    for t, write in drum.write_times(case, 1e-12):
+        alpha, U = drum.read_snapshot(case, write)
+        n = len(mesh.x)
+        speeds.append((t, drum.bed_speed_statistics(mesh, drum.expand(alpha, n),
+                                                    drum.expand(U, n))[0]))
+    expect(len(speeds) >= 5, "%s: %d write times, expected >= 5" % (name, len(speeds)))
+    print("%s: creep bound %.3e m/s; largest bed speed %s" % (
+        name, bound, ", ".join("%.3g: %.3e" % tu for tu in speeds)))
+    umax = max(u for _, u in speeds) if speeds else float("nan")
+    if held:
+        expect(umax <= bound, "%s: the bed at rest moves at %.3e m/s > creep bound %.3e m/s"
+               % (name, umax, bound))
+    else:
+        expect(umax > 10 * bound, "%s: the bed above atan(mu_2) does not flow: %.3e m/s "
+               "<= 10 x creep bound %.3e m/s" % (name, umax, bound))
 
 
 def test_closed_box(top, work, name="closedBox", mules_corr=True, bound=1e-8):
@@ -236,6 +274,8 @@ def main():
     parser.add_argument("--top", required=True, help="the repository")
     parser.add_argument("--work", required=True, help="folder for the case copies")
     tests = {"rolling": test_rolling, "closedBox": test_closed_box,
+             "tiltHeld": lambda top, work: test_tilt(top, work, "tiltHeld", 5.0, True),
+             "tiltFlows": lambda top, work: test_tilt(top, work, "tiltFlows", 35.0, False),
              "closedBoxBounded": lambda top, work: test_closed_box(
                  top, work, "closedBoxBounded", mules_corr=False, bound=1e-10)}
     parser.add_argument("test", choices=sorted(tests))
