@@ -132,6 +132,18 @@ Usage
     libs ("$FOAM_USER_LIBBIN/libgranularSegregation.so");
     \endverbatim
 
+Note
+    A bed at rest carries nu = nuMax (shear rate below gammaDotMin), a
+    viscous diffusion number nu dt/dx^2 of thousands for the default
+    nuMax = 1 m^2/s. At such diffusion numbers interFoam's PIMPLE with
+    'momentumPredictor yes' and a few pressure correctors is unstable: the
+    bed's speed grows from round-off (by about 3 per time step) to cm/s,
+    and a Newtonian fluid of viscosity nuMax does the same, so the cause is
+    the coupling, not this model. Set 'momentumPredictor no' in the PIMPLE
+    dictionary of cases with a bed at rest (cases/rotatingDrum/README.md,
+    "The drum at rest": the tilted drum then creeps below its bound), or
+    enough 'nCorrectors' (their number grows with nu dt/dx^2).
+
 SourceFiles
     muI.C
 
