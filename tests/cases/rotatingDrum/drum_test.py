@@ -25,7 +25,8 @@ with granseg.drum.
             inertial number balances the slope: the bed must flow, i.e.
             exceed its creep bound (1.8e-3 m/s) ten times at some write
             time (a held bed cannot exceed it at all; measured 0.148 m/s
-            at 0.2 s, the avalanche then slowing as the surface flattens)
+            at 0.2 s, the avalanche then slowing as the surface flattens).
+            Broken on purpose (2026-12-23): at 5 deg it fails (4.7e-5 m/s)
   closedBox the drum's square (40 x 40 cells of 1.25 mm, no circle cut
             out) turned at 1 rev/s by rotatingWallVelocity, which moves
             every face along itself (no flux through the wall: the
@@ -128,6 +129,13 @@ def test_tilt(top, work, name, tilt, held):
     params = drum.read_parameters(case)
     expect(float(params["omega"]) == 0.0 and float(params["tilt"]) == tilt,
            "%s: Allrun -tilt did not set omega 0 and tilt %g" % (name, tilt))
+    slope = math.tan(math.radians(tilt))
+    if held:
+        expect(slope < float(params["muS"]), "%s: tan(tilt) %.3f not below mu_s %s"
+               % (name, slope, params["muS"]))
+    else:
+        expect(slope > float(params["mu2"]), "%s: tan(tilt) %.3f not above mu_2 %s"
+               % (name, slope, params["mu2"]))
     bound = drum.creep_bound(params)
     mesh = drum.Mesh.read(case)
     speeds = []
