@@ -16,3 +16,12 @@ add_test(NAME case.siloFilling
         "${CMAKE_CURRENT_SOURCE_DIR}/silo_filling_test.py"
         --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set_tests_properties(case.siloFilling PROPERTIES TIMEOUT 300 LABELS case)
+
+# The slump test (silo_wedge_test.py): a packed 30 deg wedge, no feed, 2 mm
+# cells, 1 s without the momentum predictor: it stops within [-1, +2] deg
+# of atan(mu_s) and stays (< 0.5 deg from 0.75 to 1 s); about 60 s.
+add_test(NAME case.siloFilling.wedge
+    COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
+        "${CMAKE_CURRENT_SOURCE_DIR}/silo_wedge_test.py"
+        --top "${SEG_TOP}" --work "${CMAKE_CURRENT_BINARY_DIR}/work")
+set_tests_properties(case.siloFilling.wedge PROPERTIES TIMEOUT 300 LABELS case)
