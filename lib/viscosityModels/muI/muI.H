@@ -139,10 +139,11 @@ Note
     'momentumPredictor yes' and a few pressure correctors is unstable: the
     bed's speed grows from round-off (by about 3 per time step) to cm/s,
     and a Newtonian fluid of viscosity nuMax does the same, so the cause is
-    the coupling, not this model. Set 'momentumPredictor no' in the PIMPLE
-    dictionary of cases with a bed at rest (cases/rotatingDrum/README.md,
-    "The drum at rest": the tilted drum then creeps below its bound), or
-    enough 'nCorrectors' (their number grows with nu dt/dx^2).
+    the coupling, not this model. 'momentumPredictor no' in the PIMPLE
+    dictionary holds a bed at rest (cases/rotatingDrum/README.md, "The
+    drum at rest": the tilted drum then creeps below its bound), at the
+    price of slower viscous transients (a drum's spin-up from rest); more
+    'nCorrectors' help only while nu dt/dx^2 is moderate.
 
 SourceFiles
     muI.C

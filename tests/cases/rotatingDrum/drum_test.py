@@ -13,6 +13,7 @@ with granseg.drum.
             staircase wall's flux gains solid: 0.2-0.8 % in the first
             second, README.md "Granular volume")
   tiltHeld  the drum at rest, gravity tilted by 5 deg (Allrun -tilt 5,
+            which runs without the momentum predictor,
             0.5 s), below atan(mu_s) = 10 deg: the largest bed speed
             (alpha > 0.5) at every write time stays below
             granseg.drum.creep_bound, the film speed g sin(tilt) R^2 /
