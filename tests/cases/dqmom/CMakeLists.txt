@@ -73,7 +73,7 @@ dqmom_script_tests(robustness_test.py robust 300
     shippedInclined missingSchemes powerPRefMissing powerPRefFromMuI
     executeInterval executeControlWriteTime missingSolver
     missingInterpolation partialInitial processorFields
-    processorPatchTypes movingMesh powerDragInputError twoInstances
+    processorPatchTypes movingMesh unrealizableInitialNode twoInstances
     logFalse includedParameters muINaNDiameter
     muIMisspeltDiameter thetaAgainstG allrunChecks noFalseUnused divergedFlow)
 

@@ -96,9 +96,12 @@ bad start or a bad input stops with a message naming the cause:
                   with the serial one to 1e-6.
   movingMesh      a constant/dynamicMeshDict of a moving mesh: FatalIOError
                   pointing to rotatingWallVelocity.
-  powerDragInputError
-                  a negative dMean in the power drag: a FatalError naming
-                  it, not std::terminate.
+  unrealizableInitialNode
+                  a negative weighted node in one cell of the initial
+                  fields (with the power drag, whose inertial number a
+                  negative dMean would break): a FatalIOError at start-up
+                  naming the nodes outside the PSD's range, not
+                  std::terminate and not a silent clip.
   twoInstances    a second instance without fieldGroup: FatalIOError naming
                   the clash; with fieldGroup coarse both run, the first's
                   fields byte-identical to a single instance's.
@@ -889,13 +892,15 @@ def write_dynamic_mesh(case):
     open(os.path.join(case, "constant", "dynamicMeshDict"), "w").write(DYNAMIC_MESH)
 
 
-def test_power_drag_input_error(args):
-    """Item 8: a negative weighted node in one cell gives a negative dMean
-    there; the power drag's inertial number (betaI != 0) rejects it with a
-    seg::InputError, which must become an OpenFOAM FatalError naming the
-    drag coefficient, not std::terminate. (D 0: no DQMOM sources before
-    the drag.)"""
-    case = dq.prepare(args, "powerDragInputError", 0.002, {"c": None, "D": "0"})
+def test_unrealizable_initial_node(args):
+    """Item 8 and its successor: a negative weighted node in one cell of
+    the initial fields. Before, it gave a negative dMean, and the power
+    drag's inertial number (betaI != 0) threw a seg::InputError that ran
+    into std::terminate; then a FatalError naming the drag. Since nodes are
+    clipped to the PSD's range (harmonic/logRatio need finite 1/xi, log xi)
+    the drag never sees it: the user's initial fields are checked for
+    realizability at the first start instead (D 0: no DQMOM sources)."""
+    case = dq.prepare(args, "unrealizableInitialNode", 0.002, {"c": None, "D": "0"})
     for key, value in (("dragCoefficient", "power"), ("c0", "6e4"), ("p0", "100"),
                        ("Ir", "0.1"), ("betaI", "0.5"), ("rhoP", "2500"), ("pRef", "0")):
         add_function_entry(case, key, value)
@@ -906,14 +911,14 @@ def test_power_drag_input_error(args):
     write_inflow_fields(args, case, sigma1)
     rc = interfoam(case, allow_failure=True)
     log = log_text(case)
-    check(rc != 0, "powerDragInputError: interFoam exited 0")
-    check("terminate called" not in log, "powerDragInputError: std::terminate (seg::InputError"
-          " escaped)")
-    check("FOAM FATAL ERROR" in log, "powerDragInputError: no FOAM FATAL ERROR")
-    error = log.split("FOAM FATAL ERROR", 1)[1]
-    for text in ("dragCoefficient power", "inertial number: diameter", "dMean"):
-        check(text in error, "powerDragInputError: the error does not name '%s'" % text)
-    print("  negative dMean in the power drag: FatalError naming it")
+    check(rc != 0, "unrealizableInitialNode: interFoam exited 0")
+    check("terminate called" not in log, "unrealizableInitialNode: std::terminate")
+    check("FOAM FATAL IO ERROR" in log, "unrealizableInitialNode: no FOAM FATAL IO ERROR")
+    error = log.split("FOAM FATAL IO ERROR", 1)[1]
+    for text in ("Initial fields of time folder '0'", "1 weighted node(s)",
+                 "outside the PSD's range"):
+        check(text in error, "unrealizableInitialNode: the error does not name '%s'" % text)
+    print("  a negative initial weighted node: FatalIOError at start-up naming it")
 
 
 SECOND = "segregationCoarse"
@@ -1295,7 +1300,7 @@ TESTS = {
     "processorFields": test_processor_fields,
     "processorPatchTypes": test_processor_patch_types,
     "movingMesh": test_moving_mesh,
-    "powerDragInputError": test_power_drag_input_error,
+    "unrealizableInitialNode": test_unrealizable_initial_node,
     "twoInstances": test_two_instances,
     "logFalse": test_log_false,
     "includedParameters": test_included_parameters,

@@ -222,6 +222,7 @@ Foam::sizeDistributionFields::sizeDistributionFields
     checkNamesFree(dict);
     checkRestartFields(dict);
     createFields();
+    checkInitialNodes(dict);
 }
 
 

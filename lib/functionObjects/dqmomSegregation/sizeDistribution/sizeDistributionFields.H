@@ -265,6 +265,13 @@ public:
         static bool firstStart(const Time& runTime);
 
 
+    // Checks
+
+        //- FatalIOError when the user's initial fields (first start)
+        //  hold a node outside the PSD's range
+        void checkInitialNodes(const dictionary& dict) const;
+
+
     // Member Functions
 
         // Access

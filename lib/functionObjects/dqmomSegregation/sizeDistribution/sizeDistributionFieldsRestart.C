@@ -238,6 +238,51 @@ void Foam::sizeDistributionFields::checkRestartFields
 }
 
 
+void Foam::sizeDistributionFields::checkInitialNodes
+(
+    const dictionary& dict
+) const
+{
+    // The user's initial fields (first start) must be realizable: every
+    // node sigma<a>/weight<a> of a weight above 1e-6 within the PSD's range
+    // (with the bounds check's slack). Below, a node is the round-off of a
+    // vanishing weight and is clipped in updateDerived, as at a restart,
+    // where the fields are the function object's own state.
+    if (!withSigma() || present_.empty() || !firstStart(mesh_.time()))
+    {
+        return;
+    }
+    const scalar weightChecked = 1e-6;
+    const scalar lo = inflow_.dMin()*(1 - nodeSlack);
+    const scalar hi = inflow_.dMax()*(1 + nodeSlack);
+    label outside = 0;
+    for (label a = 0; a < size(); ++a)
+    {
+        const scalarField& w = weights_[a];
+        const scalarField& s = sigmas_[a];
+        forAll(w, celli)
+        {
+            if (!(w[celli] > weightChecked)) continue;
+            const scalar xi = s[celli]/w[celli];
+            if (!(xi >= lo && xi <= hi)) ++outside;
+        }
+    }
+    reduce(outside, sumOp<label>());
+    if (outside == 0)
+    {
+        return;
+    }
+    FatalIOErrorInFunction(dict)
+        << "Initial fields of time folder '" << mesh_.time().timeName()
+        << "': " << outside << " weighted node(s) sigma<a>/weight<a>"
+        << " (of weights above " << weightChecked << ") lie outside the"
+        << " PSD's range [" << inflow_.dMin() << ", " << inflow_.dMax()
+        << "] m: expected realizable fields (each node a diameter within the"
+        << " PSD's range, e.g. sigma<a> = weight<a> times a PSD diameter)"
+        << exit(FatalIOError);
+}
+
+
 Foam::volScalarField*
 Foam::sizeDistributionFields::newTransportedField
 (
