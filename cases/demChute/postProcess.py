@@ -29,8 +29,10 @@ def main(argv=None):
     p = Parser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run", help="run folder of cases/demChute/Allrun")
     p.add_argument("--out", help="folder for the CSVs (default: the run folder)")
-    p.add_argument("--psd", default=os.path.join(top, "data", "seed_psd_10class.csv"),
-                   help="sieve PSD whose classes the grains belong to (default: %(default)s)")
+    p.add_argument("--psd",
+                   help="sieve PSD whose classes the grains belong to (default: the run "
+                        "folder's psd.csv, Allrun's copy of its -psd, else "
+                        "data/seed_psd_10class.csv)")
     p.add_argument("--dz", type=float, default=0.5e-3,
                    help="bin height of the depth profiles [m] (default 5e-4)")
     p.add_argument("--window", type=float, default=0.5,
@@ -41,6 +43,9 @@ def main(argv=None):
     p.add_argument("--upto", type=float,
                    help="use the dumps up to this time [s] only (a run still going)")
     a = p.parse_args(argv)
+    if a.psd is None:
+        own = os.path.join(a.run, "psd.csv")
+        a.psd = own if os.path.isfile(own) else os.path.join(top, "data", "seed_psd_10class.csv")
     for flag, v, ok in (("--dz", a.dz, a.dz > 0), ("--thickness", a.thickness, a.thickness > 0),
                         ("--window", a.window, a.window >= 0),
                         ("--upto", a.upto, a.upto is None or a.upto > 0)):

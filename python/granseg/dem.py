@@ -350,16 +350,20 @@ def _write_csv(path, header, rows):
 
 
 def process_run(run_dir, psd_path, out_dir=None, dz=0.5e-3, window=0.5,
-                thickness=LAYER_THICKNESS, rho=2000.0, upto=None):
+                thickness=LAYER_THICKNESS, rho=None, upto=None):
     """Turn a run folder into layers.csv, velocity.csv, bed.csv, psd_realised.csv.
 
     All four or nothing: every input is read and checked before writing.
 
     upto: use the dumps up to this time only (a run still going).
+    rho: grain density for the kinetic energy [kg/m^3] (default: run.json's
+    material, else 2000, the deck's default for the runs that predate it).
     Returns the paths written.  Raises DemError on bad input before writing.
     """
     info = read_run(run_dir)
     dt, every = float(info["dt_s"]), float(info["dump_every_s"])
+    if rho is None:
+        rho = float(info.get("material", {}).get("rho_kg_m3", 2000.0))
     d_mm, _ = dem_psd.read_psd(psd_path)
     if dz <= 0 or window < 0 or thickness <= 0:
         raise DemError("dz and thickness must be positive, window non-negative")

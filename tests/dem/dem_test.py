@@ -38,6 +38,18 @@
               first, three layers per dump, M0 = 1), velocity.csv and
               bed.csv with finite values, all 200 grains kept, none below
               the base's centre plane or the floor.
+  userMaterial Allrun with a user's PSD file (3 classes 0.8, 1.0, 1.2 mm)
+              and a changed material (rho 2500, E 5 MPa, nu 0.3, friction
+              0.4, rolling 0.01, restitution 0.5), 200 grains, 0.05 s at 28
+              deg: the deck's MATERIAL line and its echoed particle
+              templates carry those values (radii 0.4, 0.5, 0.6 mm), the
+              time step is 17 % of the Rayleigh time of the 0.8 mm grain
+              computed here from its formula (8.3e-6 s, rounded down to 2
+              digits), the cost line before the start names 200 grains and
+              (0.3 s + 0.05 s)/dt steps and its core-hours equal the median
+              cost per grain-step of the committed run.json files (computed
+              here) times grains times steps; every grain inserted belongs
+              to one of the three classes; run.json records the material.
   bad         Allrun with an unknown option, a negative angle, end time or
               particle count, a base jitter above 0.3 base diameters, a time
               step above 20 % of the Rayleigh time; postProcess.py with a
@@ -334,6 +346,85 @@ def test_tiny(dem, args):
           not os.path.isdir(os.path.join(out, "dumps")), "dumps not packed")
 
 
+def test_userMaterial(dem, args):
+    case = ensure_liggghts(args)
+    work = os.path.join(args.work, "userMaterial")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    psd = os.path.join(work, "mySand.csv")
+    with open(psd, "w") as f:
+        f.write("diameter_mm,volume_fraction\n0.8,0.3\n1.0,0.4\n1.2,0.3\n")
+    out = os.path.join(work, "run")
+    mat = {"rho": 2500.0, "youngs": 5e6, "poisson": 0.3, "friction": 0.4, "rolling": 0.01,
+           "restitution": 0.5}
+    opts = []
+    for k, v in mat.items():
+        opts += ["-" + k, "%g" % v]
+    p = subprocess.run([os.path.join(case, "Allrun"), "-particles", "200", "-box", "7.5,4.33",
+                        "-end", "0.05", "-dump-every", "0.025", "-theta", "28", "-psd", psd,
+                        "-out", out, "-no-report"] + opts, capture_output=True, text=True)
+    print(p.stdout)
+    check(p.returncode == 0, "Allrun failed (%d): %s" % (p.returncode, p.stderr.strip()))
+    # the Rayleigh time of the smallest grain, from its formula (Thornton's form)
+    G = mat["youngs"] / (2 * (1 + mat["poisson"]))
+    tr = math.pi * 0.4e-3 * math.sqrt(mat["rho"] / G) / (0.1631 * mat["poisson"] + 0.8766)
+    dt = 8.3e-6
+    check(0.17 * tr >= dt > 0.17 * tr - 1e-7, "expected dt 8.3e-6 s = 17 %% of T_R %.5g s "
+          "rounded down, T_R wrong in the test?" % tr)
+    log = open(os.path.join(out, "log.liggghts")).read()
+    line = [ln for ln in log.splitlines() if ln.startswith("MATERIAL ")]
+    check(len(line) == 1, "no MATERIAL line in log.liggghts")
+    words = line[0].split()
+    got = dict(zip(words[1::2], words[2::2]))
+    for k, v in mat.items():
+        close(float(got[k]), v, 1e-9 * v, "deck's %s" % k)
+    close(float(got["dt"]), dt, 1e-15, "deck's time step")
+    radii = sorted(set(float(m.split("radius constant")[1].split()[0]) for m in log.splitlines()
+                       if m.startswith("fix pts") and "radius constant" in m))
+    check(len(radii) == 3 and all(abs(r - e) < 1e-12 for r, e in
+                                  zip(radii, (0.4e-3, 0.5e-3, 0.6e-3))),
+          "particle templates in the log: radii %s, expected 0.4, 0.5, 0.6 mm" % radii)
+    check("density constant 2500 radius" in log, "the templates' density is not 2500 kg/m^3")
+    check("SETTLED" in log and "FINISHED" in log, "the run did not settle and finish")
+    # the cost line: grains, steps, and core-hours from the committed runs' median
+    cost = [ln for ln in p.stdout.splitlines() if "cost:" in ln]
+    check(len(cost) == 1, "no cost line before the start: %s" % p.stdout[:300])
+    steps = int(round((0.3 + 0.05) / dt))
+    check("200 grains, %d steps" % steps in cost[0], "cost line '%s', expected 200 grains, "
+          "%d steps" % (cost[0], steps))
+    c = []
+    for sub in ("demChute", "demDrum"):
+        res = os.path.join(args.top, "cases", sub, "results")
+        for name in sorted(os.listdir(res)):
+            path = os.path.join(res, name, "run.json")
+            if not os.path.isfile(path):
+                continue
+            info = json.load(open(path))
+            if not info.get("wall_time_s") or "particles" not in info:
+                continue
+            t = info.get("csv_upto_s") or info.get("flow_time_s") or info.get("rotation_time_s")
+            c.append(info["wall_time_s"] / (info["particles"] * (0.3 + t) / info["dt_s"]))
+    check(len(c) >= 5, "only %d committed runs to calibrate on" % len(c))
+    hours = float(np.median(c)) * 200 * steps / 3600.0
+    shown = float(cost[0].split("~")[2].split()[0])
+    close(shown, hours, 0.05 * hours + 1e-9, "core-hours in the cost line (2 digits shown)")
+    # the grains are the user's
+    R = dem.read_csv(os.path.join(out, "psd_realised.csv"))
+    check(np.allclose(R["diameter_mm"], [0.8, 1.0, 1.2]),
+          "psd_realised.csv classes %s" % R["diameter_mm"])
+    close(float(np.sum(R["volume_fraction"])), 1.0, 1e-9, "realised fractions sum")
+    B = dem.read_csv(os.path.join(out, "bed.csv"))
+    check(np.all(B["particles"] == 200), "particle count %s" % B["particles"])
+    with open(os.path.join(out, "run.json")) as f:
+        info = json.load(f)
+    close(info["material"]["youngs_Pa"], 5e6, 1e-6, "run.json Young's modulus")
+    close(info["dt_s"], dt, 1e-15, "run.json time step")
+    check(info["psd_file"] == psd and os.path.isfile(os.path.join(out, "psd.csv")),
+          "run.json psd_file %s" % info["psd_file"])
+    check(0.0 < info.get("settle_time_s", -1) < 3.0, "run.json settle_time_s %s"
+          % info.get("settle_time_s"))
+
+
 # ---- bad input -------------------------------------------------------------------------------
 
 def one_line_error(p, what):
@@ -350,12 +441,28 @@ def test_bad(dem, args):
     for opts, word in ((["-frobnicate"], "unknown option"), (["-theta", "-30"], "-theta"),
                        (["-particles", "-200"], "-particles"), (["-particles", "0"], "-particles"),
                        (["-end", "-1"], "-end"), (["-base-jitter", "1"], "-base-jitter"),
-                       (["-dt", "5e-6"], "Rayleigh time")):
+                       (["-dt", "5e-6"], "Rayleigh time"),
+                       (["-youngs", "1e3"], "-youngs"), (["-poisson", "0.6"], "-poisson"),
+                       (["-restitution", "0"], "-restitution"), (["-friction", "-0.1"], "-friction"),
+                       (["-rolling", "x"], "-rolling"), (["-rho", "50"], "-rho"),
+                       (["-theta", "24,95"], "-theta"), (["-box", "20,10,5"], "-box"),
+                       (["-particles", "20000"], "-particles"),
+                       (["-psd", os.path.join(args.work, "nopsd.csv")], "-psd")):
         p = subprocess.run([os.path.join(case, "Allrun")] + opts + ["-out", out],
                            capture_output=True, text=True)
         line = one_line_error(p, "Allrun %s" % " ".join(opts))
         check(word in line, "Allrun %s: message '%s' does not name %s" % (opts, line, word))
         check(not os.path.exists(out), "Allrun %s created %s" % (opts, out))
+    # a PSD inside the run folder (which Allrun clears) is refused and kept
+    own = os.path.join(args.work, "badPsdRun")
+    shutil.rmtree(own, ignore_errors=True)
+    os.makedirs(own)
+    mine = write_psd(own)
+    p = subprocess.run([os.path.join(case, "Allrun"), "-psd", mine, "-out", own],
+                       capture_output=True, text=True)
+    line = one_line_error(p, "Allrun -psd inside -out")
+    check("-psd" in line and "inside the run folder" in line, "message '%s'" % line)
+    check(os.listdir(own) == ["psd.csv"], "Allrun touched %s: %s" % (own, os.listdir(own)))
     # a run folder with a dump missing in the middle
     run = os.path.join(args.work, "badRun")
     shutil.rmtree(run, ignore_errors=True)
@@ -415,7 +522,7 @@ def write_dump(path, s, step):
 
 TESTS = {"geometry": test_geometry, "layers": test_layers, "surface": test_surface,
          "quadrature": test_quadrature, "psdSample": test_psdSample, "tiny": test_tiny,
-         "bad": test_bad}
+         "bad": test_bad, "userMaterial": test_userMaterial}
 
 
 def main():
