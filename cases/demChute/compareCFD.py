@@ -58,7 +58,7 @@ PAPER_MU = {"muS": 0.176, "mu2": 0.643, "I0": 0.279}
 PAPER_FLAGS = ["--c", "6e4", "--D", "1.2e-5"]
 DEFAULT_MODEL = "marks2012, power c0 betaP, shearScaled a"
 CALIBRATION_MAIN = "theta30"    # calibrate.py --main: the table's 'fitted' rows
-RHO_P = 2000.0          # grain density of the DEM (Table 2) [kg/m^3]
+RHO_P = 2000.0          # grain density of the DEM (Table 2) when run.json has no material [kg/m^3]
 P_REF = 100.0           # ambient pressure at the periodic chute's top [Pa]
 VEL_WINDOW = 0.5        # DEM velocity profile: mean over the last 0.5 s
 
@@ -92,11 +92,11 @@ def table_row(table, model):
                   % (table, model))
 
 
-def fitted_mu(cal_exe, names):
+def fitted_mu(cal_exe, names, data=None):
     """mu(I) fitted to the DEM velocity of the runs NAMES exactly as
     calibration/calibrate.py fits it (its fit_rheology: the shear of the
     last 1 s, base slip removed)."""
-    data = os.path.join(HERE, "calibration", "data")
+    data = data or os.path.join(HERE, "calibration", "data")
     runs = [calibrate.load_run(os.path.join(data, n), 6.0) for n in names]
     try:
         flags = calibrate.fit_rheology(cal_exe, runs)[0]
@@ -106,18 +106,18 @@ def fitted_mu(cal_exe, names):
     return {"muS": values["--mu-s"], "mu2": values["--mu-2"], "I0": values["--I0"]}
 
 
-def calibration_runs():
-    data = os.path.join(HERE, "calibration", "data")
+def calibration_runs(data=None):
+    data = data or os.path.join(HERE, "calibration", "data")
     return sorted(n for n in os.listdir(data)
                   if os.path.isfile(os.path.join(data, n, "layers.csv")))
 
 
-def function_object_entries(exe, flags):
+def function_object_entries(exe, flags, rho_p=RHO_P):
     """The dqmomSegregation entries of a set of reduced1d closure flags, as
     reduced1d itself writes them (--print-entries): one source for both
     models. {entry: value}, a value either a word or number or a { }
     sub-dictionary."""
-    p = subprocess.run([exe, "--rho-p", "%g" % RHO_P] + flags + ["--print-entries"],
+    p = subprocess.run([exe, "--rho-p", "%g" % rho_p] + flags + ["--print-entries"],
                        stdout=subprocess.PIPE,
                        stderr=subprocess.PIPE, universal_newlines=True)
     if p.returncode != 0:
@@ -150,7 +150,7 @@ def set_up_case(case, dem, mu, entries, cells, t_end):
     params = os.path.join(case, "constant", "chuteParameters")
     d_mean = 1e-3 * sum(d * v for d, v in dem["psd"]) / sum(v for _, v in dem["psd"])
     for key, value in (("theta", dem["theta"]), ("bedDepth", dem["depth"]),
-                       ("rhoBulk", dem["phi"] * RHO_P), ("rhoP", RHO_P), ("d", d_mean),
+                       ("rhoBulk", dem["phi"] * dem["rho_p"]), ("rhoP", dem["rho_p"]), ("d", d_mean),
                        ("muS", mu["muS"]), ("mu2", mu["mu2"]), ("I0", mu["I0"]),
                        ("pRef", P_REF)):
         foamdict.set_entry(params, key, "%.9g" % value)
@@ -273,6 +273,11 @@ def main(argv):
     ap.add_argument("--closures", metavar="FLAGS",
                     help="reduced1d closure flags replacing the set's (e.g. '--c 3e4 --D 1e-5'); "
                     "the set still gives mu(I)")
+    ap.add_argument("--calibration", metavar="DIR",
+                    help="a calibration of your own: DIR/data/<run>/ (the DEM runs given to "
+                         "calibration/calibrate.py --data) and DIR/table.csv (its --out); "
+                         "--set fitted then means fitted at its --main run (default: the "
+                         "project's calibration/)")
     ap.add_argument("--top", default=TOP, help="repository (default: this one)")
     ap.add_argument("--work", help="work folder (default: a temporary one, removed)")
     ap.add_argument("--end", type=float, help="end time [s] (default: the DEM's)")
@@ -293,28 +298,29 @@ def main(argv):
         raise Failure("--cells %d: expected at least 3 cells across the bed" % args.cells)
     dem = load_dem(os.path.join(HERE, "results", args.run))
     t_end = dem["t_end"] if args.end is None else args.end
-    cal = os.path.join(HERE, "calibration")
+    cal = os.path.abspath(args.calibration) if args.calibration else os.path.join(HERE, "calibration")
+    own = args.calibration is not None
     if args.set == "paper":
         mu, flags = dict(PAPER_MU), list(PAPER_FLAGS)
         mu_source = "the paper's"
     else:
-        if args.set == "fitted" and args.run != CALIBRATION_MAIN:
+        if args.set == "fitted" and args.run != CALIBRATION_MAIN and not own:
             raise Failure("--set fitted: calibration/table.csv fits at %s only; use --set "
                           "predict for %s" % (CALIBRATION_MAIN, args.run))
         model = {"fitted": args.model, "joint": "%s [fit all angles]" % args.model,
                  "predict": "%s [predict %s]" % (args.model, args.run)}[args.set]
         flags = table_row(os.path.join(cal, "table.csv"), model)
-        names = calibration_runs()
+        names = calibration_runs(os.path.join(cal, "data"))
         if args.set == "predict":
             if args.run not in names:
                 raise Failure("--set predict: %s is not a calibration run (%s)"
                               % (args.run, ", ".join(names)))
             names = [n for n in names if n != args.run]
-        mu = fitted_mu(exe + "-calibrate", names)
+        mu = fitted_mu(exe + "-calibrate", names, os.path.join(cal, "data"))
         mu_source = "fitted to the DEM velocity of " + ", ".join(names)
     if args.closures:
         flags = args.closures.split()
-    entries = function_object_entries(exe, flags)
+    entries = function_object_entries(exe, flags, dem["rho_p"])
     tag = "" if args.set == "paper" or args.model == DEFAULT_MODEL else "-" + slug(args.model)
     if args.closures:
         tag += "-closures"

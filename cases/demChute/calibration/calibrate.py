@@ -22,7 +22,7 @@ all three layers, mm) at the main angle:
   angles and predicting the one left out.
 Every run uses the DEM run's own depth (layers.csv depth_m), bulk solid
 fraction (bed.csv) and realised PSD, the class-resolved method and 100
-cells. Writes table.csv beside this script. Needs build/cmake/reduced1d.
+cells. Writes table.csv beside this script (or into --out DIR). Needs build/cmake/reduced1d.
 
 Usage: /usr/bin/python3 cases/demChute/calibration/calibrate.py [--data DIR] [--main RUN]
        [--build DIR] [--t-end T] [--quick]
@@ -109,7 +109,9 @@ def _load_run(folder, t_end):
             "psd": psd if os.path.isfile(psd) else os.path.join(TOP, "data",
                                                                 "seed_psd_10class.csv"),
             "layers": os.path.join(folder, "layers.csv"),
-            "velocity": os.path.join(folder, "velocity.csv")}
+            "velocity": os.path.join(folder, "velocity.csv"),
+            # the grain density of the run (Allrun -rho; 2000, Table 2, before it recorded it)
+            "rho_p": float(info.get("material", {}).get("rho_kg_m3", 2000.0))}
 
 
 def set_flags(run):
@@ -249,6 +251,9 @@ def main():
     ap.add_argument("--build", default=os.path.join(TOP, "build", "cmake"))
     ap.add_argument("--t-end", type=float, default=6.0)
     ap.add_argument("--quick", action="store_true", help="marks2012 c, D only")
+    ap.add_argument("--out", default=HERE,
+                    help="folder for table.csv (default: beside this script, the project's "
+                         "calibration; give your own for your runs)")
     a = ap.parse_args()
     if not (math.isfinite(a.t_end) and a.t_end > 1.0):
         # (was: "--velocity-from nan" from reduced1d-calibrate, a flag not given)
@@ -277,14 +282,15 @@ def main():
         for r in rows:
             note = ("  (" + r[4] + ")") if r[4] else ""
             print("%-58s %-11s %8.4f  %s%s" % (r[0], r[1], r[3], r[2], note))
-        path = os.path.join(HERE, "table.csv")
+        os.makedirs(a.out, exist_ok=True)
+        path = os.path.join(a.out, "table.csv")
         with open(path + ".tmp", "w") as f:
             w = csv.writer(f, lineterminator="\n")
             w.writerow(["model", "flow", "rms_M1_mm", "fitted_flags", "warnings"])
             for r in rows:
                 w.writerow([r[0], r[1], "%.5f" % r[3], r[2], r[4]])
         os.replace(path + ".tmp", path)
-        print("wrote %s" % os.path.relpath(path, TOP))
+        print("wrote %s" % path)
     except Failure as e:
         sys.stderr.write("calibrate.py: %s\n" % e)
         return 1
