@@ -405,6 +405,13 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     const surfaceScalarField& alphaPhi =
         mesh_.lookupObject<surfaceScalarField>(alphaPhiName_);
     const scalar deltaT = runTime.deltaTValue();
+    // A second call within one time step (a runTimeControl 'end' writes
+    // and ends the run, which executes the function objects again) has
+    // nothing to integrate: the first call did the step
+    if (runTime.timeIndex() == lastExecutedIndex_)
+    {
+        return true;
+    }
     checkNoSkippedStep();
     if (mesh_.moving() || mesh_.topoChanging())
     {

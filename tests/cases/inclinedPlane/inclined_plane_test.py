@@ -7,6 +7,14 @@ the template's own (system/bookkeeping: every time step, the volume of
 alpha.solid and of alpha w_a, alpha sigma_a in the domain and their fluxes
 through the open patches), runs the case's own ./Allrun and checks:
 
+  derived  constant/g and the derived inletVelocity of chuteParameters
+           (OpenFOAM's #eval) against |g| (sin, 0, -cos) of 'theta' and the
+           Bagnold depth-averaged speed computed here, to 1e-5.
+  refused  Allrun stops before blockMesh, one line naming the entry, for a
+           'd' that is not the PSD's M1 and for theta = 35 deg (outside
+           atan(mu_s) < theta < atan(mu_2)); a surge (inflow 0.3 m/s under
+           3 mm of air) reaches the top, stopAtTop ends interFoam without
+           a fatal error and Allrun exits 1 naming 'height'.
   log      interFoam ended; no library failed to load ("Could not load");
            muI was selected and uses the pressure field p and the dMean
            field of the function object; dqmomSegregation was constructed
@@ -94,20 +102,125 @@ def expect(condition, message):
 # ------------------------------------------------------------------ readers
 
 def read_parameters(case):
-    """The 'name value;' entries of constant/chuteParameters (numbers)."""
+    """The 'name value;' entries of constant/chuteParameters (numbers),
+    plus the derived inletVelocity as OpenFOAM's #eval expands it."""
     out = {}
     for line in open(os.path.join(case, "constant", "chuteParameters")):
         m = re.match(r"^\s*(\w+)\s+([-+0-9.eE]+)\s*;", line)
         if m:
             out[m.group(1)] = float(m.group(2))
+    if "inletVelocity" not in out:
+        # derived by #eval, which hands its result on as text of the stream
+        # precision (6 digits, as foamDictionary prints it): the value the
+        # case runs with
+        out["inletVelocity"] = float(foam_value(case, "constant/chuteParameters",
+                                                "inletVelocity"))
     return out
 
 
+def bagnold_speed(p):
+    """Depth-averaged speed of the well-mixed steady Bagnold flow of depth
+    bedHeight: 0.4 I_theta/d sqrt(phi g cos theta) H^1.5 (chuteParameters)."""
+    t = math.radians(p["theta"])
+    it = p["I0"] * (math.tan(t) - p["muS"]) / (p["mu2"] - math.tan(t))
+    return 0.4 * it / p["d"] * math.sqrt(p["rhoBulk"] / p["rhoP"] * p["gravity"]
+                                         * math.cos(t)) * p["bedHeight"] ** 1.5
+
+
+def inlet_speed(case):
+    """The inlet velocity interFoam ran with, as it wrote it (the first
+    written time's U: #eval's result carries writePrecision's 8 digits,
+    foamDictionary prints 6)."""
+    times = sorted((float(n), n) for n in os.listdir(case)
+                   if re.match(r"^[0-9.eE+-]+$", n) and float(n) > 0
+                   and os.path.isfile(os.path.join(case, n, "U")))
+    check(times, "no written time folder with U")
+    text = open(os.path.join(case, times[0][1], "U")).read()
+    m = re.search(r"\binlet\s*\{[^}]*?\bvalue\s+uniform\s+\(\s*(\S+)", text)
+    check(m, "%s/U: no inlet value" % times[0][1])
+    return float(m.group(1))
+
+
+def foam_value(case, path, entry):
+    """An entry of a case dictionary, expanded by foamDictionary."""
+    r = subprocess.run(["foamDictionary", "-entry", entry, "-value", path], cwd=case,
+                       env=dict(os.environ, PWD=case),
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+    check(r.returncode == 0, "foamDictionary %s -entry %s: %s" % (path, entry, r.stderr.strip()))
+    return r.stdout.strip()
+
+
 def read_gravity(case):
-    text = open(os.path.join(case, "constant", "g")).read()
-    m = re.search(r"^value\s+\(([^)]*)\)\s*;", text, flags=re.M)
-    check(m, "constant/g: no 'value (gx gy gz);'")
+    text = foam_value(case, "constant/g", "value")
+    m = re.match(r"^\(([^)]*)\)$", text)
+    check(m, "constant/g: value '%s', expected (gx gy gz)" % text)
     return np.array([float(v) for v in m.group(1).split()])
+
+
+def check_derived(case):
+    """The derived entries of chuteParameters against their formulas here:
+    g = |g| (sin theta, 0, -cos theta) and the depth-averaged speed of the
+    well-mixed Bagnold flow, 0.4 I_theta/d sqrt(phi g cos theta) H^1.5 with
+    d the PSD's M1 (#eval writes 6 digits: tolerance 1e-5 relative)."""
+    p = read_parameters(case)
+    t = math.radians(p["theta"])
+    g = read_gravity(case)
+    want = p["gravity"] * np.array([math.sin(t), 0.0, -math.cos(t)])
+    expect(np.allclose(g, want, rtol=1e-5, atol=1e-12),
+           "constant/g %s, expected |g| (sin, 0, -cos) = %s" % (g, want))
+    d, f = read_psd(case)
+    m1 = float(np.sum(f * d))
+    expect(abs(p["d"] - m1) <= 5e-3 * m1, "chuteParameters d %g, PSD M1 %g" % (p["d"], m1))
+    u = bagnold_speed(dict(p, d=m1))
+    printed = p["inletVelocity"]
+    print("  derived: g %s, inletVelocity %.6g m/s (formula with M1 %.6g mm: %.6g)"
+          % (g, printed, 1e3 * m1, u))
+    # d is 1.215 mm = M1 to the digits written: the speeds agree to 1e-5
+    expect(abs(printed - u) <= 1e-5 * u,
+           "inletVelocity %.6g m/s, the Bagnold formula gives %.6g" % (printed, u))
+
+
+def allrun_refuses(args, name, edits, words):
+    """A copy of the template with EDITS to chuteParameters (regex, text):
+    ./Allrun exits non-zero with one stderr line holding WORDS."""
+    case = os.path.join(args.work, name)
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    shutil.copytree(os.path.join(args.top, "cases", "inclinedPlane"), case)
+    path = os.path.join(case, "constant", "chuteParameters")
+    text = open(path).read()
+    for pattern, repl in edits:
+        text, n = re.subn(pattern, repl, text, flags=re.M | re.S)
+        check(n == 1, "%s: pattern %r not in chuteParameters" % (name, pattern))
+    open(path, "w").write(text)
+    r = subprocess.run(["./Allrun"], cwd=case, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    print("  %s: exit %d, %s" % (name, r.returncode, lines[-1:] or "no message"))
+    expect(r.returncode != 0, "%s: Allrun exit status 0" % name)
+    expect(lines and all(w in lines[-1] for w in words),
+           "%s: last stderr line %s does not name %s" % (name, lines[-1:], words))
+    return case
+
+
+def check_refusals(args):
+    """Start-up checks of Allrun (nothing run) and the surge stop."""
+    case = allrun_refuses(args, "badD", [(r"^d +1\.215e-3;", "d 1.1e-3;")],
+                          ["d 0.0011 m", "mean diameter M1 = 0.001215"])
+    expect(not os.path.exists(os.path.join(case, "log.blockMesh")), "badD: blockMesh ran")
+    case = allrun_refuses(args, "steepTheta", [(r"^theta +25;", "theta 35;")],
+                          ["inletVelocity", "theta 35", "20.91 < theta < 32.74"])
+    expect(not os.path.exists(os.path.join(case, "log.blockMesh")), "steepTheta: blockMesh ran")
+    # a surge: an inflow three times the steady speed under 3 mm of air
+    # reaches the top within 0.02 s; stopAtTop ends interFoam cleanly there
+    case = allrun_refuses(args, "surge",
+                          [(r'^inletVelocity #eval\s*"[^"]*";', "inletVelocity 0.3;"),
+                           (r"^height +0\.02;", "height 0.013;"),
+                           (r"^nzAir +10;", "nzAir 3;")],
+                          ["reached the domain top", "raise 'height'"])
+    log = open(os.path.join(case, "log.interFoam"), errors="replace").read()
+    expect("Stopping calculation" in log and "FOAM FATAL" not in log,
+           "surge: interFoam did not stop cleanly at the top (log.interFoam)")
 
 
 def read_psd(case):
@@ -373,7 +486,7 @@ def check_volume(case, log):
            "solid volume balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
     # the inflow: alpha = 1 and U fixed on the inlet
     inflow = -float(np.sum(dts[-len(t):] * read_series(case, "solidFlux_inlet")[1][:, 0]))
-    expected = p["inletVelocity"] * p["bedHeight"] * p["span"] * float(np.sum(dts))
+    expected = inlet_speed(case) * p["bedHeight"] * p["span"] * float(np.sum(dts))
     print("  inflow %.6g m^3 (u_in H w t = %.6g m^3, %.2f of the initial bed)"
           % (inflow, expected, inflow / V0))
     expect(abs(inflow - expected) <= 1e-9 * expected, "inflow %.6g m^3, expected u_in H w t = %.6g"
@@ -483,9 +596,11 @@ def main():
     t0 = time.time()
     try:
         case, log = run_case(args)
+        check_derived(case)
         check_log(case, log)
         check_volume(case, log)
         check_fines(args, case)
+        check_refusals(args)
     except Failure as e:
         FAILURES.append(str(e))
     print("  test wall time %.1f s" % (time.time() - t0))
