@@ -51,6 +51,7 @@ def reduced1d_command(exe, params, case, depth, method, out, t_end):
            "--I0", repr(params["I0"]), "--rho-p", repr(params["rhoP"]),
            "--phi", repr(params["rhoBulk"] / params["rhoP"]),
            "--g", repr(params["gMag"]), "--method", method,
+           "--layer-thickness", repr(params["layerThickness"]),
            "--t-end", repr(t_end), "--out", out, "--no-plots"]
     if method == "dqmom":
         cmd += ["--nodes", "%d" % int(params.get("nodes", 2))]
@@ -117,10 +118,12 @@ def section_header(rep, run):
     grains = ("monodisperse, d = %g mm" % (1e3 * p["d"]) if run.mono else
               "PSD `constant/psd.csv` (%d classes, M1 = %.4f mm), c = %g s^-2, D = %g m^2/s"
               % (len(run.d_psd), run.M1_psd, p["c"], p["D"]))
-    rep.paragraph("Set-up: chute 1 m x 3 cm, %d x %d cells, theta = %g deg, inflow %g m/s over "
+    # cases/chute: 1 m x 3 cm (no entries); the template cases/inclinedPlane: length, height
+    rep.paragraph("Set-up: chute %g m x %g cm, %d x %d cells, theta = %g deg, inflow %g m/s over "
                   "%g mm, bed initially %g mm deep; mu(I): mu_s %g, mu_2 %g, I0 %g, "
                   "rho_b %g, rho_p %g kg/m^3; %s; window %g +- %g m, layers %g mm; end time %g s."
-                  % (int(p.get("nx", 500)), int(run.cells_across()),
+                  % (float(p.get("length", 1.0)), 100 * float(p.get("height", chute.DOMAIN_HEIGHT)),
+                     int(p.get("nx", 500)), int(run.cells_across()),
                      p["theta"], p["inletVelocity"], 1e3 * p["bedDepth"],
                      1e3 * p["bedDepth"], p["muS"], p["mu2"], p["I0"],
                      p["rhoBulk"], p["rhoP"], grains,
@@ -344,14 +347,23 @@ def reduced1d_layers(run):
     """The 1D runs' layers {method: {layer: {column: array}}} and the
     class-resolved run's layer PSDs at the end."""
     l1d = {}
+    H = run.H_end
+    if not run.r1d_runs and run.reduced1d and not run.mono:
+        # no window profiles (a case made from the template cases/inclinedPlane
+        # samples none): the 1D model at the function object's window depth
+        depth = chute.read_depth_file(run.case)
+        H = H or (float(depth[1][-1]) if depth is not None else None)
+        run.H_end = H
+        if H:
+            run_reduced1d(run, H)
     for m, (cmd, rc, text, folder) in run.r1d_runs.items():
         if rc == 0:
             rows = layers.read_reduced1d(folder)
             l1d[m] = layers.by_layer(rows) if rows is not None else None
     classes = run.r1d_runs.get("classes")
     prof = reduced1d.read_profile(classes[3]) if classes and classes[1] == 0 else None
-    psd = (layer_psd_from_classes(prof, run.H_end, run.params["layerThickness"])
-           if prof is not None and run.H_end else {})
+    psd = (layer_psd_from_classes(prof, H, run.params["layerThickness"])
+           if prof is not None and H else {})
     return l1d, psd
 
 
@@ -458,7 +470,7 @@ def section_accuracy(rep, run):
              "reference, with the 10 sieve classes as the closure-free PBE."]
     if run.H_end:
         H_end = run.H_end
-        dz = chute.DOMAIN_HEIGHT / run.cells_across()
+        dz = float(p.get("height", chute.DOMAIN_HEIGHT)) / run.cells_across()
         notes.append("The window's bed is %.2f mm deep at the end, %.1f cells across its depth; "
                      "%s" % (1e3 * H_end, H_end / dz,
                              "three 4 mm layers need 12 mm: the bottom and top layers overlap the "

@@ -29,9 +29,13 @@ PARAMETERS = ("theta", "gMag", "bedDepth", "inletVelocity", "muS", "mu2", "I0",
 def read_parameters(case):
     """constant/chuteParameters as OpenFOAM reads it (with the Allrun
     overrides of runVariant, which it includes); DictionaryError names a
-    missing entry."""
+    missing entry. A case made from the template cases/inclinedPlane names
+    the inlet depth bedHeight: it is read as bedDepth."""
     path = os.path.join(case, "constant", "chuteParameters")
-    return foamdict.require(foamdict.read(path), PARAMETERS, path)
+    entries = foamdict.read(path)
+    if "bedDepth" not in entries and "bedHeight" in entries:
+        entries["bedDepth"] = entries["bedHeight"]
+    return foamdict.require(entries, PARAMETERS, path)
 
 
 def time_dirs(folder):

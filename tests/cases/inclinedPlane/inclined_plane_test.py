@@ -123,7 +123,7 @@ def bagnold_speed(p):
     bedHeight: 0.4 I_theta/d sqrt(phi g cos theta) H^1.5 (chuteParameters)."""
     t = math.radians(p["theta"])
     it = p["I0"] * (math.tan(t) - p["muS"]) / (p["mu2"] - math.tan(t))
-    return 0.4 * it / p["d"] * math.sqrt(p["rhoBulk"] / p["rhoP"] * p["gravity"]
+    return 0.4 * it / p["d"] * math.sqrt(p["rhoBulk"] / p["rhoP"] * p["gMag"]
                                          * math.cos(t)) * p["bedHeight"] ** 1.5
 
 
@@ -165,7 +165,7 @@ def check_derived(case):
     p = read_parameters(case)
     t = math.radians(p["theta"])
     g = read_gravity(case)
-    want = p["gravity"] * np.array([math.sin(t), 0.0, -math.cos(t)])
+    want = p["gMag"] * np.array([math.sin(t), 0.0, -math.cos(t)])
     expect(np.allclose(g, want, rtol=1e-5, atol=1e-12),
            "constant/g %s, expected |g| (sin, 0, -cos) = %s" % (g, want))
     d, f = read_psd(case)
