@@ -10,6 +10,9 @@ through the open patches), runs the case's own ./Allrun and checks:
   derived  constant/g and the derived inletVelocity of chuteParameters
            (OpenFOAM's #eval) against |g| (sin, 0, -cos) of 'theta' and the
            Bagnold depth-averaged speed computed here, to 1e-5.
+  report   cases/chute/makeReport.py runs on the case: the template's size
+           and angle in its set-up line, its CFD layer rows equal to the last
+           layers.dat values, reduced1d's rows beside them.
   refused  Allrun stops before blockMesh, one line naming the entry, for a
            'd' that is not the PSD's M1 and for theta = 35 deg (outside
            atan(mu_s) < theta < atan(mu_2)); a surge (inflow 0.3 m/s under
@@ -110,11 +113,14 @@ def read_parameters(case):
         if m:
             out[m.group(1)] = float(m.group(2))
     if "inletVelocity" not in out:
-        # derived by #eval, which hands its result on as text of the stream
-        # precision (6 digits, as foamDictionary prints it): the value the
-        # case runs with
+        # derived by #eval; foamDictionary prints 6 digits of it
         out["inletVelocity"] = float(foam_value(case, "constant/chuteParameters",
                                                 "inletVelocity"))
+        # interFoam evaluates the expression in double precision: the
+        # formula here gives every digit (check_derived compares the two)
+        out["inletVelocityExact"] = bagnold_speed(out)
+    else:
+        out["inletVelocityExact"] = out["inletVelocity"]
     return out
 
 
@@ -125,20 +131,6 @@ def bagnold_speed(p):
     it = p["I0"] * (math.tan(t) - p["muS"]) / (p["mu2"] - math.tan(t))
     return 0.4 * it / p["d"] * math.sqrt(p["rhoBulk"] / p["rhoP"] * p["gMag"]
                                          * math.cos(t)) * p["bedHeight"] ** 1.5
-
-
-def inlet_speed(case):
-    """The inlet velocity interFoam ran with, as it wrote it (the first
-    written time's U: #eval's result carries writePrecision's 8 digits,
-    foamDictionary prints 6)."""
-    times = sorted((float(n), n) for n in os.listdir(case)
-                   if re.match(r"^[0-9.eE+-]+$", n) and float(n) > 0
-                   and os.path.isfile(os.path.join(case, n, "U")))
-    check(times, "no written time folder with U")
-    text = open(os.path.join(case, times[0][1], "U")).read()
-    m = re.search(r"\binlet\s*\{[^}]*?\bvalue\s+uniform\s+\(\s*(\S+)", text)
-    check(m, "%s/U: no inlet value" % times[0][1])
-    return float(m.group(1))
 
 
 def foam_value(case, path, entry):
@@ -201,6 +193,36 @@ def allrun_refuses(args, name, edits, words):
     expect(lines and all(w in lines[-1] for w in words),
            "%s: last stderr line %s does not name %s" % (name, lines[-1:], words))
     return case
+
+
+def check_report(args, case):
+    """cases/chute/makeReport.py on this template case: the report's set-up
+    line has the template's size and angle, its CFD rows are the last
+    layers.dat values (read here), and the 1D rows exist when reduced1d is
+    given."""
+    out = os.path.join(args.work, "report")
+    if os.path.exists(out):
+        shutil.rmtree(out)
+    cmd = ["/usr/bin/python3", os.path.join(args.top, "cases", "chute", "makeReport.py"),
+           "--case", case, "--top", args.top, "--out", out]
+    if args.reduced1d:
+        cmd += ["--reduced1d", args.reduced1d]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, env=dict(os.environ, PYTHONPATH=os.path.join(
+                           args.top, "python")))
+    check(r.returncode == 0, "makeReport.py on the template case failed: %s" % r.stdout[-800:])
+    text = open(os.path.join(out, "README.md")).read()
+    expect("Set-up: chute 0.2 m x 2 cm, 100 x 20 cells, theta = 25 deg" in text,
+           "report: no set-up line of the template (0.2 m x 2 cm, 25 deg)")
+    L = read_layers(case)
+    for name in ("bottom", "middle", "top"):
+        t, m1 = L[name][-1]
+        row = "| CFD, t = %g s | %s | %.4f |" % (t, name, m1)
+        expect(row in text, "report: no row '%s'" % row)
+        if args.reduced1d:
+            expect(re.search(r"\| 1D dqmom, t = %g s [^|]*\| %s \| [0-9.]+ \|" % (t, name), text),
+                   "report: no 1D dqmom row for the %s layer" % name)
+    print("  makeReport.py: %s (%d characters)" % (os.path.join(out, "README.md"), len(text)))
 
 
 def check_refusals(args):
@@ -486,7 +508,7 @@ def check_volume(case, log):
            "solid volume balance residual %.3g > %g" % (worst, VOLUME_TOLERANCE))
     # the inflow: alpha = 1 and U fixed on the inlet
     inflow = -float(np.sum(dts[-len(t):] * read_series(case, "solidFlux_inlet")[1][:, 0]))
-    expected = inlet_speed(case) * p["bedHeight"] * p["span"] * float(np.sum(dts))
+    expected = p["inletVelocityExact"] * p["bedHeight"] * p["span"] * float(np.sum(dts))
     print("  inflow %.6g m^3 (u_in H w t = %.6g m^3, %.2f of the initial bed)"
           % (inflow, expected, inflow / V0))
     expect(abs(inflow - expected) <= 1e-9 * expected, "inflow %.6g m^3, expected u_in H w t = %.6g"
@@ -600,6 +622,7 @@ def main():
         check_log(case, log)
         check_volume(case, log)
         check_fines(args, case)
+        check_report(args, case)
         check_refusals(args)
     except Failure as e:
         FAILURES.append(str(e))
