@@ -13,6 +13,10 @@ through the open patches), runs the case's own ./Allrun and checks:
   report   cases/chute/makeReport.py runs on the case: the template's size
            and angle in its set-up line, its CFD layer rows equal to the last
            layers.dat values, reduced1d's rows beside them.
+  restart  a copy restarted from the last time (startFrom latestTime) to
+           endTime + writeInterval: granseg.layers merges the two
+           postProcessing/segregation/<t>/ folders into one series every
+           writeInterval, the first run's rows unchanged.
   refused  Allrun stops before blockMesh, one line naming the entry, for a
            'd' that is not the PSD's M1 and for theta = 35 deg (outside
            atan(mu_s) < theta < atan(mu_2)); a surge (inflow 0.3 m/s under
@@ -223,6 +227,50 @@ def check_report(args, case):
             expect(re.search(r"\| 1D dqmom, t = %g s [^|]*\| %s \| [0-9.]+ \|" % (t, name), text),
                    "report: no 1D dqmom row for the %s layer" % name)
     print("  makeReport.py: %s (%d characters)" % (os.path.join(out, "README.md"), len(text)))
+
+
+def check_restart(args, case):
+    """A restart (startFrom latestTime, endTime raised by 0.1 s) of a copy
+    of the finished case: the function object starts a second folder
+    postProcessing/segregation/<t>/, and granseg.layers (which the report
+    reads) gives one series every writeInterval from the first write to
+    the new end, the first run's rows unchanged."""
+    p = read_parameters(case)
+    before = read_layers(case)
+    copy = os.path.join(args.work, "restart")
+    if os.path.exists(copy):
+        shutil.rmtree(copy)
+    shutil.copytree(case, copy)
+    control = os.path.join(copy, "system", "controlDict")
+    text, n = re.subn(r"^startFrom\s+\w+;", "startFrom       latestTime;",
+                      open(control).read(), flags=re.M)
+    check(n == 1, "controlDict: no startFrom entry")
+    open(control, "w").write(text)
+    params = os.path.join(copy, "constant", "chuteParameters")
+    end = p["endTime"] + p["writeInterval"]
+    text, n = re.subn(r"^endTime\s+\S+;", "endTime     %g;" % end, open(params).read(),
+                      flags=re.M)
+    check(n == 1, "chuteParameters: no endTime entry")
+    open(params, "w").write(text)
+    with open(os.path.join(copy, "log.restart"), "w") as log:
+        r = subprocess.run(["interFoam"], cwd=copy, stdout=log, stderr=subprocess.STDOUT,
+                           env=dict(os.environ, PWD=copy))
+    check(r.returncode == 0, "restart: interFoam failed (%s/log.restart)" % copy)
+    folders = sorted(os.listdir(os.path.join(copy, "postProcessing", "segregation")))
+    from granseg import layers
+    series = layers.by_layer(layers.read_function_object(copy))
+    want = np.arange(1, int(round(end / p["writeInterval"])) + 1) * p["writeInterval"]
+    print("  restart to %g s: folders %s, bottom layer at t = %s" % (end, folders,
+          np.round(series["bottom"]["t_s"], 6).tolist()))
+    expect(len(folders) == 2, "restart: postProcessing/segregation holds %s, expected the "
+           "first run's and the restart's folders" % folders)
+    for name in ("bottom", "middle", "top"):
+        t = series[name]["t_s"]
+        expect(len(t) == len(want) and np.allclose(t, want, atol=1e-9),
+               "restart: %s layer times %s, expected %s" % (name, t, want))
+        old = before[name]
+        expect(np.allclose(series[name]["M1_mm"][:len(old)], old[:, 1], rtol=0, atol=1e-8),
+               "restart: the first run's %s rows changed" % name)
 
 
 def check_refusals(args):
@@ -623,6 +671,7 @@ def main():
         check_volume(case, log)
         check_fines(args, case)
         check_report(args, case)
+        check_restart(args, case)
         check_refusals(args)
     except Failure as e:
         FAILURES.append(str(e))
