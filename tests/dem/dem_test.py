@@ -419,8 +419,10 @@ def test_userMaterial(dem, args):
         info = json.load(f)
     close(info["material"]["youngs_Pa"], 5e6, 1e-6, "run.json Young's modulus")
     close(info["dt_s"], dt, 1e-15, "run.json time step")
-    check(info["psd_file"] == psd and os.path.isfile(os.path.join(out, "psd.csv")),
-          "run.json psd_file %s" % info["psd_file"])
+    # relative to the repository when inside it (a work folder under build/)
+    recorded = os.path.join(args.top, info["psd_file"])
+    check(os.path.samefile(recorded, psd) and os.path.isfile(os.path.join(out, "psd.csv")),
+          "run.json psd_file %s, expected %s" % (info["psd_file"], psd))
     check(0.0 < info.get("settle_time_s", -1) < 3.0, "run.json settle_time_s %s"
           % info.get("settle_time_s"))
 

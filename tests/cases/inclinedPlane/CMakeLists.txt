@@ -2,7 +2,9 @@
 # (Debian's /usr/bin/interFoam with build/lib/libgranularSegregation.so,
 # about 8 s of CPU), then the log proof of muI and dqmomSegregation, the
 # volume balances of the solid, of each node's class volume and of alpha M1,
-# and fines sinking by a margin from reduced1d. Added from
+# fines sinking by a margin from reduced1d, the derived gravity and inflow,
+# cases/chute/makeReport.py on the case, a restart's merged layer series,
+# Allrun's start-up refusals and the surge stop. Added from
 # tests/cases/CMakeLists.txt, which defines SEG_TOP and SEG_PYTHON.
 if(NOT DEFINED SEG_TOP)
     set(SEG_TOP "${PROJECT_SOURCE_DIR}")
