@@ -275,7 +275,7 @@ def main(argv):
                     "the set still gives mu(I)")
     ap.add_argument("--calibration", metavar="DIR",
                     help="a calibration of your own: DIR/data/<run>/ (the DEM runs given to "
-                         "calibration/calibrate.py --data) and DIR/table.csv (its --out); "
+                         "calibration/calibrate.py --data) and DIR/table.csv (its --csv); "
                          "--set fitted then means fitted at its --main run (default: the "
                          "project's calibration/)")
     ap.add_argument("--top", default=TOP, help="repository (default: this one)")

@@ -88,7 +88,11 @@ std::string calibrateHelpText()
         "  --sigma-phi X         noise of class fractions                       (0.01)\n"
         "  --sigma-u M_S         noise of velocities [m/s]                      (0.02)\n"
         "  --max-iterations N    trust-region iterations                        (100)\n"
+        "  --threads N           model runs at once: the Jacobian's columns     (the cores)\n"
+        "                        side by side; the result is the same for any N\n"
         "  --out DIR             fit.csv, fit_layers.csv, fit_velocity.csv, correlation.csv,\n"
+        "                        fitParameters (values, covariance, residual scale,\n"
+        "                        closures: reduced1d --fit-file reads it for intervals),\n"
         "                        figures (written through a temporary folder; an earlier\n"
         "                        reduced1d-calibrate result is replaced, a folder holding\n"
         "                        anything else or the data is refused)\n"
@@ -198,6 +202,15 @@ CalibrateCommandLine parseCalibrateCommandLine(const std::vector<std::string>& a
                 throw seg::InputError(f + " " + g(v) + ": expected an integer 1..10000");
             }
             cl.options.maxIterations = static_cast<int>(v);
+        }
+        else if (f == "--threads")
+        {
+            const double v = parseNumber(f, value("a number of threads"), "a number of threads");
+            if (!(v >= 1.0 && v <= 1024.0 && v == std::floor(v)))
+            {
+                throw seg::InputError(f + " " + g(v) + ": expected an integer 1..1024");
+            }
+            cl.options.threads = static_cast<int>(v);
         }
         else if (f == "--version")
         {
@@ -494,9 +507,27 @@ void printCalibration(const CalibrationResult& r, const std::vector<DataSet>& da
             os << "    " << r.layerFits[k].dataSet << ":";
             for (std::size_t L = k; L < k + 3 && L < r.layerFits.size(); ++L)
             {
-                os << "  " << r.layerFits[L].layer << " " << std::setprecision(3) << r.layerFits[L].rms;
+                os << "  " << r.layerFits[L].layer << " ";
+                if (r.layerFits[L].points > 0)
+                {
+                    os << std::setprecision(3) << r.layerFits[L].rms;
+                }
+                else
+                {
+                    os << "-";   // no data rows for this layer
+                }
             }
-            os << "  (" << r.layerFits[k].points << " times)\n";
+            int times = 0;
+            for (std::size_t L = k; L < k + 3 && L < r.layerFits.size(); ++L)
+            {
+                times = std::max(times, r.layerFits[L].points);
+            }
+            bool steady = false;
+            for (const DataSet& d : data)
+            {
+                steady = steady || (d.name == r.layerFits[k].dataSet && d.layers.steady);
+            }
+            os << "  (" << times << (steady ? " steady profile)\n" : " times)\n");
         }
     }
     for (std::size_t d = 0; d < data.size(); ++d)
@@ -577,9 +608,13 @@ std::vector<std::pair<std::string, std::string>> calibrationFiles(const Calibrat
             {
                 for (int L = 0; L < 3; ++L)
                 {
+                    if (std::isnan(data[d].layers.M1[k][L]))
+                    {
+                        continue;   // no data row for this layer and time
+                    }
                     layers << data[d].name << ',' << csvNumber(theta) << ',' << csvNumber(data[d].layers.t[k])
                            << ',' << layerNames[L] << ',' << csvNumber(data[d].layers.M1[k][L]) << ','
-                           << csvNumber(pr.history[k + 1].layers[L].meanDiameter()) << '\n';
+                           << csvNumber(layerRecord(pr, data[d].layers, k).layers[L].meanDiameter()) << '\n';
                 }
             }
         }

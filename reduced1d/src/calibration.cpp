@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <atomic>
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <thread>
 
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_cdf.h>
@@ -72,14 +75,18 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
     const std::size_t nc = classCols.size();
     // t -> [layer][0: M1, 1: line, 2..: phi]
     std::map<double, std::vector<std::vector<double>>> byTime;
-    std::vector<std::vector<double>> initial(3);
+    std::vector<std::vector<double>> initial(3), steady(3);
+    int steadyRows = 0, firstSteadyLine = 0, firstTimeLine = 0;
     double depthSum = 0.0;
     int depthCount = 0;
     int later = 0;
     double laterFirst = HUGE_VAL;
     for (std::size_t r = 0; r < table.rows(); ++r)
     {
-        const double t = table.number(r, ct);
+        // t_s = inf: a steady profile (reduced1d --steady writes it so)
+        const std::string& tText = table.text(r, ct);
+        const bool isSteady = tText == "inf" || tText == "+inf" || tText == "Inf" || tText == "infinity";
+        const double t = isSteady ? HUGE_VAL : table.number(r, ct);
         const std::string& name = table.text(r, cl);
         int layer = -1;
         for (int k = 0; k < 3; ++k)
@@ -117,12 +124,18 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
             ++depthCount;
         }
         std::vector<double>* rec = nullptr;
-        if (t <= initialTimeTolerance)
+        if (isSteady)
+        {
+            rec = &steady[layer];
+            firstSteadyLine = steadyRows++ == 0 ? table.line(r) : firstSteadyLine;
+        }
+        else if (t <= initialTimeTolerance)
         {
             rec = &initial[layer];
         }
         else if (t <= tMax)
         {
+            firstTimeLine = firstTimeLine == 0 ? table.line(r) : firstTimeLine;
             std::vector<std::vector<double>>& at = byTime[t];
             at.resize(3);
             rec = &at[layer];
@@ -148,16 +161,31 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
             rec->push_back(table.number(r, classCols[c]));
         }
     }
-    for (const auto& kv : byTime)
+    if (steadyRows > 0 && !byTime.empty())
     {
+        std::ostringstream os;
+        os << path << " line " << std::max(firstSteadyLine, firstTimeLine) << ": steady rows (t_s = inf, line "
+           << firstSteadyLine << ") and rows at times (line " << firstTimeLine
+           << ") in one file, expected a steady profile or a time series (two data sets: two files)";
+        throw seg::InputError(os.str());
+    }
+    if (steadyRows > 0)
+    {
+        s.steady = true;
+        byTime[HUGE_VAL] = steady;
+    }
+    int missing = 0;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (auto& kv : byTime)
+    {
+        // a layer without a row (top and bottom samples only): no residual
         for (int k = 0; k < 3; ++k)
         {
             if (kv.second[k].empty())
             {
-                std::ostringstream os;
-                os << path << ": no " << layerNames[k] << " row at t = " << kv.first
-                   << " s, expected the three layers bottom, middle, top at every time";
-                throw seg::InputError(os.str());
+                kv.second[k].assign(2 + nc, nan);
+                kv.second[k][1] = 0;
+                ++missing;
             }
         }
         s.t.push_back(kv.first);
@@ -182,29 +210,39 @@ LayerSeries readLayerSeries(const std::string& path, double tMax)
         throw seg::InputError(path + ": no layer rows with 0 < t_s <= " + text(tMax)
                               + " s, expected " + what);
     }
+    if (missing > 0)
+    {
+        int rows[3] = {0, 0, 0};
+        for (const std::vector<double>& m : s.M1)
+        {
+            for (int k = 0; k < 3; ++k)
+            {
+                rows[k] += std::isnan(m[k]) ? 0 : 1;
+            }
+        }
+        std::ostringstream os;
+        os << path << ": " << missing << " layer values absent (rows per layer: bottom " << rows[0] << ", middle "
+           << rows[1] << ", top " << rows[2] << " of " << s.t.size() << (s.steady ? " steady profile" : " times")
+           << "): fitted on the rows given";
+        s.notes.push_back(os.str());
+    }
+    if (s.steady)
+    {
+        s.notes.push_back(path + ": t_s = inf rows: a steady profile, fitted with the steady state (--steady)");
+    }
     int initialLayers = 0;
     for (int k = 0; k < 3; ++k)
     {
         initialLayers += initial[k].empty() ? 0 : 1;
     }
-    if (initialLayers > 0 && initialLayers < 3)
+    if (initialLayers > 0)
     {
-        for (int k = 0; k < 3; ++k)
-        {
-            if (initial[k].empty())
-            {
-                throw seg::InputError(path + ": no " + layerNames[k] + " row at t = 0 s"
-                                      + ", expected the three layers bottom, middle, top at every time");
-            }
-        }
-    }
-    if (initialLayers == 3)
-    {
+        // the layers given (top and bottom only: the middle's NaN)
         s.hasInitial = true;
         for (int k = 0; k < 3; ++k)
         {
-            s.initialM1.push_back(initial[k][0]);
-            s.initialLine.push_back(static_cast<int>(initial[k][1]));
+            s.initialM1.push_back(initial[k].empty() ? nan : initial[k][0]);
+            s.initialLine.push_back(initial[k].empty() ? 0 : static_cast<int>(initial[k][1]));
         }
     }
     if (later > 0)
@@ -390,6 +428,13 @@ std::vector<double> steadyVelocity(const PredictionOptions& o, const std::vector
     return u;
 }
 
+const LayerRecord& layerRecord(const Prediction& p, const LayerSeries& s, std::size_t k)
+{
+    // a steady run's history is its steady state alone; a transient's
+    // starts with t = 0, then the data's times
+    return s.steady ? p.history.front() : p.history[k + 1];
+}
+
 std::vector<double> residuals(const std::vector<DataSet>& data, const CalibrationOptions& o,
                               std::vector<Prediction>* predictions,
                               std::vector<std::vector<double>>* velocities)
@@ -400,9 +445,12 @@ std::vector<double> residuals(const std::vector<DataSet>& data, const Calibratio
         if (ds.hasLayers)
         {
             PredictionOptions p = ds.options;
-            p.steady = false;
-            p.outputTimes = ds.layers.t;
-            p.tEnd = ds.layers.t.back();
+            p.steady = ds.layers.steady;
+            if (!p.steady)
+            {
+                p.outputTimes = ds.layers.t;
+                p.tEnd = ds.layers.t.back();
+            }
             const Prediction pr = predict(p);
             std::vector<int> member;
             if (o.fitFractions)
@@ -422,9 +470,13 @@ std::vector<double> residuals(const std::vector<DataSet>& data, const Calibratio
             }
             for (std::size_t k = 0; k < ds.layers.t.size(); ++k)
             {
-                const LayerRecord& rec = pr.history[k + 1];
+                const LayerRecord& rec = layerRecord(pr, ds.layers, k);
                 for (int L = 0; L < 3; ++L)
                 {
+                    if (std::isnan(ds.layers.M1[k][L]))
+                    {
+                        continue;   // no row for this layer and time
+                    }
                     r.push_back((rec.layers[L].meanDiameter() - ds.layers.M1[k][L]) / o.sigmaM1);
                     for (std::size_t c = 0; c < member.size(); ++c)
                     {
@@ -482,6 +534,8 @@ struct Problem
     std::vector<double> cacheX, cacheF;
     bool cacheOk = false;
     std::vector<double> chi2History;   // chi^2 at the start and after each iteration
+    int threads = 1;                    // model runs at once (the Jacobian's columns)
+    std::map<std::vector<double>, std::vector<double>> memory;   // y -> residuals run
 
     int parameters() const { return static_cast<int>(options.parameters.size()); }
 
@@ -498,8 +552,10 @@ struct Problem
         return std::asin(std::max(-1.0, std::min(1.0, s)));
     }
 
-    // Weighted residuals at parameters y; false (with lastError) on failure.
-    bool evaluate(const std::vector<double>& y, std::vector<double>& f)
+    // Weighted residuals at parameters y, or false with the error: a pure
+    // function of y (the data sets are copied), so runs at different y can
+    // go on different threads.
+    bool compute(const std::vector<double>& y, std::vector<double>& f, std::string& error) const
     {
         std::vector<DataSet> d = data;
         for (DataSet& ds : d)
@@ -509,7 +565,6 @@ struct Problem
                 setParameter(ds.options.model, options.parameters[k].name, pFromY(k, y[k]));
             }
         }
-        ++evaluations;
         try
         {
             f = residuals(d, options);
@@ -524,9 +579,106 @@ struct Problem
         }
         catch (const std::exception& e)
         {
-            ++failures;
-            lastError = e.what();
+            error = e.what();
             return false;
+        }
+    }
+
+    // The residuals of a y already run (the driver's last point is run
+    // again for the statistics, its Jacobian again for the covariance):
+    // the same bits, without the run.
+    bool remembered(const std::vector<double>& y, std::vector<double>& f) const
+    {
+        const auto it = memory.find(y);
+        if (it == memory.end())
+        {
+            return false;
+        }
+        f = it->second;
+        return true;
+    }
+
+    // The bookkeeping of one run (main thread only).
+    bool record(const std::vector<double>& y, bool ok, const std::vector<double>& f,
+                const std::string& error)
+    {
+        ++evaluations;
+        if (ok)
+        {
+            memory[y] = f;
+            return true;
+        }
+        ++failures;
+        lastError = error;
+        return false;
+    }
+
+    // Weighted residuals at parameters y; false (with lastError) on failure.
+    bool evaluate(const std::vector<double>& y, std::vector<double>& f)
+    {
+        if (remembered(y, f))
+        {
+            return true;
+        }
+        std::string error;
+        const bool ok = compute(y, f, error);
+        return record(y, ok, f, error);
+    }
+
+    // evaluate() at every point, up to `threads` runs at once; ok[k] and
+    // f[k] per point, bookkeeping in the points' order (the same counts
+    // and lastError for any thread count).
+    void evaluateAll(const std::vector<std::vector<double>>& y, std::vector<std::vector<double>>& f,
+                     std::vector<char>& ok)
+    {
+        const std::size_t m = y.size();
+        f.assign(m, std::vector<double>());
+        ok.assign(m, 0);
+        std::vector<std::string> error(m);
+        std::vector<std::size_t> todo;
+        for (std::size_t k = 0; k < m; ++k)
+        {
+            if (remembered(y[k], f[k]))
+            {
+                ok[k] = 1;
+            }
+            else
+            {
+                todo.push_back(k);
+            }
+        }
+        const std::size_t workers = std::min<std::size_t>(todo.size(), static_cast<std::size_t>(std::max(1, threads)));
+        if (workers <= 1)
+        {
+            for (std::size_t k : todo)
+            {
+                ok[k] = compute(y[k], f[k], error[k]);
+            }
+        }
+        else
+        {
+            std::atomic<std::size_t> next(0);
+            auto work = [&]() {
+                for (std::size_t t = next++; t < todo.size(); t = next++)
+                {
+                    const std::size_t k = todo[t];
+                    ok[k] = compute(y[k], f[k], error[k]);
+                }
+            };
+            std::vector<std::thread> pool;
+            for (std::size_t w = 1; w < workers; ++w)
+            {
+                pool.emplace_back(work);
+            }
+            work();
+            for (std::thread& t : pool)
+            {
+                t.join();
+            }
+        }
+        for (std::size_t k : todo)
+        {
+            record(y[k], ok[k] != 0, f[k], error[k]);
         }
     }
 
@@ -557,27 +709,56 @@ int fFunction(const gsl_vector* x, void* params, gsl_vector* f)
     return GSL_SUCCESS;
 }
 
-// Jacobian in y by forward (or backward) differences.
+// Jacobian in y by forward (or backward) differences; the columns' runs go
+// on P.threads threads (one fit's columns are independent runs).
 bool jacobianY(Problem& P, const std::vector<double>& y, const std::vector<double>& f0, gsl_matrix* J)
 {
     const double h = 1e-3;
-    for (int k = 0; k < P.parameters(); ++k)
+    const int np = P.parameters();
+    std::vector<double> step(np);
+    std::vector<std::vector<double>> points(np, y), f;
+    std::vector<char> ok;
+    for (int k = 0; k < np; ++k)
     {
-        std::vector<double> yp = y, fp;
-        double step = y[k] + h <= P.yHigh[k] ? h : -h;
-        yp[k] = y[k] + step;
-        if (!P.evaluate(yp, fp))
+        step[k] = y[k] + h <= P.yHigh[k] ? h : -h;
+        points[k][k] = y[k] + step[k];
+    }
+    P.evaluateAll(points, f, ok);
+    std::vector<int> again;
+    for (int k = 0; k < np; ++k)
+    {
+        if (!ok[k])
         {
-            step = -step;
-            yp[k] = y[k] + step;
-            if (!P.evaluate(yp, fp))
+            again.push_back(k);
+        }
+    }
+    if (!again.empty())
+    {
+        // the other side of the failed ones
+        std::vector<std::vector<double>> other;
+        for (int k : again)
+        {
+            step[k] = -step[k];
+            other.push_back(y);
+            other.back()[k] = y[k] + step[k];
+        }
+        std::vector<std::vector<double>> fOther;
+        std::vector<char> okOther;
+        P.evaluateAll(other, fOther, okOther);
+        for (std::size_t m = 0; m < again.size(); ++m)
+        {
+            if (!okOther[m])
             {
                 return false;
             }
+            f[again[m]].swap(fOther[m]);
         }
+    }
+    for (int k = 0; k < np; ++k)
+    {
         for (std::size_t i = 0; i < f0.size(); ++i)
         {
-            gsl_matrix_set(J, i, k, (fp[i] - f0[i]) / step);
+            gsl_matrix_set(J, i, k, (f[k][i] - f0[i]) / step[k]);
         }
     }
     return true;
@@ -674,7 +855,7 @@ void checkLayerData(const DataSet& ds, const CalibrationOptions& o, std::vector<
         for (int k = 0; k < 3; ++k)
         {
             const double d = L.initialM1[k] - m1;
-            if (!(std::fabs(d) <= tol))
+            if (!std::isnan(L.initialM1[k]) && !(std::fabs(d) <= tol))
             {
                 std::ostringstream os;
                 os << lineOf(L.path, L.initialLine[k]) << ": the initial (t = 0) " << layerNames[k]
@@ -687,8 +868,9 @@ void checkLayerData(const DataSet& ds, const CalibrationOptions& o, std::vector<
             }
         }
         std::ostringstream os;
+        auto given = [&](int k) { return std::isnan(L.initialM1[k]) ? std::string("-") : text(L.initialM1[k]); };
         os << L.path << ": the t = 0 rows checked against the --psd, not fitted: layer M1 "
-           << text(L.initialM1[0]) << " / " << text(L.initialM1[1]) << " / " << text(L.initialM1[2])
+           << given(0) << " / " << given(1) << " / " << given(2)
            << " mm, the PSD's " << text(m1) << " mm (within " << margin.str() << ")";
         notes.push_back(os.str());
     }
@@ -702,6 +884,10 @@ void checkLayerData(const DataSet& ds, const CalibrationOptions& o, std::vector<
         for (int k = 0; k < 3; ++k)
         {
             const double v = L.M1[i][k];
+            if (std::isnan(v))
+            {
+                continue;
+            }
             if (!(v >= dMin - tol && v <= dMax + tol))
             {
                 std::ostringstream os;
@@ -798,6 +984,7 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
     Problem P;
     P.data = data;
     P.options = o;
+    P.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::vector<double> y0(np);
     for (int k = 0; k < np; ++k)
     {
@@ -1233,11 +1420,15 @@ CalibrationResult calibrate(std::vector<DataSet> data, const CalibrationOptions&
             double s = 0.0;
             for (std::size_t k = 0; k < data[d].layers.t.size(); ++k)
             {
-                const double e = pr.history[k + 1].layers[L].meanDiameter() - data[d].layers.M1[k][L];
-                s += e * e;
+                const double v = data[d].layers.M1[k][L];
+                if (!std::isnan(v))
+                {
+                    const double e = layerRecord(pr, data[d].layers, k).layers[L].meanDiameter() - v;
+                    s += e * e;
+                    ++lf.points;
+                }
             }
-            lf.points = static_cast<int>(data[d].layers.t.size());
-            lf.rms = std::sqrt(s / lf.points);
+            lf.rms = lf.points > 0 ? std::sqrt(s / lf.points) : std::numeric_limits<double>::quiet_NaN();
             res.layerFits.push_back(lf);
         }
     }

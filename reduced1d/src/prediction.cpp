@@ -212,6 +212,15 @@ std::vector<ProfileRow> depthProfile(const ChuteModel& model, const Grid& grid,
 
 } // namespace
 
+PredictionOptions refinedOptions(const PredictionOptions& options)
+{
+    PredictionOptions r = options;
+    r.cells = 2 * options.cells;
+    r.maxStep = 0.25 * options.maxStep;
+    r.timeScheme = TimeScheme::bdf2;
+    return r;
+}
+
 Prediction predict(const PredictionOptions& o)
 {
     Prediction out;
@@ -405,6 +414,7 @@ Prediction predict(const PredictionOptions& o)
         out.state = solver.state();
         out.steps = solver.steps();
         out.schemeFallbacks = solver.schemeFallbacks();
+        out.substeps = solver.substeps();
         out.rejectedSteps = solver.rejectedSteps();
         out.largestStep = solver.largestStep();
         out.solverSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

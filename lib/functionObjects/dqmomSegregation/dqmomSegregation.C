@@ -169,6 +169,7 @@ void Foam::functionObjects::dqmomSegregation::advance
     UPtrList<volScalarField> transported;
     List<const scalarField*> transportedSources;
     fields.transported(cPhi, cSigma, transported, transportedSources);
+    fields.setInflowFaces(alphaPhi);
     transport_->solve
     (
         transported, transportedSources, alpha0, alpha, alphaPhi,
@@ -239,6 +240,7 @@ void Foam::functionObjects::dqmomSegregation::readParts
     mallocTuning::apply(dict);
 
     checkStaticMesh();
+    checkCoupledPatches(dict);
     readSolverFields(dict);
     fieldGroup_ = dict.getOrDefault<word>("fieldGroup", word::null);
     const volScalarField& alpha =
@@ -249,6 +251,7 @@ void Foam::functionObjects::dqmomSegregation::readParts
     const methodType method = sizeDistributionFields::readMethod(dict);
     const bool dqmom = (method == methodType::dqmom);
 
+    checkRestartState(dict);
     intervalControl_.read(dict);
     intervalControl_.readState(propertyDict());
 
@@ -311,7 +314,8 @@ void Foam::functionObjects::dqmomSegregation::readParts
     (
         new sizeDistributionFields
         (
-            mesh_, alpha, method, *inflow_, dict, granular_->alphaMin(),
+            mesh_, alpha, alphaPhiName_, method, *inflow_, dict,
+            granular_->alphaMin(),
             fieldGroup_, fileName(name() + ".lastGood")
         )
     );
@@ -377,14 +381,17 @@ bool Foam::functionObjects::dqmomSegregation::read
     catch (const IOerror&)
     {
         // (functionObjectList throws the errors of the construction) A
-        // missing or bad entry may be a misspelt one: that error first
-        checkKnownEntries(functionDict, asked);
+        // missing or bad entry may be a misspelt one: that error first.
+        // The parts after the failing one have not read their entries, so
+        // nothing is reported as unused
+        checkKnownEntries(functionDict, asked, false);
         throw;
     }
 
     // Every part has read its entries: the rest are unknown. Before the
     // first output file is created.
-    checkKnownEntries(functionDict, asked);
+    checkKnownEntries(functionDict, asked, true);
+    checkLayerWriteInterval(functionDict);
     if (layers_)
     {
         createLayerFiles();
@@ -448,7 +455,7 @@ bool Foam::functionObjects::dqmomSegregation::execute()
     if (runTime.writeTime())
     {
         fields_->write();
-        intervalControl_.writeState(propertyDict());
+        writeRestartState();
         writeMixing();
     }
 

@@ -123,7 +123,7 @@ Usage
         segregationScheme | upwind, vanLeer or Minmod       | word | no    | divSchemes div(segregation,dqmom)
         maxSegregationCo | sub-cycling limit of the segregation | scalar | no | 0.5
         maxSegregationSubCycles | bound on the sub-cycles per step | label | no | 1000
-        initialiseMissing | PSD start of fields missing at a restart | bool | no | false
+        initialiseMissing | restart from an incomplete time folder: missing fields from the PSD | bool | no | false
         fieldGroup   | group of the field names: weight1.<group>, dMean.<group> ... (a second instance) | word | no | none
         log          | per-step and write-time lines in the log | bool | no | true
         pRefTolerance | muI pRef vs the air's pressure, share of overburden | scalar | no | 0.05
@@ -163,6 +163,10 @@ Usage
     checked at start-up (one FatalIOError listing the missing ones).
 
 Note
+    - The granular phase must be interFoam's phase 1 (the first of
+      transportProperties' 'phases', alpha.<phase1>): the phase flux
+      interFoam registers is alphaPhi0.<phase1> (entry alphaPhi), and the
+      solver's alpha1 equation is the one whose MULES flux conserves it.
     - interFoam must not sub-cycle alpha: nAlphaSubCycles 1 (its
       alphaPhi0 is then the flux of the whole step); anything else is a
       fatal error.
@@ -173,7 +177,21 @@ Note
       a FatalIOError pointing to transportInterval, and a call that finds
       a step missed since the last (a run-time edit, a trigger) stops the
       run with a FatalError. writeControl/writeInterval set the layer
-      output as usual.
+      output as usual (the default: every step).
+    - State at write times: fields, mixing.dat and the transportInterval
+      state are written by execute(), at the solver's write times, not by
+      write() or AUTO_WRITE: OpenFOAM calls execute() after the solver's
+      runTime.write() of the step (in Time::run()), so fields registered
+      for writing would be written one step behind; the function-object
+      properties are written after the execute() calls.
+    - Inlets and outlets: the fields created from the PSD get, on a patch
+      where alpha is fixedValue, the PSD's values; on every other
+      non-constraint patch (walls, outlets, the atmosphere, and inlets
+      whose alpha is inletOutlet, uniformInletOutlet,
+      variableHeightFlowRate ...) the stock inletOutlet with the PSD's
+      values (inletValue) where the phase flux enters and zero gradient
+      where it leaves (phi alphaPhi; each step the flux it transports with
+      decides). Fields read at the start keep their own conditions.
     - transportInterval N > 1 advances the population balance once every
       N solver time steps, by their sum, with the time-averaged phase flux:
       the phase continuity of the N steps holds exactly (the alpha change
@@ -181,7 +199,11 @@ Note
       Courant number and the mean diameter seen by mu(I) lags by at most
       N - 1 steps. The step is also taken at write times and before layer
       output, so written fields and layers.dat are those of the current
-      time and a restart reproduces the uninterrupted run. The segregation
+      time and a restart reproduces the uninterrupted run. Layer rows
+      falling due every k < N steps (writeControl timeStep, writeInterval
+      k; the default k = 1) thus make it advance every k steps: a start-up
+      warning says so; use writeInterval N (a multiple) or a time-based
+      writeControl. The segregation
       time scale is hundreds of flow steps (segregation Co ~ 1e-3 to 1e-2
       per step in the paper's chute).
     - transportInterval auto chooses the number of flow steps of each
@@ -224,6 +246,15 @@ Note
       a restart see initialiseMissing (a sigma<a> missing beside its
       weight<a> is then weight<a> times the PSD's node). A field readable
       on some processors only is a FatalIOError.
+    - Restarts are exact or refused: a restart time folder must be a
+      complete write, i.e. its uniform/functionObjects/
+      functionObjectProperties (OpenFOAM writes it last, after every
+      field) must hold this function object's state of that time, and
+      every weight<a> and sigma<a> must be readable. Otherwise (a run
+      killed while writing, a copied or truncated state file) a
+      FatalIOError names the time folder, the file and the latest earlier
+      time with a state file; 'initialiseMissing true' starts anyway with
+      a warning (dqmomSegregationRestart.C).
     - Several instances: the fields of an instance are named with its
       fieldGroup (none: weight1, sigma1, node1, M0..M3, dMean; fieldGroup
       coarse: weight1.coarse ... dMean.coarse; point a muI viscosity at
@@ -231,6 +262,12 @@ Note
       registered already (two instances without distinct fieldGroup) is
       a FatalIOError naming the fields and fieldGroup. The temporaries are
       not registered.
+    - cyclicAMI/cyclicACMI patches and cyclics with a rotational transform
+      are refused (FatalIOError): the explicit segregation exchange is
+      only approximately conservative across AMI, and a_s is not rotated
+      across a rotational cyclic. Nodes sigma/w are clipped to the PSD's
+      range (1e-10 slack), so that a vanishing node's round-off stays
+      finite in harmonic (1/xi) and logRatio (log xi).
     - Moving meshes are not supported (one cell volume for both time
       levels, no mesh flux, cached geometry): a constant/dynamicMeshDict
       with a dynamicFvMesh other than staticFvMesh is a FatalIOError at
@@ -264,6 +301,7 @@ SourceFiles
     dqmomSegregation.C
     dqmomSegregationChecks.C
     dqmomSegregationEntries.C
+    dqmomSegregationRestart.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -406,11 +444,14 @@ class dqmomSegregation
         //  a macro parameter); a warning listing any other unknown entries. Known:
         //  the keywords asked for through the trackedDictionary view of
         //  dict by read(), the closures and the parts, and OpenFOAM's own
-        //  function-object entries
+        //  function-object entries. Not complete (a part failed, the later
+        //  ones have not read their entries): only a misspelling of an
+        //  entry asked for but absent, no warnings
         void checkKnownEntries
         (
             const dictionary& dict,
-            const wordHashSet& asked
+            const wordHashSet& asked,
+            const bool complete
         ) const;
 
         //- The keywords written in the text of this function object's
@@ -432,9 +473,31 @@ class dqmomSegregation
         //  volume for both time levels, no mesh flux, cached geometry)
         void checkStaticMesh() const;
 
+        //- FatalError for coupled patches the segregation flux does not
+        //  handle: cyclicAMI/cyclicACMI (the explicit exchange is only
+        //  approximately conservative across them) and cyclics with a
+        //  rotational transform (a_s is not rotated across them)
+        void checkCoupledPatches(const dictionary& dict) const;
+
+        //- A warning when layer rows (write(), which brings the population
+        //  balance up to date) fall due more often than transportInterval
+        //  steps: writeControl timeStep with a writeInterval below N
+        void checkLayerWriteInterval(const dictionary& dict) const;
+
         //- FatalError when execute() missed a flow time step (a timeStart
         //  or trigger gap, a run-time edit of the controls)
         void checkNoSkippedStep();
+
+        //- At a restart (not the case's first time): FatalIOError naming
+        //  the time folder and its functionObjectProperties unless that
+        //  file holds this function object's state of that time (the last
+        //  file of a write: dqmomSegregationRestart.C); a warning with
+        //  'initialiseMissing true'
+        void checkRestartState(const trackedDictionary& dict);
+
+        //- The restart state at a write time: transportInterval's, then
+        //  the write time as the last entry
+        void writeRestartState();
 
         //- One FatalIOError listing every missing scheme and solver entry
         void checkSchemesAndSolvers

@@ -28,7 +28,7 @@ License
 
 #include "sizeDistributionFields.H"
 #include "fixedValueFvPatchFields.H"
-#include "zeroGradientFvPatchFields.H"
+#include "inletOutletFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
 #include "profiling.H"
 
@@ -76,13 +76,16 @@ Foam::wordList Foam::sizeDistributionFields::transportedPatchTypes() const
         else if (isA<fixedValueFvPatchScalarField>(pf))
         {
             // Inflow (alpha of the fixedValue family): the PSD's weights
-            // and nodes. Mixed types (inletOutlet at outlets and the
-            // atmosphere) fix a value only on backflow: zero gradient.
+            // and nodes
             types[patchi] = fixedValueFvPatchScalarField::typeName;
         }
         else
         {
-            types[patchi] = zeroGradientFvPatchScalarField::typeName;
+            // Any other (inletOutlet, uniformInletOutlet,
+            // variableHeightFlowRate, zeroGradient ...): the PSD's where
+            // the granular flux enters, zero gradient elsewhere
+            // (newTransportedField sets phi and inletValue)
+            types[patchi] = inletOutletFvPatchScalarField::typeName;
         }
     }
 
@@ -197,6 +200,7 @@ Foam::sizeDistributionFields::sizeDistributionFields
 (
     const fvMesh& mesh,
     const volScalarField& alpha,
+    const word& phaseFluxName,
     const methodType method,
     const inflowDistribution& inflow,
     const trackedDictionary& dict,
@@ -207,6 +211,7 @@ Foam::sizeDistributionFields::sizeDistributionFields
 :
     mesh_(mesh),
     alpha_(alpha),
+    phaseFluxName_(phaseFluxName),
     alphaMin_(alphaMin),
     method_(method),
     inflow_(inflow),
@@ -262,12 +267,17 @@ void Foam::sizeDistributionFields::transported
 void Foam::sizeDistributionFields::updateDerived()
 {
     // Node of a weight that has (nearly) vanished: the inflow node, so that
-    // the derived state depends on the transported state only (restart)
-    const scalar weightSmall = 1e-12;
-
+    // the derived state depends on the transported state only (restart).
+    // Others: sigma/w clipped to the PSD range (the check's 1e-10 slack):
+    // a tiny weight with a round-off sigma would give a node of 0 or below
+    // (log xi in logRatio, 1/xi in harmonic); a NaN stays NaN (checkFinite)
+    const scalar lo = inflow_.dMin()*(1 - nodeSlack);
+    const scalar hi = inflow_.dMax()*(1 + nodeSlack);
     auto nodeValue = [&](label a, scalar w, scalar s)
     {
-        return w > weightSmall ? s/w : inflow_.nodes()[a];
+        if (!(w > weightSmall)) return inflow_.nodes()[a];
+        const scalar xi = s/w;
+        return xi < lo ? lo : (xi > hi ? hi : xi);
     };
 
     // Cells and non-coupled patch faces; coupled ones are evaluated after
@@ -408,6 +418,33 @@ void Foam::sizeDistributionFields::correctTransported()
 }
 
 
+void Foam::sizeDistributionFields::setInflowFaces
+(
+    const surfaceScalarField& flux
+)
+{
+    auto set = [&flux](volScalarField& psi)
+    {
+        forAll(psi.boundaryField(), patchi)
+        {
+            fvPatchScalarField& pf = psi.boundaryFieldRef()[patchi];
+            if (!isA<inletOutletFvPatchScalarField>(pf)) continue;
+
+            // Updated (the matrices' construction does not update them
+            // again from the patch's phi), then the inflow faces of flux
+            if (!pf.updated()) pf.updateCoeffs();
+            refCast<inletOutletFvPatchScalarField>(pf).valueFraction() =
+                1.0 - pos0(flux.boundaryField()[patchi]);
+        }
+    };
+    for (label a = 0; a < size(); ++a)
+    {
+        set(weights_[a]);
+        if (withSigma()) set(sigmas_[a]);
+    }
+}
+
+
 Foam::sizeDistributionFields::state
 Foam::sizeDistributionFields::store() const
 {
@@ -472,6 +509,7 @@ Foam::sizeDistributionFields::check() const
     const scalar dMin = inflow_.dMin();
     const scalar dMax = inflow_.dMax();
 
+    // Nodes sigma/w before the clipping of updateDerived
     bounds b{0, GREAT, -GREAT, 0, 0, 0};
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {
@@ -482,12 +520,9 @@ Foam::sizeDistributionFields::check() const
             s += w;
             b.wMin = min(b.wMin, w);
             b.wMax = max(b.wMax, w);
-            const scalar xi = nodes_[a][celli];
-            if
-            (
-                withSigma()
-             && (xi < dMin*(1 - 1e-10) || xi > dMax*(1 + 1e-10))
-            )
+            if (!withSigma() || !(w > weightSmall)) continue;
+            const scalar xi = sigmas_[a][celli]/w;
+            if (xi < dMin*(1 - nodeSlack) || xi > dMax*(1 + nodeSlack))
             {
                 ++b.nodesOutside;
             }

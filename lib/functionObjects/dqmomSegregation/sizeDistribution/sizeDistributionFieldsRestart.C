@@ -38,6 +38,31 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sizeDistributionFields.H"
+#include "inletOutletFvPatchFields.H"
+#include "IStringStream.H"
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+Foam::scalar Foam::sizeDistributionFields::firstTime(const Time& runTime)
+{
+    scalar first = GREAT;
+    for (const instant& t : runTime.times())
+    {
+        if (t.name() != runTime.constant())
+        {
+            first = min(first, t.value());
+        }
+    }
+    return first;
+}
+
+
+bool Foam::sizeDistributionFields::firstStart(const Time& runTime)
+{
+    const scalar first = firstTime(runTime);
+    return first == GREAT || runTime.value() <= first + 0.5*runTime.deltaTValue();
+}
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -121,19 +146,8 @@ void Foam::sizeDistributionFields::checkRestartFields
 )
 {
     const Time& runTime = mesh_.time();
-
-    // The case's first time folder ('constant' excluded)
-    scalar firstTime = GREAT;
-    for (const instant& t : runTime.times())
-    {
-        if (t.name() != runTime.constant())
-        {
-            firstTime = min(firstTime, t.value());
-        }
-    }
-    const bool firstStart =
-        runTime.value() <= firstTime + 0.5*runTime.deltaTValue()
-     || firstTime == GREAT;
+    const scalar first = sizeDistributionFields::firstTime(runTime);
+    const bool atFirst = sizeDistributionFields::firstStart(runTime);
 
     wordList names;
     for (label a = 0; a < inflow_.size(); ++a)
@@ -165,7 +179,7 @@ void Foam::sizeDistributionFields::checkRestartFields
         return;
     }
 
-    if (firstStart)
+    if (atFirst)
     {
         if (present_.empty())
         {
@@ -206,7 +220,7 @@ void Foam::sizeDistributionFields::checkRestartFields
         }
         WarningInFunction
             << "Time folder " << runTime.timeName() << " (not the first, "
-            << firstTime << "): " << missing << " missing or unreadable,"
+            << first << "): " << missing << " missing or unreadable,"
             << " initialised from the PSD (initialiseMissing true; a sigma<a>"
             << " of a weight<a> read: weight<a> times the PSD's node)" << endl;
         return;
@@ -216,7 +230,7 @@ void Foam::sizeDistributionFields::checkRestartFields
     // object's construction into a warning and runs on without it
     FatalIOErrorInFunction(dict)
         << "Restart from time folder '" << runTime.timeName()
-        << "' (after the first time " << firstTime << "): the field(s) "
+        << "' (after the first time " << first << "): the field(s) "
         << missing << " are missing or unreadable (a half-written time"
         << " folder?). Restart from an earlier complete time, or set"
         << " 'initialiseMissing true;' in the function object to start them"
@@ -253,13 +267,34 @@ Foam::sizeDistributionFields::newTransportedField
     }
 
     io.readOpt() = IOobject::NO_READ;
+    const wordList types(transportedPatchTypes());
     volScalarField* fieldPtr = new volScalarField
     (
         io,
         mesh_,
         dimensionedScalar(name, dims, inflowValue),
-        transportedPatchTypes()
+        types
     );
+
+    // inletOutlet: the phase flux as phi, the inflow value as inletValue
+    // (set as a number: to the last bit)
+    const dictionary patchDict
+    (
+        IStringStream("phi " + phaseFluxName_ + "; inletValue uniform 0;")()
+    );
+    forAll(types, patchi)
+    {
+        if (types[patchi] != inletOutletFvPatchScalarField::typeName)
+        {
+            continue;
+        }
+        inletOutletFvPatchScalarField* pf = new inletOutletFvPatchScalarField
+        (
+            mesh_.boundary()[patchi], *fieldPtr, patchDict
+        );
+        pf->refValue() = inflowValue;
+        fieldPtr->boundaryFieldRef().set(patchi, pf);
+    }
     *fieldPtr == dimensionedScalar(name, dims, inflowValue);
 
     if (weight && present_.found(weight->name()))

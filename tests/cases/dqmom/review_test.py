@@ -1,0 +1,465 @@
+#!/usr/bin/python3
+"""Case tests of the dqmomSegregation function object for issue 23's open items.
+
+Each test runs Debian's interFoam on a short copy of the open channel
+(tests/cases/dqmom/channel) or the periodic column (tests/cases/dqmom/column),
+set up by dqmom_test.prepare:
+
+  inflowAware, inflowAwareClasses
+                  An empty channel filled through an inlet whose alpha is
+                  inletOutlet (inletValue 1), not fixedValue. First the
+                  patch conditions the function object gives the fields it
+                  creates (one step): on the inlet, outlet, top and base the
+                  stock inletOutlet with phi alphaPhi0.solid and the PSD's
+                  value as inletValue. Then the same channel holding a bed
+                  of another composition at the start (node or class 1
+                  only: weight1 = 1, the others 0), its fields written with
+                  those patch conditions, run until the front is half way:
+                  nothing has left, so every grain in the channel came in,
+                  and each node's (class's) volume sum(alpha phi_a V) and,
+                  dqmom, weighted-node volume sum(alpha sigma_a V) must be
+                  the PSD's phi_a (phi_a xi_a) times the granular volume
+                  sum(alpha V), to the population balance's conservation:
+                  the regularisation (alphaRegularisation 1e-10 cell
+                  volumes of inertia per cell, not conservative) changes a
+                  field's volume by at most 1e-10 times its change in each
+                  cell the inflow reaches (800 cells, changes <= 1 for the
+                  weights, <= 1.85e-3 m for sigma), doubled for the linear
+                  solves (1e-13 per step). With zero-gradient patches (before issue 23) the
+                  inflow takes the inlet cells' composition: nodes 2.. get
+                  no volume (a relative error of 1). Both run with D = 0:
+                  no diffusive flux through the inlet (where the inflow
+                  value and the cells' composition differ it carries
+                  volume of each class in or out: 1.6e-5 of class 1's here)
+                  and, dqmom, no DQMOM sources (Eq. 18), which move volume
+                  between the nodes.
+  inflowAwareInterval
+                  inflowAware with transportInterval 4 (the mean phase
+                  flux of each interval decides the inflow faces).
+  writeToFileFalse
+                  writeToFile false with layers (item 3): runs 200 steps,
+                  writes nothing under postProcessing, a bed-depth line in
+                  the log per output time.
+  layersWriteInterval
+                  item 4: layers at the default writeControl (every step)
+                  with transportInterval 5: a start-up warning that the
+                  rows make the population balance advance every step, and
+                  the log's 20 steps of 1 flow step confirm it; writeInterval
+                  5: no warning, 4 steps of 5, a row at each.
+  cyclicAMI       the column's cyclic pair as cyclicAMI: a FatalIOError
+                  naming the patch (before: the function object dropped
+                  with a warning and the run went on without segregation).
+  nearCollapse    risk 'near node collapse': two-class PSDs, nearly
+                  monodisperse (1.25 mm and 1.25 mm (1 + 1e-5)) and bimodal
+                  (0.5, 2 mm), with nodes crossing to collapse at the bed's
+                  surface, 0.5 s with segregation and diffusion: weights in
+                  [0, 1] (1e-12) and no node outside the PSD range in any
+                  step, the written nodes in the range (passes before the
+                  clipping too: no fix needed).
+  nodeClipping    risk 'nodes are not clipped': a bed cell with weight2 1e-11
+                  and sigma2 0 (xi2 = 0) under logRatio and harmonic: 20
+                  finite steps, nodes in the PSD range (before: SIGFPE).
+  fusedStagnation risk 'fusedGaussSeidel stops before tolerance': a
+                  diffusion-dominated column (D dt/dz^2 = 40): the fused
+                  sweep against PBiCGStab to 2e-10 (before: stopped at the
+                  first slow iteration, 2e-9 off); maxIter 4: a warning
+                  naming the field and its residual.
+
+Usage:
+  review_test.py --top REPO --work DIR [--lib LIB] TEST
+"""
+
+import os
+import re
+import sys
+
+import numpy as np
+
+import dqmom_test as dq
+from dqmom_test import check, set_entry, add_function_entry, interfoam, log_text
+
+
+def inflow_values(case, n):
+    """The inflow weights and nodes [m] of the start-up report."""
+    log = log_text(case)
+
+    def values(label):
+        m = re.search(r"%s %d\(([^)]*)\)" % (re.escape(label), n), log)
+        check(m, "%s: no '%s' of %d values in the log" % (case, label, n))
+        return np.array([float(v) for v in m.group(1).split()])
+    return values("inflow weights"), values("inflow nodes [m]")
+
+
+def prepare_filling(args, name, end, method, extra=None):
+    """The channel, empty (alpha 0 in every cell), fed through inletBed
+    with an inletOutlet alpha (inletValue 1): the granular inlet of a
+    filling heap. D = 0; dqmom with 2 nodes, or 10 classes."""
+    edits = {"D": "0"} if method == "dqmom" else {"D": "0", "method": "classes", "nodes": None}
+    case = dq.prepare(args, name, end, edits, template="channel")
+    for key, value in (extra or {}).items():
+        add_function_entry(case, key, value)
+    alpha = os.path.join(case, "0", "alpha.solid")
+    set_entry(alpha, "internalField", "uniform 0")
+    set_entry(alpha, "boundaryField/inletBed",
+              "{ type inletOutlet; inletValue uniform 1; value uniform 1; }")
+    set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", repr(end))
+    return case
+
+
+def n_cells(case):
+    owner = open(os.path.join(case, "constant", "polyMesh", "owner")).read(2000)
+    return int(re.search(r"nCells:\s*(\d+)", owner).group(1))
+
+
+def boundary_field(case, time, name):
+    text = open(os.path.join(case, time, name)).read()
+    return "boundaryField" + text.split("boundaryField", 1)[1]
+
+
+def write_field(case, name, values, dims, boundary):
+    body = "\n".join(repr(float(v)) for v in values)
+    open(os.path.join(case, "0", name), "w").write(
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class volScalarField;\n"
+        "    object %s;\n}\ndimensions %s;\ninternalField nonuniform List<scalar> %d\n(\n%s\n);\n%s"
+        % (name, dims, len(values), body, boundary))
+
+
+def inflow_aware(method, extra=None):
+    def test(args):
+        n = 2 if method == "dqmom" else 10
+        names = ["weight%d" % (a + 1) for a in range(n)]
+        if method == "dqmom":
+            names += ["sigma%d" % (a + 1) for a in range(n)]
+
+        # The patch conditions of the created fields (one step)
+        dt = 2e-4
+        first = prepare_filling(args, "inflowTypes_" + args.test, dt, method, extra)
+        interfoam(first)
+        w, x = inflow_values(first, n)
+        inflow = dict(zip(names, list(w) + list(w * x)))
+        time = dq.time_dirs(first)[-1]
+        for name in names:
+            bf = boundary_field(first, time, name)
+            for patch in ("inletBed", "outlet", "top", "base"):
+                m = re.search(r"\b%s\s*\{([^}]*)\}" % patch, bf)
+                check(m, "%s: no patch %s" % (name, patch))
+                entry = m.group(1)
+                check(re.search(r"type\s+inletOutlet;", entry),
+                      "%s patch %s: not inletOutlet (%s)" % (name, patch, " ".join(entry.split())))
+                check(re.search(r"phi\s+alphaPhi0\.solid;", entry),
+                      "%s patch %s: phi is not the phase flux alphaPhi0.solid" % (name, patch))
+                v = re.search(r"inletValue\s+uniform\s+(\S+);", entry)
+                check(v and abs(float(v.group(1)) - inflow[name]) <= 1e-15 * inflow[name],
+                      "%s patch %s: inletValue %s, expected the PSD's %.17g"
+                      % (name, patch, v and v.group(1), inflow[name]))
+        print("  %s: inletOutlet (phi alphaPhi0.solid, inletValue the PSD's) on the"
+              " inlet, outlet, top and base" % ", ".join(names))
+
+        # A bed of node (class) 1 only, the fields' patches those above
+        end = 0.004
+        case = prepare_filling(args, "inflowAware_" + args.test, end, method, extra)
+        ncells = n_cells(case)
+        for name in names:
+            a = int(re.sub(r"\D", "", name))
+            value = (1.0 if a == 1 else 0.0) * (x[0] if name.startswith("sigma") else 1.0)
+            dims = "[0 1 0 0 0 0 0]" if name.startswith("sigma") else "[0 0 0 0 0 0 0]"
+            write_field(case, name, np.full(ncells, value), dims, boundary_field(first, time, name))
+        interfoam(case)
+        check("reading weight1 from time 0" in log_text(case),
+              "the initial fields were not read")
+        alpha = dq.read_field(case, "%g" % end, "alpha.solid")
+        # nothing left: the channel's last column (x fastest, 20 columns)
+        # and the air layer hold no grains
+        outlet_column = alpha.reshape(40, 20)[:, -1].max()
+        check(outlet_column < 1e-9, "grains reached the outlet column (alpha %.3g):"
+              " the balance would need the outflow" % outlet_column)
+        volume = alpha.sum()
+        check(volume > 0.1 * 600, "little granular inflow: sum(alpha) = %g" % volume)
+        worst = 0.0
+        for name in names:
+            got = (alpha * dq.read_field(case, "%g" % end, name)).sum() / volume
+            # the regularisation's share: at most alphaRegularisation
+            # (1e-10) times the change of the field (<= 1, sigma <= the
+            # largest diameter, 1.85e-3 m) per cell volume, in each cell
+            # the inflow reaches, twice for the solves' tolerance
+            scale = 1.85e-3 if name.startswith("sigma") else 1.0
+            limit = 2 * ncells * 1e-10 * scale / volume
+            e = abs(got - inflow[name])
+            worst = max(worst, e / limit)
+            print("  %s: entering %.12g of the granular volume, the PSD's %.12g"
+                  " (difference %.2g, limit %.2g)" % (name, got, inflow[name], e, limit))
+            check(e <= limit, "%s: the volume entering is %.6g of the granular inflow,"
+                  " the PSD's %.6g (difference %.3g > %.3g)"
+                  % (name, got, inflow[name], e, limit))
+        print("  worst difference %.2g of its limit; granular volume %.4g cell volumes"
+              % (worst, volume))
+    return test
+
+
+def test_write_to_file_false(args):
+    """Item 3: writeToFile false with layers runs (it dereferenced a null
+    file pointer at start-up) and writes no file: the layer output is the
+    bed-depth line of the log at each output time (0.1, 0.2 s)."""
+    case = dq.prepare(args, "writeToFileFalse", 0.2)
+    add_function_entry(case, "writeToFile", "false")
+    rc = interfoam(case, allow_failure=True)
+    check(rc == 0, "writeToFile false: interFoam exited %d" % rc)
+    dq.check_log(case, 200)
+    out = os.path.join(case, "postProcessing")
+    written = [os.path.join(d, f) for d, _, files in os.walk(out) for f in files]
+    check(not written, "writeToFile false: files written: %s" % written)
+    depth = re.findall(r"^dqmomSegregation segregation: bed depth", log_text(case), re.M)
+    check(len(depth) == 2, "writeToFile false: %d bed-depth lines in the log, expected 2"
+          " (t = 0.1, 0.2 s)" % len(depth))
+    print("  writeToFile false: 200 steps, no file under postProcessing, 2 layer lines")
+
+
+def layer_run(args, name, write_interval):
+    """The column over 20 steps with transportInterval 5 and the layers
+    written every write_interval steps (None: the default writeControl,
+    every step): (log, flow steps of each population-balance step)."""
+    case = dq.prepare(args, name, 0.02, {"writeControl": None, "writeInterval": None})
+    add_function_entry(case, "transportInterval", "5")
+    if write_interval:
+        add_function_entry(case, "writeControl", "timeStep")
+        add_function_entry(case, "writeInterval", str(write_interval))
+    interfoam(case)
+    return case, log_text(case), dq.population_balance_steps(case)
+
+
+WARNING = ("layers with writeControl timeStep, writeInterval 1: every layer row brings the"
+           " population balance up to date, so it advances every 1 flow step(s), not every 5")
+
+
+def test_layers_write_interval(args):
+    """Item 4: the default writeControl (every step) with layers and
+    transportInterval 5: a start-up warning says that the layer rows make
+    the population balance advance every step (and the log shows it:
+    20 steps of 1); writeInterval 5: no warning, 4 steps of 5 and a
+    layers.dat row per step."""
+    _, log, steps = layer_run(args, "layersEveryStep", None)
+    check(" ".join(WARNING.split()) in " ".join(log.split()),
+          "layers every step: no start-up warning '%s...'" % WARNING[:60])
+    check(steps == [1] * 20, "layers every step: population-balance steps of %s flow"
+          " steps, the warning says 20 of 1" % steps)
+    case, log, steps = layer_run(args, "layersEvery5", 5)
+    check("layers with writeControl" not in log, "writeInterval 5: a warning")
+    check(steps == [5] * 4, "writeInterval 5: population-balance steps of %s, expected"
+          " 4 of 5" % steps)
+    rows = dq.read_layers(dq.layers_file(case))
+    times = sorted({t for t, _ in rows})
+    check(times == [0.005, 0.01, 0.015, 0.02], "writeInterval 5: layer rows at %s" % times)
+    print("  default writeControl: warning and 20 steps of 1; writeInterval 5: none,"
+          " 4 steps of 5, rows at %s s" % times)
+
+
+def test_cyclic_ami(args):
+    """Risk 'rotational cyclics and cyclicAMI': the column's cyclic pair
+    as cyclicAMI (translational): a FatalError naming the patch and what
+    is supported, not a run with an approximately conservative exchange
+    (before: a run without segregation)."""
+    case = dq.prepare(args, "cyclicAMI", 0.002)
+    mesh = os.path.join(case, "system", "blockMeshDict")
+    text = open(mesh).read()
+    for patch, other, sign in (("upstream", "downstream", ""), ("downstream", "upstream", "-")):
+        text, n = re.subn(r"(%s\s*\{\s*)type cyclic;\s*neighbourPatch %s;" % (patch, other),
+                          r"\g<1>type cyclicAMI; neighbourPatch %s; transform translational;"
+                          r" separationVector (%s0.02 0 0);" % (other, sign), text)
+        check(n == 1, "cyclicAMI: no cyclic patch %s in the column's blockMeshDict" % patch)
+    open(mesh, "w").write(text)
+    dq.run(["blockMesh"], case, "log.blockMesh.ami")
+    for field in ("U", "alpha.solid", "p_rgh"):
+        path = os.path.join(case, "0", field)
+        text = re.sub(r"type\s+cyclic;", "type cyclicAMI;", open(path).read())
+        open(path, "w").write(text)
+    rc = interfoam(case, allow_failure=True)
+    log = log_text(case)
+    # (an IO error: functionObjectList would turn a FatalError of the
+    # construction into a warning and run on without the function object)
+    check(rc != 0 and "FOAM FATAL IO ERROR" in log,
+          "cyclicAMI: no FatalIOError (exit %d)" % rc)
+    error = " ".join(log.split("FOAM FATAL IO ERROR", 1)[1].split())
+    for text in ("patch upstream (type cyclicAMI)", "only approximately conservative",
+                 "Supported coupled patches: processor and translational"):
+        check(text in error, "cyclicAMI: the error does not say '%s'" % text)
+    check("segregation Co" not in log, "cyclicAMI: the run went on")
+    print("  cyclicAMI: FatalError naming patch upstream")
+
+
+STEP = re.compile(r"^dqmomSegregation segregation: segregation Co .*, w in \[(\S+), (\S+)\],"
+                  r" nodes outside the PSD range (\d+)", re.M)
+
+
+def check_realizable(case, name, d_range, n_steps):
+    """Every step's log line: weights in [0, 1] (1e-12: the solves' round-
+    off) and no node sigma/w outside the PSD range; the written nodes in
+    the range in the granular cells at the end."""
+    steps = STEP.findall(log_text(case))
+    check(len(steps) == n_steps, "%s: %d step lines, expected %d" % (name, len(steps), n_steps))
+    w_min = min(float(a) for a, _, _ in steps)
+    w_max = max(float(b) for _, b, _ in steps)
+    outside = max(int(c) for _, _, c in steps)
+    check(w_min >= -1e-12 and w_max <= 1 + 1e-12,
+          "%s: weights in [%.3g, %.3g] over the run, outside [0, 1]" % (name, w_min, w_max))
+    check(outside == 0, "%s: up to %d nodes outside the PSD range in a step" % (name, outside))
+    t = dq.time_dirs(case)[-1]
+    granular = dq.read_field(case, t, "alpha.solid") >= 1e-3
+    for a in (1, 2):
+        xi = dq.read_field(case, t, "node%d" % a)[granular]
+        check(xi.min() >= d_range[0] * (1 - 1e-10) and xi.max() <= d_range[1] * (1 + 1e-10),
+              "%s: node%d in [%.10g, %.10g] m, the PSD's [%.10g, %.10g]"
+              % (name, a, xi.min(), xi.max(), d_range[0], d_range[1]))
+    return w_min, w_max
+
+
+def crossing_nodes(args, name, d1, d2, end, extra=None, edit=None):
+    """The column with a two-class PSD (d1, d2 [m], half each) and nodes
+    that cross: xi1 = d1 + (dm - d1) s, xi2 = d2 - (d2 - dm) s, s = z/H
+    (dm the mid diameter, H the bed depth; s = 1 above): the nodes collapse
+    at the surface, where the sources (Eq. 18, ~ 1/(xi1 - xi2)^2) are
+    largest, and are d1, d2 at the base. Weights 1/2 each. edit(case):
+    a change of the case before the run."""
+    functions = {"psdFile": None}
+    functions.update(extra or {})
+    case = dq.prepare(args, name, end, functions)
+    set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", repr(end))
+    add_function_entry(case, "psd", "((%r 0.5) (%r 0.5))" % (d1, d2))
+    z = dq.read_field(case, "0", "C")[:, 2]
+    sz = np.minimum(z / 0.015, 1.0)
+    dm = 0.5 * (d1 + d2)
+    x = (d1 + (dm - d1) * sz, d2 - (d2 - dm) * sz)
+    for a in range(2):
+        dq.write_initial_field(case, "weight%d" % (a + 1), np.full(len(z), 0.5), "[0 0 0 0 0 0 0]")
+        dq.write_initial_field(case, "sigma%d" % (a + 1), 0.5 * x[a], "[0 1 0 0 0 0 0]")
+    if edit:
+        edit(case)
+    interfoam(case)
+    check("reading sigma1 from time 0" in log_text(case), "%s: the initial fields were not read"
+          % name)
+    return case
+
+
+def test_near_collapse(args):
+    """Risk 'near node collapse': nodes that cross (collapse at the bed's
+    surface) in a nearly monodisperse PSD (1.25 mm and 1.25 mm (1 + 1e-5):
+    separations from 1e-5 down to 0, below and above the collapse
+    tolerance 1e-6) and in a bimodal one (0.5 and 2 mm), 0.5 s with
+    segregation (c 6e4) and diffusion (D 1.2e-5): every step's weights in
+    [0, 1], no node outside the PSD's range, the written nodes in it."""
+    for name, d1, d2 in (("nearlyMonodisperse", 1.25e-3, 1.25e-3 * (1 + 1e-5)),
+                         ("bimodal", 0.5e-3, 2e-3)):
+        case = crossing_nodes(args, name, d1, d2, 0.5)
+        w_min, w_max = check_realizable(case, name, (d1, d2), 500)
+        print("  %s: 500 steps, weights in [%.6g, %.6g], nodes in the PSD range"
+              % (name, w_min, w_max))
+
+
+def test_node_clipping(args):
+    """Risk 'nodes are not clipped': one bed cell with weight2 1e-11 (above
+    the 1e-12 below which a node is the PSD's) and sigma2 0, the round-off
+    state of a nearly vanished node: xi2 = sigma2/weight2 = 0, log 0 for
+    logRatio and 1/0 for harmonic. With the nodes clipped to the PSD range
+    both run 20 steps with finite fields and nodes in the range."""
+    for closure in ("logRatio", "harmonic"):
+        name = "nodeClipping_" + closure
+        case = dq.prepare(args, name, 0.02)
+        set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", "0.01")
+        add_function_entry(case, "segregationVelocity", closure)
+        z = dq.read_field(case, "0", "C")[:, 2]
+        # the PSD's two-node state elsewhere
+        rows = [r.split(",") for r in open(os.path.join(case, "constant", "psd.csv"))
+                .read().split()[1:]]
+        dc = np.array([float(r[0]) for r in rows]) * 1e-3
+        fc = np.array([float(r[1]) for r in rows])
+        w, x = dq.two_node_quadrature([(fc * dc ** k).sum() for k in range(4)])
+        cell = int(np.argmin(np.abs(z - 0.005)))
+        fields = {"weight1": np.full(len(z), w[0]), "weight2": np.full(len(z), w[1]),
+                  "sigma1": np.full(len(z), w[0] * x[0]), "sigma2": np.full(len(z), w[1] * x[1])}
+        fields["weight2"][cell] = 1e-11
+        fields["weight1"][cell] = 1 - 1e-11
+        fields["sigma1"][cell] = (1 - 1e-11) * x[0]
+        fields["sigma2"][cell] = 0.0
+        for f, v in fields.items():
+            dq.write_initial_field(case, f, v, "[0 1 0 0 0 0 0]" if f.startswith("sigma")
+                                   else "[0 0 0 0 0 0 0]")
+        rc = interfoam(case, allow_failure=True)
+        log = log_text(case)
+        check(rc == 0, "%s: interFoam exited %d (%s)" % (name, rc, "non-finite"
+              if "not finite" in log or "nan" in log.lower() else "see its log"))
+        dq.check_log(case, 20)
+        for t in ("0.01", "0.02"):
+            for f in ("weight1", "weight2", "sigma1", "sigma2", "node1", "node2", "dMean"):
+                v = dq.read_field(case, t, f)
+                check(np.all(np.isfinite(v)), "%s: %s not finite at %s s" % (name, f, t))
+        check_realizable(case, name, dq.PSD_RANGE_M, 20)
+        print("  %s: xi2 = 0 in one cell clipped: 20 finite steps" % closure)
+
+
+END = 0.02
+
+
+def max_iter(case, n):
+    set_entry(os.path.join(case, "system", "fvSolution"), 'solvers/"(weight|sigma).*"/maxIter',
+              str(n))
+
+
+def test_fused_stagnation(args):
+    """Risk 'fusedGaussSeidel stops before tolerance': a diffusion-dominated
+    column (D 1e-2: diffusion number D dt/dz^2 = 40 per step, a Gauss-Seidel
+    sweep takes about 3 % off the residual; c 1e12: no segregation) from
+    crossing nodes, 0.02 s, maxIter 3000: the fused sweep must go on to the
+    tolerance (1e-13) or the residual's round-off floor, as PBiCGStab
+    (1e-14) does: fields within 2e-10 of PBiCGStab's, not stop at the first
+    iteration that takes less than 10 % off the residual (before: 2e-9). With
+    maxIter 4 the tolerance is out of reach: a warning naming the field and
+    its residual."""
+    names = ["weight1", "weight2", "sigma1", "sigma2"]
+    extra = {"D": "1e-2", "c": "1e12"}
+    d = (0.5e-3, 2e-3)
+    fused = crossing_nodes(args, "stagnationFused", d[0], d[1], END, extra,
+                           lambda case: max_iter(case, 3000))
+    check(re.search(r"^fusedGaussSeidel:  Solving for sigma2", log_text(fused), re.M),
+          "stagnation: no fusedGaussSeidel solve in the log")
+
+    reference = crossing_nodes(args, "stagnationReference", d[0], d[1], END, extra,
+                               dq.to_pbicgstab)
+    # the sweeps stop at the residual's round-off floor (10 SMALL of the
+    # rows' terms), amplified by the condition of the rows (1 + 4 x 40)
+    # over 20 steps: 1e-14 x 160 x 20 = 3e-11; before, the first slow
+    # iteration stopped them, 2e-9 off
+    worst = dq.compare_fields(reference, repr(END), fused, repr(END), names, 2e-10)
+    check("not converged" not in log_text(fused), "stagnation: a not-converged warning")
+    sweeps = [int(n) for n in re.findall(r"^fusedGaussSeidel:  Solving for sigma1, .*"
+                                         r"No Iterations (\d+)", log_text(fused), re.M)]
+    print("  fused against PBiCGStab, D 1e-2: fields agree to %.3g (%d-%d sweeps a step)"
+          % (worst, min(sweeps), max(sweeps)))
+    few = crossing_nodes(args, "stagnationMaxIter", d[0], d[1], 0.01, extra,
+                         lambda case: max_iter(case, 4))
+    m = re.search(r"fusedGaussSeidel: (\w+) not converged after (\d+) sweeps \(maxIter 4\):"
+                  r" residual (\S+), tolerance 1e-13", " ".join(log_text(few).split()))
+    check(m, "stagnation: maxIter 4 gave no warning naming the field and its residual")
+    print("  maxIter 4: warning for %s (%s sweeps, residual %s)" % m.groups())
+
+
+TESTS = {
+    "inflowAware": inflow_aware("dqmom"),
+    "inflowAwareClasses": inflow_aware("classes"),
+    # one population-balance step per 4 flow steps: the inflow faces are
+    # those of the interval's mean phase flux (setInflowFaces)
+    "inflowAwareInterval": inflow_aware("dqmom", {"transportInterval": "4"}),
+    "writeToFileFalse": test_write_to_file_false,
+    "layersWriteInterval": test_layers_write_interval,
+    "cyclicAMI": test_cyclic_ami,
+    "nearCollapse": test_near_collapse,
+    "nodeClipping": test_node_clipping,
+    "fusedStagnation": test_fused_stagnation,
+}
+
+
+def main():
+    args = dq.parse_arguments(__doc__, TESTS)
+    return 1 if args is None else dq.run_test(TESTS, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
