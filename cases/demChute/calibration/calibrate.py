@@ -120,7 +120,9 @@ def _load_run(folder, t_end):
             "psd": psd if os.path.isfile(psd) else os.path.join(TOP, "data",
                                                                 "seed_psd_10class.csv"),
             "layers": os.path.join(folder, "layers.csv"),
-            "velocity": os.path.join(folder, "velocity.csv")}
+            "velocity": os.path.join(folder, "velocity.csv"),
+            # the grain density of the run (Allrun -rho; 2000, Table 2, before it recorded it)
+            "rho_p": float(info.get("material", {}).get("rho_kg_m3", 2000.0))}
 
 
 def set_flags(run):
