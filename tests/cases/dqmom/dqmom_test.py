@@ -42,7 +42,7 @@ frozenFlow) to a work folder, runs /usr/bin/interFoam and checks:
              population-balance steps; restart (0 -> 2 s against 1 + 1 s)
              to 1e-10, the budget read from the restart time's state;
              2 ranks against serial to 1e-6.
-  nonFinite  a 1e300 weighted node: FatalError naming field, cell and time,
+  nonFinite  a NaN weighted node (of a 1e-7 weight): FatalError naming field, cell and time,
              last good state written to segregation.lastGood/0 (no time folder).
   bad        a bad dictionary (--variant) stops at start-up with a
              FOAM FATAL IO ERROR naming the entry.
@@ -655,6 +655,23 @@ def test_surface_shear(args):
     print("PASS surfaceShear")
 
 
+def write_binary_field(path, name, values, dims):
+    """A volScalarField file in OpenFOAM's binary format (which, unlike
+    ascii, can hold a NaN), zero gradient on the non-constraint patches."""
+    import struct
+    head = ("FoamFile\n{\n    version 2.0;\n    format binary;\n"
+            "    arch \"LSB;label=32;scalar=64\";\n    class volScalarField;\n"
+            "    object %s;\n}\ndimensions %s;\ninternalField nonuniform List<scalar> %d("
+            % (name, dims, len(values)))
+    tail = (");\nboundaryField\n{\n    \".*\" { type zeroGradient; }\n"
+            "    \"(upstream|downstream)\" { type cyclic; }\n"
+            "    frontAndBack { type empty; }\n}\n")
+    with open(path, "wb") as f:
+        f.write(head.encode())
+        f.write(struct.pack("<%dd" % len(values), *values))
+        f.write(tail.encode())
+
+
 def write_initial_field(case, name, values, dims):
     """0/<name> for the column: nonuniform internal field, zero-gradient at
     the base and the top, cyclic and empty as the mesh (repr: the shortest
@@ -776,21 +793,31 @@ def test_sources(args):
 
 
 def test_non_finite(args):
-    # One cell's weighted node of 1e300 overflows the moments (xi^3) in the
-    # first step: the run must stop naming the field, cell and time, after
-    # writing the last good state (the start state, time 0). Floating-point
-    # trapping is off so that the non-finite value reaches the check.
+    # One cell's weighted node is NaN (binary field: ascii cannot hold it)
+    # where its weight is 1e-7, below what the start-up realizability check
+    # looks at (a significant weight with a node outside the PSD's range is
+    # refused before any step: robust.unrealizableInitialNode; nodes are
+    # clipped to the PSD's range, so a merely huge sigma no longer
+    # overflows): the NaN reaches the moments in the first step, and the
+    # run must stop naming the field, cell and time, after writing the last
+    # good state (the start state, time 0). Floating-point trapping is off
+    # so that the non-finite value reaches the check.
     case = prepare(args, "nonFinite", 0.005)
-    # all four fields (a partial set is an error): the inflow state with
-    # one cell's sigma1 at 1e300
+    # all four fields (a partial set is an error): the inflow state, with
+    # cell 10 holding nearly only node 2 and a NaN sigma1
     w = (0.3940459863834247, 1 - 0.3940459863834247)
     x = (0.0009190503817252981, 0.0014)
     for a in range(2):
-        write_initial_field(case, "weight%d" % (a + 1), np.full(40, w[a]), "[0 0 0 0 0 0 0]")
-        sigma = np.full(40, w[a] * x[a])
+        weight = np.full(40, w[a])
+        weight[10] = 1e-7 if a == 0 else 1 - 1e-7
+        write_initial_field(case, "weight%d" % (a + 1), weight, "[0 0 0 0 0 0 0]")
+        sigma = weight * x[a]
         if a == 0:
-            sigma[10] = 1e300
-        write_initial_field(case, "sigma%d" % (a + 1), sigma, "[0 1 0 0 0 0 0]")
+            sigma[10] = float("nan")
+            write_binary_field(os.path.join(case, "0", "sigma1"), "sigma1", sigma,
+                               "[0 1 0 0 0 0 0]")
+        else:
+            write_initial_field(case, "sigma%d" % (a + 1), sigma, "[0 1 0 0 0 0 0]")
     env_sigfpe = os.environ.get("FOAM_SIGFPE")
     os.environ["FOAM_SIGFPE"] = "false"
     try:

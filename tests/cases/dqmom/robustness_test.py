@@ -1059,23 +1059,6 @@ def interpolation_default_none(case):
         set_entry(schemes, "interpolationSchemes/" + key, "linear", add=True)
 
 
-def write_binary_field(path, name, values, dims):
-    """A volScalarField file in OpenFOAM's binary format (which, unlike
-    ascii, can hold a NaN), zero gradient on the non-constraint patches."""
-    import struct
-    head = ("FoamFile\n{\n    version 2.0;\n    format binary;\n"
-            "    arch \"LSB;label=32;scalar=64\";\n    class volScalarField;\n"
-            "    object %s;\n}\ndimensions %s;\ninternalField nonuniform List<scalar> %d("
-            % (name, dims, len(values)))
-    tail = (");\nboundaryField\n{\n    \".*\" { type zeroGradient; }\n"
-            "    \"(upstream|downstream)\" { type cyclic; }\n"
-            "    frontAndBack { type empty; }\n}\n")
-    with open(path, "wb") as f:
-        f.write(head.encode())
-        f.write(struct.pack("<%dd" % len(values), *values))
-        f.write(tail.encode())
-
-
 def periodic_chute_copy(args, name, end="3e-4", segregation=True):
     """cases/periodicChute in WORK/name with this build's library, to end,
     meshed and initialised (setFields), with or without its function object."""
@@ -1235,7 +1218,7 @@ def test_muI_nan_diameter(args):
     n = len(dq.read_field(case, "0", "C"))
     d = [1.2e-3] * n
     d[3] = float("nan")
-    write_binary_field(os.path.join(case, "0", "dBad"), "dBad", d, "[0 1 0 0 0 0 0]")
+    dq.write_binary_field(os.path.join(case, "0", "dBad"), "dBad", d, "[0 1 0 0 0 0 0]")
     env = dict(os.environ, FOAM_SIGFPE="false")
     rc = dq.runcase.run(["interFoam"], case, "log.interFoam", check=False, env=env)
     log = log_text(case)
