@@ -150,7 +150,8 @@ def set_up_case(case, dem, mu, entries, cells, t_end):
     params = os.path.join(case, "constant", "chuteParameters")
     d_mean = 1e-3 * sum(d * v for d, v in dem["psd"]) / sum(v for _, v in dem["psd"])
     for key, value in (("theta", dem["theta"]), ("bedDepth", dem["depth"]),
-                       ("rhoBulk", dem["phi"] * dem["rho_p"]), ("rhoP", dem["rho_p"]), ("d", d_mean),
+                       ("rhoBulk", dem["phi"] * dem["rho_p"]), ("rhoP", dem["rho_p"]),
+                       ("d", d_mean),
                        ("muS", mu["muS"]), ("mu2", mu["mu2"]), ("I0", mu["I0"]),
                        ("pRef", P_REF)):
         foamdict.set_entry(params, key, "%.9g" % value)
@@ -298,7 +299,8 @@ def main(argv):
         raise Failure("--cells %d: expected at least 3 cells across the bed" % args.cells)
     dem = load_dem(os.path.join(HERE, "results", args.run))
     t_end = dem["t_end"] if args.end is None else args.end
-    cal = os.path.abspath(args.calibration) if args.calibration else os.path.join(HERE, "calibration")
+    cal = (os.path.abspath(args.calibration) if args.calibration
+           else os.path.join(HERE, "calibration"))
     own = args.calibration is not None
     if args.set == "paper":
         mu, flags = dict(PAPER_MU), list(PAPER_FLAGS)

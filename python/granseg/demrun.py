@@ -109,7 +109,8 @@ def time_step(trayleigh, dt_text=None):
     if frac > DT_MAX_FRACTION + 1e-12:
         raise PlanError("-dt %s is %.0f %% of the Rayleigh time %.4g s of the smallest grain "
                         "(at most 20 %% allowed: -dt <= %.3g s)"
-                        % (dt_text or "%g" % dt, 100 * frac, trayleigh, DT_MAX_FRACTION * trayleigh))
+                        % (dt_text or "%g" % dt, 100 * frac, trayleigh,
+                           DT_MAX_FRACTION * trayleigh))
     return dt, frac
 
 
