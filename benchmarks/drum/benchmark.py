@@ -31,15 +31,10 @@ DEM_RUN = os.path.join(TOP, "cases", "demDrum", "results", "drum10s", "run.json"
 
 
 def read_cost(case):
-    path = os.path.join(case, "postProcessing", "cost.dat")
-    cost = {}
-    for line in foamcase.read_text(path).splitlines():
-        if "," in line and not line.startswith("#"):
-            k, v = line.split(",", 1)
-            cost[k] = v
+    cost = drum.read_cost(case)
     for key in ("solverClockTime_s", "solverExecutionTime_s", "timeSteps", "cells"):
         if not cost.get(key):
-            raise runcase.RunError("%s: no %s" % (path, key))
+            raise runcase.RunError("%s/postProcessing/cost.dat: no %s" % (case, key))
     return cost
 
 

@@ -198,27 +198,10 @@ def read_patch_series_columns(case, name):
 
 
 def read_cost(case):
-    """postProcessing/cost.dat and the time steps of log.interFoam."""
-    cost = {}
-    path = os.path.join(case, "postProcessing", "cost.dat")
-    if os.path.isfile(path):
-        for line in open(path):
-            if line.startswith("#") or line.startswith("key,"):
-                continue
-            k, _, v = line.strip().partition(",")
-            cost[k] = v
-    log = os.path.join(case, "log.interFoam")
-    if os.path.isfile(log):
-        text = runcase.read_log(case)
-        solver = runcase.solver_cost(text)
-        dts, clocks = solver["dt"], solver["clock"]
-        if dts:
-            cost["dtMin_s"] = min(dts)
-            cost["dtMedian_s"] = float(np.median(dts))
-            cost["dtMax_s"] = max(dts)
-        cost["logSteps"] = solver["steps"]
-        if clocks:
-            cost["logClock_s"] = clocks[-1]
+    """postProcessing/cost.dat and the time steps of log.interFoam
+    (runcase.case_cost), and whether the function object and muI ran."""
+    cost, text = runcase.case_cost(case)
+    if text is not None:
         cost["segregationRan"] = "\ndqmomSegregation segregation" in text
         cost["muISelected"] = "Selecting viscosityModel muI" in text
     return cost

@@ -384,31 +384,14 @@ def read_series(case, name):
 
 def read_cost(case):
     """postProcessing/cost.dat (key -> text) and, from log.interFoam, the
-    time steps' sizes and the solver's clock."""
-    cost = {}
-    path = os.path.join(case, "postProcessing", "cost.dat")
-    if os.path.isfile(path):
-        for line in open(path):
-            if line.startswith("#") or line.startswith("key,"):
-                continue
-            k, _, v = line.strip().partition(",")
-            cost[k] = v
-    if os.path.isfile(os.path.join(case, "log.interFoam")):
-        text = runcase.read_log(case)
-        solver = runcase.solver_cost(text)
-        if solver["dt"]:
-            cost["dtMin_s"] = min(solver["dt"])
-            cost["dtMedian_s"] = float(np.median(solver["dt"]))
-            cost["dtMax_s"] = max(solver["dt"])
-        cost["logSteps"] = solver["steps"]
-        if solver["clock"]:
-            cost["logClock_s"] = solver["clock"][-1]
+    time steps' sizes and the solver's clock (runcase.case_cost), and
+    whether muI ran on the pressure field."""
+    cost, text = runcase.case_cost(case)
+    if text is not None:
         cost["muISelected"] = "Selecting viscosityModel muI" in text
         cost["muIPressure"] = "granular pressure p - pRef from field p" in text
     return cost
 
-
-# ------------------------------------------------------------------ report
 
 def centre_index(stations):
     """The station nearest s = 0 (the foot of the perpendicular from the

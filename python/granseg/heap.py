@@ -28,7 +28,7 @@ import re
 
 import numpy as np
 
-from granseg import chute, foamcase, foamdict
+from granseg import chute, foamcase, foamdict, runcase
 
 PARAMETERS = ("width", "height", "span", "inletStart", "inletEnd", "ventStart", "inletSpeed",
               "muS", "mu2", "I0", "rhoP", "rhoBulk", "c", "D", "endTime", "writeInterval")
@@ -493,15 +493,8 @@ def figure_mixing(result):
 
 
 def read_cost(case):
-    cost = {}
-    path = os.path.join(case, "postProcessing", "cost.dat")
-    if os.path.isfile(path):
-        for line in open(path):
-            if line.startswith("#") or line.startswith("key,"):
-                continue
-            k, _, v = line.strip().partition(",")
-            cost[k] = v
-    return cost
+    """postProcessing/cost.dat (runcase.case_cost)."""
+    return runcase.case_cost(case)[0]
 
 
 def write_report(case, out, tool="makeReport.py"):
@@ -627,7 +620,7 @@ def write_report(case, out, tool="makeReport.py"):
                  "diffused in at the inlet [m^3]"], rows)
 
         cost = read_cost(case)
-        if cost:
+        if "timeSteps" in cost:
             r.add("## Cost")
             r.add()
             r.paragraph("%s cells, %s rank(s), %s time steps to %s s: interFoam %s s clock "

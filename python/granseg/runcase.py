@@ -75,6 +75,35 @@ def solver_cost(text):
     }
 
 
+def case_cost(case):
+    """What a case's Allrun recorded of its cost, postProcessing/cost.dat
+    (key -> text; rows 'key,value'), and, from log.interFoam when it
+    exists, the time steps' sizes (dtMin_s, dtMedian_s, dtMax_s), their
+    number (logSteps) and the solver's last clock (logClock_s). Returns
+    (cost, the log's text or None)."""
+    import numpy as np
+    cost = {}
+    path = os.path.join(case, "postProcessing", "cost.dat")
+    if os.path.isfile(path):
+        for line in open(path):
+            if line.startswith("#") or line.startswith("key,"):
+                continue
+            k, _, v = line.strip().partition(",")
+            cost[k] = v
+    if not os.path.isfile(os.path.join(case, "log.interFoam")):
+        return cost, None
+    text = read_log(case)
+    solver = solver_cost(text)
+    if solver["dt"]:
+        cost["dtMin_s"] = min(solver["dt"])
+        cost["dtMedian_s"] = float(np.median(solver["dt"]))
+        cost["dtMax_s"] = max(solver["dt"])
+    cost["logSteps"] = solver["steps"]
+    if solver["clock"]:
+        cost["logClock_s"] = solver["clock"][-1]
+    return cost, text
+
+
 def population_balance_steps(text, name="segregation"):
     """Flow time steps of each population-balance step of the
     dqmomSegregation function object 'name' in a solver log's text: its

@@ -528,23 +528,31 @@ TESTS = {"geometry": test_geometry, "layers": test_layers, "surface": test_surfa
          "bad": test_bad, "userMaterial": test_userMaterial}
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__,
+def run_main(tests, module, doc):
+    """The command line of a DEM test script: --top, --work and one test of
+    tests, each called with (granseg.<module>, args); exit status 1 on a
+    Failure."""
+    import importlib
+    p = argparse.ArgumentParser(description=doc,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--top", required=True, help="repository root")
     p.add_argument("--work", required=True, help="scratch folder")
-    p.add_argument("test", choices=sorted(TESTS))
+    p.add_argument("test", choices=sorted(tests))
     args = p.parse_args()
     args.top = os.path.abspath(args.top)
     os.makedirs(args.work, exist_ok=True)
-    from granseg import dem
+    mod = importlib.import_module("granseg." + module)
     try:
-        TESTS[args.test](dem, args)
+        tests[args.test](mod, args)
     except Failure as e:
         print("FAIL %s: %s" % (args.test, e))
         return 1
     print("PASS %s" % args.test)
     return 0
+
+
+def main():
+    return run_main(TESTS, "dem", __doc__)
 
 
 if __name__ == "__main__":

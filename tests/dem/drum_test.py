@@ -50,7 +50,6 @@ Usage: drum_test.py --top REPO --work DIR TEST.  Exit status 0 when every
 check passes, 1 otherwise (one line per failure).
 """
 
-import argparse
 import json
 import math
 import os
@@ -62,18 +61,7 @@ import tarfile
 
 import numpy as np
 
-
-class Failure(Exception):
-    pass
-
-
-def check(cond, msg):
-    if not cond:
-        raise Failure(msg)
-
-
-def close(a, b, tol, what):
-    check(abs(a - b) <= tol, "%s: %.12g, expected %.12g (tolerance %g)" % (what, a, b, tol))
+from dem_test import Failure, check, close, one_line_error, run_main  # noqa: E402
 
 
 # ---- wall --------------------------------------------------------------------------------
@@ -387,13 +375,6 @@ def test_tiny(drum, args):
 
 # ---- bad input ----------------------------------------------------------------------------------
 
-def one_line_error(p, what):
-    lines = [line for line in p.stderr.strip().splitlines() if line.strip()]
-    check(p.returncode != 0, "%s: exit status 0" % what)
-    check(len(lines) == 1, "%s: %d lines on stderr: %s" % (what, len(lines), lines))
-    return lines[0]
-
-
 def run_limited(cmd, timeout=60):
     """subprocess.run in its own session; on timeout the whole session is ended (a bad
     option accepted by mistake would otherwise start a long LIGGGHTS run)."""
@@ -451,22 +432,7 @@ TESTS = {"wall": test_wall, "segregation": test_segregation, "surface": test_sur
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--top", required=True, help="repository root")
-    p.add_argument("--work", required=True, help="scratch folder")
-    p.add_argument("test", choices=sorted(TESTS))
-    args = p.parse_args()
-    args.top = os.path.abspath(args.top)
-    os.makedirs(args.work, exist_ok=True)
-    from granseg import demdrum as drum
-    try:
-        TESTS[args.test](drum, args)
-    except Failure as e:
-        print("FAIL %s: %s" % (args.test, e))
-        return 1
-    print("PASS %s" % args.test)
-    return 0
+    return run_main(TESTS, "demdrum", __doc__)
 
 
 if __name__ == "__main__":

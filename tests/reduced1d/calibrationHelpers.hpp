@@ -5,10 +5,29 @@
 #include <string>
 #include <vector>
 
+#include "helpers.hpp"
 #include "r1d/calibration.hpp"
 
 namespace r1dtest
 {
+
+// The paper's PSD with the model m: cells, the largest step [s], the end
+// time [s] and the time scheme (the calibration tests' fast runs).
+inline r1d::PredictionOptions fastRun(const r1d::ModelParameters& m, int cells,
+                                      double maxStep, double tEnd,
+                                      r1d::TimeScheme scheme = r1d::PredictionOptions().timeScheme)
+{
+    r1d::PredictionOptions o;
+    o.model = m;
+    const seg::Psd psd = paperPsd();
+    o.psdDiameterMm = psd.diameters();
+    o.psdFraction = psd.fractions();
+    o.cells = cells;
+    o.timeScheme = scheme;
+    o.maxStep = maxStep;
+    o.tEnd = tEnd;
+    return o;
+}
 
 // Options fitting the named parameters (their default bounds).
 inline r1d::CalibrationOptions fitting(const std::vector<std::string>& names)

@@ -28,15 +28,7 @@ namespace
 
 PredictionOptions fastOptions(const ModelParameters& m)
 {
-    PredictionOptions o;
-    o.model = m;
-    const seg::Psd psd = paperPsd();
-    o.psdDiameterMm = psd.diameters();
-    o.psdFraction = psd.fractions();
-    o.cells = 60;
-    o.maxStep = 0.02;
-    o.tEnd = 6.0;
-    return o;
+    return fastRun(m, 60, 0.02, 6.0);
 }
 
 // Layer M1 every 0.1 s to 6 s from the truth, plus noise.

@@ -27,16 +27,7 @@ namespace
 
 PredictionOptions chute(const ModelParameters& m)
 {
-    PredictionOptions o;
-    o.model = m;
-    const seg::Psd psd = paperPsd();
-    o.psdDiameterMm = psd.diameters();
-    o.psdFraction = psd.fractions();
-    o.cells = 60;
-    o.timeScheme = TimeScheme::bdf2;
-    o.maxStep = 0.02;
-    o.tEnd = 3.0;
-    return o;
+    return fastRun(m, 60, 0.02, 3.0, TimeScheme::bdf2);
 }
 
 // p's layer M1 plus noise as a layers.csv (the layers `keep` of every

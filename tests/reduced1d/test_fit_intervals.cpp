@@ -16,6 +16,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include "calibrationHelpers.hpp"
 #include "helpers.hpp"
 #include "r1d/calibration.hpp"
 #include "r1d/fitFile.hpp"
@@ -28,16 +29,8 @@ namespace
 
 PredictionOptions fast(const ModelParameters& m, double thetaDeg, double tEnd)
 {
-    PredictionOptions o;
-    o.model = m;
+    PredictionOptions o = fastRun(m, 30, 0.05, tEnd, TimeScheme::bdf2);
     o.model.chute.theta = thetaDeg * M_PI / 180.0;
-    const seg::Psd psd = paperPsd();
-    o.psdDiameterMm = psd.diameters();
-    o.psdFraction = psd.fractions();
-    o.cells = 30;
-    o.timeScheme = TimeScheme::bdf2;
-    o.maxStep = 0.05;
-    o.tEnd = tEnd;
     return o;
 }
 

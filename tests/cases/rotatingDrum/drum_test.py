@@ -165,11 +165,7 @@ def test_closed_box(top, work, name="closedBox", mules_corr=True, bound=1e-8):
                 "nProcs 1;\n")
 
     def run(*cmd):
-        log = os.path.join(case, "log." + cmd[0])
-        with open(log, "w") as f:
-            rc = subprocess.call(list(cmd), cwd=case, stdout=f, stderr=subprocess.STDOUT)
-        if rc != 0:
-            raise runcase.RunError("%s: %s failed (exit %d), see %s" % (name, cmd[0], rc, log))
+        runcase.run(list(cmd), case)
 
     run("blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
