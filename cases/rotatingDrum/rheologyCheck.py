@@ -19,8 +19,13 @@ by more than 2 % per second over those rows) carries less than tan(theta),
 so its row is an upper bound and is marked so. The laws default to the
 drum case's own (constant/drumParameters of the repository) and the chute
 DEM's mu(I) fit (cases/demChute/calibration/table.txt, first line).
+Each RUN's own stress (granseg.drumstress: interFoam's mixture stress,
+binned as the DEM's stress_map.csv) gives the same momentum budget at the
+axis as the DEM's; a RUN whose bed pressure is not granular (more than 5 %
+of the bed below pRef at a write time) is refused.
 Writes DIR/README.md (the verdict per law and profile), layers.csv (every
-flowing depth: source, h, gammaDot, p, I, each law's mu) and rheology.png.
+flowing depth: source, h, gammaDot, p, I, each law's mu), rheology.png and
+cfd<K>_stress_map.csv per RUN.
 The method and what it neglects: python/granseg/drumrheology.py.
 """
 
@@ -30,6 +35,8 @@ import math
 import os
 import re
 import sys
+import tempfile
+import warnings
 
 import numpy as np
 
@@ -37,7 +44,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(TOP, "python"))
 import granseg  # noqa: E402
-from granseg import drum, drumcompare, drumrheology, foamcase, outdir  # noqa: E402
+from granseg import drum, drumcompare, drumrheology, drumstress, foamcase, outdir  # noqa: E402,E501
 
 G = 9.81
 
@@ -45,7 +52,7 @@ G = 9.81
 def default_laws():
     params = drum.read_parameters(HERE)
     own = {"muS": float(params["muS"]), "mu2": float(params["mu2"]), "I0": float(params["I0"])}
-    laws = [("drum case (the paper's)", own)]
+    laws = [("drum case's", own)]
     path = os.path.join(TOP, "cases", "demChute", "calibration", "table.txt")
     with open(path) as f:
         first = f.readline()
@@ -92,8 +99,10 @@ def cfd_state(case, t_from, t_to):
                          % (case, t_from, t_to))
     k = drum.centre_index(results[0][1]["stations"])
     h = results[0][1]["h"]
-    alpha = np.nanmean([r["alpha_profiles"][k] for _, r in results], axis=0)
-    ut = np.nanmean([r["ut_profiles"][k] for _, r in results], axis=0)
+    with warnings.catch_warnings():     # depths in the air at every write time: NaN
+        warnings.simplefilter("ignore", RuntimeWarning)
+        alpha = np.nanmean([r["alpha_profiles"][k] for _, r in results], axis=0)
+        ut = np.nanmean([r["ut_profiles"][k] for _, r in results], axis=0)
     theta = float(np.mean([r["angle_deg"] for _, r in results]))
     # mu(I) of the run used the local mean diameter where dMean exists
     # (meanDiameterField), the constant d elsewhere: the same here
@@ -107,7 +116,9 @@ def cfd_state(case, t_from, t_to):
             x, z = r["surface"].point(np.full(len(h), r["stations"][k]), h)
             dm.append(np.ma.filled(mesh.interpolator(field)(x, z), np.nan))
     if dm:
-        d = np.nanmean(dm, axis=0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            d = np.nanmean(dm, axis=0)
     keep = np.isfinite(alpha) & np.isfinite(ut) & np.isfinite(d) & (h >= -1e-3)
     phi = alpha[keep] * float(params["rhoBulk"]) / float(params["rhoP"])
     state = drumrheology.local_rheology(h[keep], ut[keep], phi, theta, float(params["rhoP"]),
@@ -159,7 +170,20 @@ def main(argv=None):
             sys.stderr.write("rheologyCheck.py: error: --chute %s: %s\n" % (run, e))
             return 1
         profiles.append(("chute " + run, th, st, None, note))
+    budgets = [("DEM " + args.dem, theta, budget)] if budget is not None else []
+    cfd_maps = []
     for case in args.case:
+        try:
+            drumstress.check_bed_pressure(case, args.t_from, args.t_to)
+            rows, th_map, _ = drumstress.stress_map(case, args.t_from, args.t_to)
+            with tempfile.TemporaryDirectory() as scratch:
+                drumstress.write_stress_map(os.path.join(scratch, "stress_map.csv"), rows)
+                budgets.append(("CFD " + case, th_map, drumrheology.axis_budget(
+                    scratch, th_map, rho_p, G, args.budget_half_width)))
+        except (drumstress.StressError, drumrheology.RheologyError, OSError) as e:
+            sys.stderr.write("rheologyCheck.py: error: --case %s: %s\n" % (case, e))
+            return 1
+        cfd_maps.append(rows)
         th, st, law, n, local_d = cfd_state(case, args.t_from, args.t_to)
         profiles.append(("CFD " + case, th, st, law,
                          "%d write times, %s" % (n, "local dMean" if local_d else "constant d")))
@@ -167,7 +191,11 @@ def main(argv=None):
     try:
         folder = outdir.OwnedFolder(args.out, "cases/rotatingDrum/rheologyCheck.py")
         with folder as tmp:
-            write(tmp, profiles, laws, args, accel, measured, state, budget, chord, bed)
+            write(tmp, profiles, laws, args, accel, measured, state, budget, chord, bed,
+                  budgets)
+            for k, rows in enumerate(cfd_maps):
+                drumstress.write_stress_map(os.path.join(tmp, "cfd%d_stress_map.csv" % (k + 1)),
+                                            rows)
     except (outdir.OutputError, OSError) as e:
         sys.stderr.write("rheologyCheck.py: error: %s\n" % e)
         return 1
@@ -178,7 +206,7 @@ def main(argv=None):
 
 
 def write(folder, profiles, laws, args, accel=None, measured=None, dem_layer=None,
-          budget=None, chord=None, bed=None):
+          budget=None, chord=None, bed=None, budgets=()):
     lines = ["# The drum's flowing layer: can a mu(I) law hold it at its angle?", "",
              "granularSegregation %s. `cases/rotatingDrum/rheologyCheck.py --dem %s%s "
              "--from %g --to %g%s`. Method: `python/granseg/drumrheology.py` (the layer "
@@ -298,6 +326,22 @@ def write(folder, profiles, laws, args, accel=None, measured=None, dem_layer=Non
                           / budget["G"][deep]))) < 0.1
                       else "the budget does not close: a term is missing or the "
                            "along-surface derivatives are too noisy"), ""]
+    if budgets:
+        lines += ["## The momentum budget at the axis: the DEM and the CFD runs", "",
+                  "The same axis_budget for each: the DEM's stress_map.csv, and for a CFD run "
+                  "its own stress (`python/granseg/drumstress.py`: interFoam's mixture stress "
+                  "-p I + mu (grad U + grad U^T), binned as the DEM's, each write time in its "
+                  "own surface frame; cfd<K>_stress_map.csv). Shares of G, means over h = 3-10 "
+                  "mm; the CFD's residual checks the reconstruction (a continuum's budget "
+                  "closes exactly).", "",
+                  "| source | angle [deg] | basal tau | S (mean stress + difference) | M | "
+                  "residual | tau / sigma_n |", "|---|---|---|---|---|---|---|"]
+        for name, th, b in budgets:
+            sh = drumrheology.budget_shares(b)
+            lines.append("| %s | %.1f | %.2f | %.2f (%.2f + %.2f) | %.2f | %.2f | %.3f |" % (
+                name, th, sh["tau"], sh["S"], sh["S_mean"], sh["S_difference"], sh["M"],
+                sh["residual"], sh["tau_over_sigma_n"]))
+        lines += [""]
     if chord:
         lines += ["## The DEM's layer along the whole surface, in tensor form", "",
                   "stress_map.csv, `python/granseg/drumrheology.py` chord_rheology: per 2 mm "

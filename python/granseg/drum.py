@@ -679,8 +679,16 @@ def write_report(case, out, t_from=None):
     """OUT/README.md, figures, observables.csv (and surface.csv) of a run;
     returns the README's path."""
     from granseg.report import Report, fmt
+    from granseg import drumstress
     params = read_parameters(case)
     mesh = Mesh.read(case)
+    times = write_times(case, 0.0)
+    start = t_from if t_from is not None else (0.5 * times[-1][0] if times else 0.0)
+    if float(params["omega"]) == 0.0:
+        start = 0.0
+    # a bed whose pressure is no granular pressure is no result: refused
+    # before anything is written (drumstress.StressError is a ValueError)
+    pressure = drumstress.check_bed_pressure(case, start, mesh=mesh)
     os.makedirs(out, exist_ok=True)
     rep = Report(out)
     tilt = float(params["tilt"])
@@ -702,6 +710,15 @@ def write_report(case, out, t_from=None):
                      fmt(params["nuMax"]), fmt(params["gammaDotMin"]), fmt(params["omega"]),
                      fmt(params["gx"]), fmt(params["gz"]), fmt(params["maxCo"]),
                      fmt(params["maxAlphaCo"])))
+    if pressure:
+        worst = max(pressure, key=lambda e: e[1])
+        rep.paragraph("Bed pressure (granseg.drumstress.check_bed_pressure, the write times "
+                      "from %s s): at most %s %% of the bed's cells (alpha > 0.5) below muI's "
+                      "pRef (t = %s s), lowest p - pRef %s Pa; a run with more than %s %% is "
+                      "refused (its mu(I) has no friction there)."
+                      % (fmt(start), fmt(100.0 * worst[1]), fmt(worst[0]),
+                         fmt(min(e[2] for e in pressure)),
+                         fmt(100.0 * drumstress.MAX_BELOW_SHARE)))
     if rest:
         _rest_report(rep, case, params, mesh, out)
     else:

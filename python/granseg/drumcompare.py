@@ -27,7 +27,7 @@ import os
 
 import numpy as np
 
-from granseg import demdrum, drum, foamcase
+from granseg import demdrum, drum, drumstress, foamcase
 
 
 class CompareError(Exception):
@@ -98,6 +98,10 @@ def cfd_window(case, t_from, t_to, xe, ze):
 def compare(case, dem_dir, t_from, t_to):
     """Every comparison of the window [t_from, t_to] (the DEM post-processed
     over the same window in dem_dir): a dict of the numbers and per-bin rows."""
+    try:
+        drumstress.check_bed_pressure(case, t_from, t_to)
+    except drumstress.StressError as e:
+        raise CompareError(str(e))
     xe, ze, dem_rows = dem_grid(dem_dir)
     summary = json.load(open(os.path.join(dem_dir, "summary.json")))
     if abs(summary["t_last_s"] - t_to) > 1e-6 or abs(summary["average_from_s"] - t_from) > 1e-6:

@@ -289,6 +289,21 @@ def axis_budget(dem_dir, theta, rho_p, g=9.81, half_width_mm=5.0):
             "half_width_mm": half_width_mm, "columns": len(s_cols)}
 
 
+def budget_shares(budget, h_low=3e-3, h_high=10.5e-3):
+    """The depth means over h_low < h < h_high of an axis_budget's terms as
+    shares of the weight G: tau, S (S_mean, S_difference), M, the residual
+    (G - S - M - tau) / G, and tau / sigma_n."""
+    keep = (budget["h"] > h_low) & (budget["h"] < h_high)
+    if not np.any(keep):
+        raise RheologyError("no budget depth within %g-%g mm" % (1e3 * h_low, 1e3 * h_high))
+    G = budget["G"][keep]
+    out = dict((key, float(np.mean(budget[key][keep] / G)))
+               for key in ("tau", "S", "S_mean", "S_difference", "M"))
+    out["residual"] = float(np.mean((budget["tau_budget"][keep] - budget["tau"][keep]) / G))
+    out["tau_over_sigma_n"] = float(np.mean(budget["tau"][keep] / budget["sigma_n"][keep]))
+    return out
+
+
 def chord_rheology(dem_dir, laws, rho_p, d, min_speed=0.02, phi_min=0.3):
     """The drum DEM's flowing layer along the whole surface against mu(I)
     laws, in tensor form (Jop, Forterre & Pouliquen 2006): per 2 mm column of

@@ -24,6 +24,9 @@
               the flowing layer to 0.15 mm and the surface speed to 5e-3
               m/s (0.3 m/s); the rigid rotation's wall velocity is omega x
               r; a drum without a surface is an error
+  drumstress  interFoam's mixture stress of a synthetic sheared layer in the
+              surface's frame (tau = rho nu gammaDot, sigma_n = p) at 0 and
+              34 deg; a bed with p below pRef refused above 5 % of its cells
   bench       csv_text quotes a field with a comma or a quote (csv reads it back)
   heap        on a synthetic bin (alpha smeared linearly over 4 cells about
               a known straight surface): the alpha = 0.5 surface and the
@@ -309,6 +312,22 @@ class FoamCasePatch(unittest.TestCase):
                 foamcase.read_patch_value(path, "inlet")
 
 
+def drum_cells(R, h, angle_deg, offset):
+    """Square cells of size h inside a drum of radius R with a straight
+    surface at angle_deg, offset from the axis along its normal: the centres
+    x, z, the downhill tangent t, their depth below the surface and an
+    alpha smeared over one cell (0.5 on the surface line)."""
+    n = int(round(2 * R / h))
+    c = (np.arange(n) + 0.5) * h - R
+    X, Z = np.meshgrid(c, c)
+    inside = X ** 2 + Z ** 2 < R ** 2
+    x, z = X[inside], Z[inside]
+    a = math.radians(angle_deg)
+    t = np.array([math.cos(a), -math.sin(a)])
+    depth = offset - (x * math.sin(a) + z * math.cos(a))
+    return x, z, t, depth, np.clip(0.5 + depth / h, 0.0, 1.0)
+
+
 class Drum(unittest.TestCase):
     R = 0.025
 
@@ -316,16 +335,7 @@ class Drum(unittest.TestCase):
         """Cells of size h inside the drum; the surface z = -tan(angle) x +
         offset / cos(angle); u_t = u_surface (1 - depth/depth0) along the
         downhill tangent."""
-        n = int(round(2 * self.R / h))
-        c = (np.arange(n) + 0.5) * h - self.R
-        X, Z = np.meshgrid(c, c)
-        inside = X ** 2 + Z ** 2 < self.R ** 2
-        x, z = X[inside], Z[inside]
-        a = math.radians(angle_deg)
-        t = np.array([math.cos(a), -math.sin(a)])
-        nrm = np.array([math.sin(a), math.cos(a)])
-        depth = offset - (x * nrm[0] + z * nrm[1])
-        alpha = np.clip(0.5 + depth / h, 0.0, 1.0)     # 0.5 on the surface line
+        x, z, t, depth, alpha = drum_cells(self.R, h, angle_deg, offset)
         ut = u_surface * (1 - depth / depth0)
         U = np.column_stack((ut * t[0], np.zeros(len(x)), ut * t[1]))
         return drum.Mesh(x, z, np.full(len(x), h * h * 1e-3)), alpha, U
@@ -702,6 +712,111 @@ class RunCase(unittest.TestCase):
                                  check=False)
                 self.assertEqual(rc, 2, bad)
                 self.assertIn("NP must be a positive integer", read(os.path.join(d, "log.y")))
+
+
+class DrumStress(unittest.TestCase):
+    """granseg.drumstress on a synthetic drum case (1 mm Cartesian cells
+    inside R = 25 mm, a straight surface at angle theta through the axis,
+    alpha 0.5 on it): a layer sheared at gammaDot along the surface,
+    u_t = gammaDot (H - h) for h < H, at rest below, with the hydrostatic
+    p = rho_1 g cos(theta) h and a uniform nu_1. interFoam's stress of it
+    is known: tau = rho_1 nu_1 gammaDot, sigma_n = sigma_t = p (no normal
+    strain), at any angle; and a bed with p below pRef in a known share of
+    its cells is refused above 5 %."""
+
+    R, H, GD, NU, RHO1, RHOP = 0.025, 0.008, 20.0, 0.01, 1100.0, 2000.0
+
+    def case(self, folder, theta, p_shift=None):
+        h = 1e-3
+        x, z, t, depth, alpha = drum_cells(self.R, h, theta, 0.0)
+        a = math.radians(theta)
+        ut = np.where(depth < self.H, self.GD * (self.H - depth), 0.0) * (depth > 0)
+        U = np.column_stack((ut * t[0], np.zeros(len(x)), ut * t[1]))
+        p = self.RHO1 * 9.81 * math.cos(a) * np.maximum(depth, 0.0)
+        if p_shift is not None:
+            p = p + p_shift(x, z)
+        os.makedirs(os.path.join(folder, "constant"))
+        params = {"R": 25, "omega": 6.283185307, "gMag": 9.81, "tilt": 0, "gx": 0,
+                  "gz": -9.81, "law": "jop2006", "muS": 0.37, "mu2": 0.84, "I0": 0.63,
+                  "gammaDotMin": 1e-3, "rhoP": self.RHOP, "rhoBulk": self.RHO1, "d": 1.25e-3,
+                  "nuMax": 1, "pAmbient": 0, "endTime": 1, "maxCo": 0.5, "maxAlphaCo": 0.5,
+                  "rhoAir": 1.2, "nuAir": 1.5e-5}
+        write(os.path.join(folder, "constant", "drumParameters"),
+              "FoamFile { version 2.0; format ascii; class dictionary; object "
+              "drumParameters; }\n" + "".join("%s %s;\n" % kv for kv in params.items()))
+
+        def field(time, name, kind, values):
+            os.makedirs(os.path.join(folder, time), exist_ok=True)
+            path = write(os.path.join(folder, time, name), FIELD.replace(
+                "volVectorField", "vol%sField" % kind.capitalize()).replace(
+                "uniform (0 0 0)", "uniform (0 0 0)" if kind == "vector" else "uniform 0"))
+            foamcase.write_internal_field(path, kind, values)
+        field("0", "C", "vector", np.column_stack((x, np.zeros(len(x)), z)))
+        field("0", "V", "scalar", np.full(len(x), h * h * 1e-3))
+        field("1", "alpha.solid", "scalar", alpha)
+        field("1", "U", "vector", U)
+        field("1", "p", "scalar", p)
+        field("1", "nu1", "scalar", np.full(len(x), self.NU))
+        return depth
+
+    def test_stress_of_a_sheared_layer_at_any_angle(self):
+        from granseg import drumstress
+        for theta in (0.0, 34.0):
+            with tempfile.TemporaryDirectory() as tmp:
+                self.case(tmp, theta)
+                rows, angle, n = drumstress.stress_map(tmp, 0.5, 1.5)
+                self.assertEqual(n, 1)
+                self.assertAlmostEqual(angle, theta, delta=0.05)   # as class Drum
+                col = dict((k, np.array([r[i] for r in rows]))
+                           for i, k in enumerate(drumstress.MAP_COLUMNS))
+                # inside the layer, one bin away from its kinks and the
+                # surface, and away from the wall's staircase
+                sel = ((col["h_mm"] > 1.5) & (col["h_mm"] < 1e3 * self.H - 1.5)
+                       & (np.abs(col["s_mm"]) < 12))
+                self.assertGreater(int(np.count_nonzero(sel)), 40)
+                np.testing.assert_allclose(col["tau_Pa"][sel], self.RHO1 * self.NU * self.GD,
+                                           rtol=1e-6)
+                p = self.RHO1 * 9.81 * math.cos(math.radians(theta)) * 1e-3 * col["h_mm"][sel]
+                # bin means of a linear p over cells centred off the bin centre
+                np.testing.assert_allclose(col["sigma_n_Pa"][sel], p, atol=0.35 * 9.81 * self.RHO1
+                                           * 1e-3)
+                # the fitted line is off by delta = angle - theta: in its frame
+                # the shear stress adds tau sin(2 delta) to the normal stresses
+                tilt = 2.0 * self.RHO1 * self.NU * self.GD * abs(math.sin(2.0 * math.radians(
+                    angle - theta)))
+                self.assertLessEqual(float(np.max(np.abs(col["sigma_t_Pa"][sel]
+                                                         - col["sigma_n_Pa"][sel]))),
+                                     1.01 * tilt + 1e-9)
+                np.testing.assert_allclose(col["solid_fraction"][sel], self.RHO1 / self.RHOP,
+                                           rtol=1e-9)
+                np.testing.assert_allclose(col["u_n_m_s"][sel], 0.0, atol=1e-12 + 1.01 * self.GD
+                                           * self.H * abs(math.sin(math.radians(angle - theta))))
+
+    def test_gradient_refuses_a_mesh_off_the_grid(self):
+        from granseg import drumstress
+        x = np.array([0.0, 1e-3, 2e-3, 0.0, 1e-3, 2.3e-3, 0.0, 1e-3, 2e-3])
+        z = np.repeat([0.0, 1e-3, 2e-3], 3)
+        with self.assertRaises(drumstress.StressError):
+            drumstress.cell_gradient(drum.Mesh(x, z, np.ones(9)))
+
+    def test_bed_pressure_refused_above_five_per_cent(self):
+        from granseg import drumstress
+        for cut, refused in ((-0.023, False), (-0.02, True)):    # 2.8 % and 10.5 %
+            with tempfile.TemporaryDirectory() as tmp:
+                # the bed's cells below z = cut get p = -100 Pa
+                depth = self.case(tmp, 10.0, lambda x, z: np.where(z < cut, -1e6, 0.0))
+                bed = depth > 0.0                                   # alpha > 0.5
+                series = drumstress.bed_pressure(tmp, 0.5)
+                self.assertEqual(len(series), 1)
+                c = foamcase.read_field(tmp, "0", "C")
+                expected = np.mean(c[bed, 2] < cut)
+                self.assertAlmostEqual(series[0][1], expected, delta=1e-12)
+                self.assertEqual(expected > 0.05, refused)
+                if refused:
+                    with self.assertRaises(drumstress.StressError):
+                        drumstress.check_bed_pressure(tmp, 0.5)
+                else:
+                    drumstress.check_bed_pressure(tmp, 0.5)
 
 
 class Heap(unittest.TestCase):

@@ -295,6 +295,17 @@ void Foam::viscosityModels::muI::calcNu()
 
     const volScalarField gammaDot(strainRate());
 
+    if
+    (
+        pPtr
+     && U_.time().writeTime()
+     && U_.time().timeIndex() != pressureCheckedIndex_
+    )
+    {
+        pressureCheckedIndex_ = U_.time().timeIndex();
+        checkGranularPressure(*pPtr);
+    }
+
     try
     {
         scalarField& nuCells = nu_.primitiveFieldRef();
@@ -340,6 +351,56 @@ void Foam::viscosityModels::muI::calcNu()
             << "    (diameter from "
             << (dPtr ? dPtr->name() : word("the constant d")) << ")" << nl
             << exit(FatalError);
+    }
+}
+
+
+void Foam::viscosityModels::muI::checkGranularPressure
+(
+    const volScalarField& p
+) const
+{
+    const volScalarField* alphaPtr =
+        U_.db().findObject<volScalarField>(alphaName_);
+    if (!alphaPtr)
+    {
+        return;
+    }
+    const volScalarField& alpha = *alphaPtr;
+    label bed = 0, below = 0;
+    scalar lowest = GREAT;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] > 0.5)
+        {
+            ++bed;
+            const scalar pg = p[celli] - pRef_;
+            if (pg < 0)
+            {
+                ++below;
+            }
+            lowest = min(lowest, pg);
+        }
+    }
+    reduce(bed, sumOp<label>());
+    reduce(below, sumOp<label>());
+    reduce(lowest, minOp<scalar>());
+    // 5 %: the rolling drum's free-surface cells below pRef are 0.1 %, a
+    // coupling that has not converged puts 40-70 % of the bed there
+    if (bed > 0 && below > 0.05*bed)
+    {
+        WarningInFunction
+            << "muI viscosity (" << name_ << ") at t = "
+            << U_.time().timeName() << " s: " << 100.0*below/bed
+            << " % of the cells of " << alphaName_ << " > 0.5 have p - pRef"
+            << " < 0 (lowest " << lowest << " Pa, pRef " << pRef_ << " Pa):"
+            << " mu(I) gives them no friction (p_r = pMin). A bed's pressure"
+            << " is its overburden, so this is no granular pressure: a"
+            << " pressure-velocity coupling that has not converged (known:"
+            << " interFoam's momentumPredictor with a bed held at nuMax; try"
+            << " 'momentumPredictor no'), a transient such as an impulsive"
+            << " start, or a pRef that is not the ambient pressure. Results"
+            << " of such times are no granular flow" << endl;
     }
 }
 
@@ -409,6 +470,8 @@ Foam::viscosityModels::muI::muI
     nuMax_(0),
     diameterSource_(diameterSource::none),
     pressureFound_(false),
+    alphaName_("alpha." + viscosityProperties.dictName()),
+    pressureCheckedIndex_(-1),
     nu_
     (
         IOobject

@@ -88,6 +88,17 @@ Description
     fields but no dMean. 'meanDiameterField none;' uses the constant d
     throughout (documented opt-out; no field looked up).
 
+    Granular pressure: a bed's p - pRef is its overburden, positive below
+    the free surface. At each write time the model counts the cells of its
+    phase (alpha.<phase> > 0.5, when that field is registered) with p - pRef
+    < 0, where p_r = pMin leaves them without friction. Above 5 % it prints
+    a Warning naming the share, the lowest value and the known causes: a
+    pressure-velocity coupling that has not converged (interFoam's momentum
+    predictor with a bed held at nuMax, cases/rotatingDrum/README.md), a
+    transient (an impulsive start), or a pRef that is not the ambient
+    pressure. It does not stop the run (a spin-up passes through it);
+    granseg's drum reports refuse such runs.
+
     Boundary values: the patch values of nu enter the wall shear stress, so
     they are computed from each patch's own shear rate (the wall-normal
     gradient), pressure and diameter, never left at a cap.
@@ -227,6 +238,13 @@ class muI
         //- Whether p was found at the last correct(), for the log
         bool pressureFound_;
 
+        //- The phase fraction field of this phase: alpha.<phase>
+        word alphaName_;
+
+        //- The time index of the last granular-pressure check (the model
+        //  is corrected several times per step: checked once)
+        label pressureCheckedIndex_;
+
         //- The kinematic viscosity
         volScalarField nu_;
 
@@ -251,6 +269,10 @@ class muI
         //  (misspelt?) or, by default, when other dMean* fields exist
         //  (dMean.<fieldGroup> of a second instance) instead of dMean
         void checkDiameterSource(const objectRegistry& db);
+
+        //- At write times: a Warning when more than 5 % of the phase's
+        //  cells (alpha > 0.5) have p - pRef < 0 (see the description)
+        void checkGranularPressure(const volScalarField& p) const;
 
         //- No copy construct
         muI(const muI&) = delete;

@@ -1,7 +1,9 @@
 # Case test of cases/rotatingDrum (drum_test.py): its own Allrun, serial,
 # on a clean copy in this build folder. rolling: 1 s at 1 rev/s, a steady
 # angle between atan(mu_s) and atan(mu_2), a flowing layer, the granular
-# volume within 2 %; about 65 s of one core. closedBox, closedBoxBounded:
+# volume within 2 %, a granular bed pressure; about 65 s of one core.
+# predictorUnstable: 0.5 s with the momentum predictor, whose bed pressure
+# must be flagged by muI and granseg.drumstress; about 25 s. closedBox, closedBoxBounded:
 # the square turned by rotatingWallVelocity (closed), 10 classes, 0.4 s:
 # class volumes conserved to 1e-8 and 1e-10; about 20 s each. tiltHeld,
 # tiltFlows: the drum at rest tilted by 5 and 35 deg, 0.5 s: held below
@@ -16,7 +18,8 @@ if(NOT DEFINED SEG_PYTHON)
     set(SEG_PYTHON /usr/bin/python3)
 endif()
 
-foreach(test rolling tiltHeld tiltFlows closedBox closedBoxBounded wallNoSource classBalance)
+foreach(test rolling predictorUnstable tiltHeld tiltFlows closedBox closedBoxBounded wallNoSource
+        classBalance)
     add_test(NAME case.rotatingDrum.${test}
         COMMAND bash -c "source '${SEG_TOP}/scripts/foam-env.sh' && exec '${SEG_PYTHON}' \"$0\" \"$@\""
             "${CMAKE_CURRENT_SOURCE_DIR}/drum_test.py"

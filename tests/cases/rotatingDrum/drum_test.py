@@ -3,18 +3,31 @@
 copy (foamcase.copy_case) in WORK/<test>, serial, and checks what it wrote
 with granseg.drum.
 
-  rolling   1 rev/s for 1 s: after 0.5 s the dynamic angle of repose lies
-            between atan(mu_s) = 10 deg and atan(mu_2) = 32.7 deg at every
-            write time and varies by less than 1 deg; the surface speed at
-            the centre is positive and below twice the wall's omega R
-            and a flowing layer exists (the tangential velocity crosses zero
-            below the surface); the granular volume (volIntegrate of
-            alpha.solid, every step) stays within 2 % of its start (the
-            staircase wall's flux gains solid: 0.2-0.8 % in the first
-            second, README.md "Granular volume")
+  rolling   1 rev/s for 1.5 s: after 0.85 s (the spin-up) the dynamic angle of repose lies
+            between atan(mu_s) = 20.2 deg and atan(mu_2) = 40.0 deg at every
+            write time and varies by less than 1 deg; a flowing layer
+            exists (the tangential velocity crosses zero at delta below the
+            surface) and its surface speed at the centre lies within the
+            bounds of the bed's return flux omega (R^2 - delta^2) / 2 (at
+            least that flux over delta, at most twice a linear profile's;
+            measured 0.88 of the linear profile's); the granular volume (volIntegrate of
+            alpha.solid, every step) stays within 3 % of its start (the
+            staircase wall's flux gains solid: 0.2-1.9 % in the first
+            1.5 s, depending on the time steps, README.md "Granular
+            volume"; the wall-flux balance below is the exact check); the bed's pressure is
+            granular: at every write time at most 5 % of the bed's cells
+            below pRef (granseg.drumstress.check_bed_pressure; measured
+            0.1 %) and no muI warning of it in the log
+  predictorUnstable  the same drum with interFoam's momentum predictor on
+            (Allrun -predictor yes), 0.5 s: the bed held at nuMax loses its
+            granular pressure (20-70 % of the bed below pRef from 0.25 s
+            on, 40-70 % in 3 s runs): muI must warn of it, once per write
+            time, at one write time from 0.25 s on or more, and
+            check_bed_pressure must refuse the run from 0.25 s on (a
+            detector that stays silent here fails the test)
   tiltHeld  the drum at rest, gravity tilted by 5 deg (Allrun -tilt 5,
             which runs without the momentum predictor,
-            0.5 s), below atan(mu_s) = 10 deg: the largest bed speed
+            0.5 s), below atan(mu_s) = 20.2 deg: the largest bed speed
             (alpha > 0.5) at every write time stays below
             granseg.drum.creep_bound, the film speed g sin(tilt) R^2 /
             (2 nuMax) + R gammaDotMin = 3.0e-4 m/s of a bed held only by
@@ -22,7 +35,7 @@ with granseg.drum.
             the creep spinning up; README.md "The drum at rest"). Broken
             on purpose (2026-12-23): with Allrun -predictor yes the speed
             grows from round-off to 0.04 m/s and the test fails
-  tiltFlows the same at 35 deg, above atan(mu_2) = 32.7 deg, where no
+  tiltFlows the same at 45 deg, above atan(mu_2) = 40.0 deg, where no
             inertial number balances the slope: the bed must flow, i.e.
             exceed its creep bound (1.8e-3 m/s) ten times at some write
             time (a held bed cannot exceed it at all; measured 0.148 m/s
@@ -88,7 +101,7 @@ import sys
 
 import numpy as np
 
-from granseg import drum, foamcase, foamdict, heap, runcase
+from granseg import drum, drumstress, foamcase, foamdict, heap, runcase
 
 FAILURES = []
 
@@ -121,30 +134,49 @@ def run_case(top, work, name, args, copy=True):
 
 
 def test_rolling(top, work):
-    case = run_case(top, work, "rolling", ["-end", "1"])
+    case = run_case(top, work, "rolling", ["-end", "1.5"])
     params = drum.read_parameters(case)
-    _, results = drum.analyse_run(case, 0.5)
-    expect(len(results) >= 5, "rolling: %d write times after 0.5 s, expected >= 5" % len(results))
+    _, results = drum.analyse_run(case, 0.85)
+    expect(len(results) >= 5, "rolling: %d write times after 0.85 s, expected >= 5"
+           % len(results))
     lo, hi = (math.degrees(math.atan(float(params[k]))) for k in ("muS", "mu2"))
     angles = np.array([r["angle_deg"] for _, r in results])
-    print("angles after 0.5 s: %s deg" % np.round(angles, 2).tolist())
+    print("angles after 0.85 s: %s deg" % np.round(angles, 2).tolist())
     expect(np.all((angles > lo) & (angles < hi)),
            "rolling: angles %s outside (%.2f, %.2f) deg" % (angles.tolist(), lo, hi))
     expect(np.ptp(angles) < 1.0, "rolling: the angle varies by %.2f deg >= 1 deg" % np.ptp(angles))
-    wall = abs(float(params["omega"])) * params["R_m"]
+    omega, R = abs(float(params["omega"])), params["R_m"]
     for t, r in results:
         k = drum.centre_index(r["stations"])
         us, delta = r["u_s"][k], r["delta"][k]
-        expect(0 < us < 2 * wall, "rolling t = %g: centre surface speed %.4g m/s not in "
-               "(0, 2 omega R = %.4g)" % (t, us, 2 * wall))
-        expect(np.isfinite(delta) and delta > 0,
-               "rolling t = %g: no flowing layer (delta %s)" % (t, delta))
+        if not expect(np.isfinite(delta) and 0 < delta < R,
+                      "rolling t = %g: no flowing layer (delta %s)" % (t, delta)):
+            continue
+        # Mass: through the axis the layer carries what the bed below it
+        # brings up turning rigidly, omega (R^2 - delta^2) / 2 per unit
+        # width. A speed falling from u_s at the surface to 0 at delta
+        # carries at most u_s delta, so u_s >= that flux / delta; a linear
+        # profile carries u_s delta / 2. The lower bound is strict (0.9 for
+        # the interpolation and a surface 1-2 mm off the axis); the upper is
+        # twice the linear profile's (measured 0.88 of it)
+        linear = omega * (R * R - delta * delta) / delta
+        expect(0.45 * linear < us < 2.0 * linear,
+               "rolling t = %g: centre surface speed %.4g m/s outside (%.4g, %.4g) m/s, the "
+               "bounds the bed's return flux sets for a layer of %.2f mm"
+               % (t, us, 0.45 * linear, 2.0 * linear, 1e3 * delta))
+    try:
+        pressure = drumstress.check_bed_pressure(case, 0.1)
+        print("bed pressure (t, share below pRef, lowest p - pRef): %s" % pressure)
+    except drumstress.StressError as e:
+        expect(False, "rolling: %s" % e)
+    expect(PRESSURE_WARNING not in runcase.read_log(case),
+           "rolling: muI warned that the bed's pressure is not granular (log.interFoam)")
     series = drum.read_series(case, "solidVolume")
     expect(series is not None, "rolling: no postProcessing/solidVolume")
     if series is not None:
         drift = np.max(np.abs(series[1] / series[1][0] - 1))
         print("granular volume: largest relative change %.2e" % drift)
-        expect(drift < 0.02, "rolling: granular volume changes by %.2e >= 0.02" % drift)
+        expect(drift < 0.03, "rolling: granular volume changes by %.2e >= 0.03" % drift)
         # Conservation: interFoam's MULES keeps the bed's volume to round-off
         # (solver tolerances), so its whole change is what the staircase
         # wall let through. The integral's own error comes from the 6
@@ -163,6 +195,29 @@ def test_rolling(top, work):
             expect(mismatch < 1e-3, "rolling: the granular volume changed by %.5e m^3 but the "
                    "wall let in %.5e m^3 (%.1e of the change apart, expected < 1e-3)"
                    % (changed, entered, mismatch))
+
+
+PRESSURE_WARNING = "have p - pRef < 0"
+
+
+def test_predictor_unstable(top, work):
+    case = run_case(top, work, "predictorUnstable", ["-end", "0.5", "-predictor", "yes"])
+    text = runcase.read_log(case)
+    warned = re.findall(r"at t = (\S+) s: (\S+) % of the cells of alpha.solid > 0.5 "
+                        + re.escape(PRESSURE_WARNING), text)
+    times = [float(t) for t, _ in warned]
+    print("muI warnings (t, share %%): %s" % warned)
+    expect(len(times) == len(set(times)), "predictorUnstable: muI warned more than once in a "
+           "time step: %s" % times)
+    expect(any(t >= 0.25 for t in times), "predictorUnstable: muI did not warn of the bed's "
+           "pressure at a write time from 0.25 s on (warned at %s s)" % times)
+    print("bed pressure (t, share below pRef, lowest p - pRef): %s"
+          % drumstress.bed_pressure(case, 0.25))
+    try:
+        drumstress.check_bed_pressure(case, 0.25)
+        expect(False, "predictorUnstable: check_bed_pressure accepts the run from 0.25 s on")
+    except drumstress.StressError as e:
+        print("refused: %s" % e)
 
 
 def test_tilt(top, work, name, tilt, held):
@@ -441,7 +496,8 @@ def main():
     parser.add_argument("--work", required=True, help="folder for the case copies")
     tests = {"rolling": test_rolling, "closedBox": test_closed_box,
              "tiltHeld": lambda top, work: test_tilt(top, work, "tiltHeld", 5.0, True),
-             "tiltFlows": lambda top, work: test_tilt(top, work, "tiltFlows", 35.0, False),
+             "tiltFlows": lambda top, work: test_tilt(top, work, "tiltFlows", 45.0, False),
+             "predictorUnstable": test_predictor_unstable,
              "wallNoSource": test_wall_no_source,
              "classBalance": test_class_balance,
              "closedBoxBounded": lambda top, work: test_closed_box(
