@@ -60,12 +60,12 @@ def figure(folder, c):
     import numpy as np
     rows = np.array([[float(v) for v in r[:6]] + [r[6]] for r in c["map_rows"]])
     x, z = rows[:, 0], rows[:, 1]
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4), gridspec_kw={"wspace": 0.35})
     for ax, col, title in ((axes[0], 2, "DEM"), (axes[1], 3, "CFD")):
         v = np.where(rows[:, 6] > 0, rows[:, col], np.nan)
         sc = ax.scatter(x, z, c=v, marker="s", s=38, cmap="viridis", vmin=1.0, vmax=1.5)
         ax.set_aspect("equal")
-        ax.set_title("%s mean diameter [mm], bed bins" % title)
+        ax.set_title("%s: mean diameter [mm]" % title)
         ax.set_xlabel("x [mm]")
         ax.set_ylabel("z [mm]")
     fig.colorbar(sc, ax=axes[:2].tolist(), shrink=0.8)
