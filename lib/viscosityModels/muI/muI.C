@@ -394,13 +394,16 @@ void Foam::viscosityModels::muI::checkGranularPressure
             << U_.time().timeName() << " s: " << 100.0*below/bed
             << " % of the cells of " << alphaName_ << " > 0.5 have p - pRef"
             << " < 0 (lowest " << lowest << " Pa, pRef " << pRef_ << " Pa):"
-            << " mu(I) gives them no friction (p_r = pMin). A bed's pressure"
-            << " is its overburden, so this is no granular pressure: a"
-            << " pressure-velocity coupling that has not converged (known:"
-            << " interFoam's momentumPredictor with a bed held at nuMax; try"
+            << " mu(I) gives them no friction (p_r = pMin). In a bed p is the"
+            << " overburden, so there it is no granular pressure; known"
+            << " causes: a pressure-velocity coupling that has not converged"
+            << " (interFoam's momentumPredictor with a bed held at nuMax; try"
             << " 'momentumPredictor no'), a transient such as an impulsive"
-            << " start, or a pRef that is not the ambient pressure. Results"
-            << " of such times are no granular flow" << endl;
+            << " start, or a pRef that is not the ambient pressure. Or the"
+            << " cells are no bed: grains in free fall (a jet from an inlet,"
+            << " a surge) carry about the ambient pressure, and no friction"
+            << " is right there. Which it is, this check does not know"
+            << endl;
     }
 }
 

@@ -96,8 +96,11 @@ Description
     pressure-velocity coupling that has not converged (interFoam's momentum
     predictor with a bed held at nuMax, cases/rotatingDrum/README.md), a
     transient (an impulsive start), or a pRef that is not the ambient
-    pressure. It does not stop the run (a spin-up passes through it);
-    granseg's drum reports refuse such runs.
+    pressure; and that the cells may be no bed at all (grains in free fall,
+    a jet from an inlet: about the ambient pressure, where no friction is
+    right; cases/siloFilling's stream warns so). It does not stop the run
+    (a spin-up or a jet passes through it); granseg's drum reports, where
+    no grains fall freely, refuse such runs.
 
     Boundary values: the patch values of nu enter the wall shear stress, so
     they are computed from each patch's own shear rate (the wall-normal
