@@ -209,14 +209,17 @@ def write(folder, profiles, laws, args, accel=None, measured=None, dem_layer=Non
           budget=None, chord=None, bed=None, budgets=()):
     lines = ["# The drum's flowing layer: can a mu(I) law hold it at its angle?", "",
              "granularSegregation %s. `cases/rotatingDrum/rheologyCheck.py --dem %s%s "
-             "--from %g --to %g%s`. Method: `python/granseg/drumrheology.py` (the layer "
-             "through the axis is uniform along the surface, so its stress ratio is "
-             "tan(theta) at every depth; a steady chute's is too). The chute rows use "
-             "the drum DEM's mean diameter." % (
+             "--from %g --to %g%s`. Method: `python/granseg/drumrheology.py`. This first "
+             "table assumes the layer through the axis uniform along the surface, so that "
+             "its stress ratio is tan(theta) at every depth (as a steady chute's is); the "
+             "measured stress and the momentum budget below test that assumption. The "
+             "chute rows use the drum DEM's mean diameter." % (
                  granseg.version(), args.dem, "".join(" --case " + c for c in args.case),
                  args.t_from, args.t_to,
                  "".join(" --chute " + c for c in args.chute)
-                 + (" --chute-last %g" % args.chute_last if args.chute else "")), "",
+                 + (" --chute-last %g" % args.chute_last if args.chute else "")
+                 + "".join(" --law '%s:%g,%g,%g'" % (n, l["muS"], l["mu2"], l["I0"])
+                           for n, l in args.law)), "",
              "| profile | angle [deg] | flowing depths | I range | mean I | law | mean mu_law(I) "
              "| atan of it [deg] | deficit [deg] |", "|---|---|---|---|---|---|---|---|---|"]
     csv = ["source,h_mm,gamma_dot_1_s,p_Pa,I,"

@@ -19,10 +19,14 @@ at the I(h) found there says whether that law can hold the DEM's layer at
 the DEM's angle, without running a CFD: mu_law(I) < tan(theta_DEM) means the
 law lets the layer flow at a lower angle, whatever the solver does.
 
-Neglected: the acceleration along the surface (zero where the layer's
-thickness is stationary along s, i.e. at the middle of the chord), the
-normal-stress differences and the DEM's kinetic stress (small at the
-layer's solid fractions 0.45-0.6).
+That assumption is the first check only. The drum's layer is not uniform
+at the axis: it accelerates in the upper half of the chord and is
+compressed in the lower, and measured stresses show its along-surface
+stress gradient and momentum flux carrying about a third of its weight
+(axis_budget, on the DEM's contact stress or a CFD run's own stress:
+granseg.drumstress), so tau / sigma_n there is about 0.5 where tan(theta)
+is 0.7. measured_stress, axis_budget and chord_rheology (the tensor law
+along the whole surface) test the law without the assumption.
 
 chute_layer reads a chute DEM's steady layer the same way (its stress ratio
 is tan(theta) at every depth too); surface_acceleration estimates the
