@@ -524,8 +524,6 @@ def _rotating_report(rep, case, params, mesh, out, t_from):
     if len(times) < 2:
         raise ValueError("%s: fewer than two write times" % case)
     t_end = times[-1][0]
-    if t_from is None:
-        t_from = 0.5 * t_end
     # every write time after the start, for the histories
     _, history = analyse_run(case, 1e-9, mesh)
     if not history:
@@ -683,16 +681,16 @@ def write_report(case, out, t_from=None):
     params = read_parameters(case)
     mesh = Mesh.read(case)
     times = write_times(case, 0.0)
-    start = t_from if t_from is not None else (0.5 * times[-1][0] if times else 0.0)
-    if float(params["omega"]) == 0.0:
-        start = 0.0
+    if t_from is None and times:
+        t_from = 0.5 * times[-1][0]        # the default window: the second half
+    rest = float(params["omega"]) == 0.0
+    start = 0.0 if rest or t_from is None else t_from
     # a bed whose pressure is no granular pressure is no result: refused
     # before anything is written (drumstress.StressError is a ValueError)
     pressure = drumstress.check_bed_pressure(case, start, mesh=mesh)
     os.makedirs(out, exist_ok=True)
     rep = Report(out)
     tilt = float(params["tilt"])
-    rest = float(params["omega"]) == 0.0
     if rest:
         title = "at rest, gravity tilted by %s deg" % fmt(tilt)
     else:

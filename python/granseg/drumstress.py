@@ -33,7 +33,6 @@ makeReport.py; tested in tests/python/test_granseg.py (DrumStress).
 """
 
 import math
-import os
 
 import numpy as np
 
@@ -170,12 +169,7 @@ def stress_map(case, t_from, t_to, s_bin=S_BIN, h_bin=H_BIN):
 
 def write_stress_map(path, rows):
     """rows (MAP_COLUMNS) as a CSV, written whole or not at all."""
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(",".join(MAP_COLUMNS) + "\n")
-        for r in rows:
-            f.write(",".join("%.8g" % v for v in r) + "\n")
-    os.replace(tmp, path)
+    drum._write_csv(path, MAP_COLUMNS, [["%.8g" % v for v in r] for r in rows])
 
 
 def bed_pressure(case, t_from, t_to=float("inf"), mesh=None):
